@@ -1,0 +1,124 @@
+#include "lighting/film/image.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace lighting {
+
+namespace {
+std::string temporaryPath(const std::string& path) {
+  std::filesystem::path p(path);
+  std::string stem = p.stem().string();
+  return (p.parent_path() / ("." + stem + ".tmp" + std::to_string(::getpid()) + p.extension().string())).string();
+}
+
+void commitTemporary(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data) {
+  std::string tmp = temporaryPath(path);
+  auto out = OIIO::ImageOutput::create(path);  // format chosen by the final extension
+  if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, 3, type);
+  bool ok = out->open(tmp, spec) && out->write_image(type, data) && out->close();
+  if (!ok) {
+    std::string err = out->geterror();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write '" + path + "': " + err);
+  }
+  commitTemporary(tmp, path);
+}
+
+float srgbEncode(float linear) {
+  linear = std::clamp(linear, 0.0f, 1.0f);
+  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+}  // namespace
+
+std::string replaceExtension(const std::string& path, const std::string& extension) {
+  return std::filesystem::path(path).replace_extension(extension).string();
+}
+
+void writeImage(const std::string& path, const Image& image) {
+  writeWithOiio(path, image.width, image.height, OIIO::TypeDesc::FLOAT, image.pixels.data());
+}
+
+void writePngSrgb(const std::string& path, const Image& image) {
+  std::vector<std::uint8_t> bytes(image.pixels.size() * 3);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      float v = image.pixels[i][c];
+      bytes[3 * i + c] = static_cast<std::uint8_t>(std::lround(255.0f * srgbEncode(std::isfinite(v) ? v : 0.0f)));
+    }
+  writeWithOiio(path, image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data());
+}
+
+Image readImage(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw std::runtime_error("cannot read image '" + path + "': " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.nchannels < 1) throw std::runtime_error("image '" + path + "' has no channels");
+  std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw std::runtime_error("cannot read image '" + path + "': " + in->geterror());
+  Image img(spec.width, spec.height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      img.pixels[i][c] = data[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+  in->close();
+  return img;
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  std::string tmp = temporaryPath(path);
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write '" + path + "': cannot create a file there");
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  commitTemporary(tmp, path);
+}
+
+ImageError compareImages(const Image& test, const Image& reference) {
+  if (test.width != reference.width || test.height != reference.height)
+    throw std::invalid_argument("images differ in size: " + std::to_string(test.width) + "x" +
+                                std::to_string(test.height) + " against " + std::to_string(reference.width) +
+                                "x" + std::to_string(reference.height));
+  ImageError e;
+  double se = 0, rel = 0;
+  std::int64_t counted = 0;
+  for (std::size_t i = 0; i < test.pixels.size(); ++i) {
+    const Rgb& a = test.pixels[i];
+    const Rgb& r = reference.pixels[i];
+    if (!isFinite(a) || !isFinite(r)) {
+      ++e.nonfinitePixels;
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) {
+      double d = static_cast<double>(a[c]) - r[c];
+      se += d * d;
+      rel += d * d / (static_cast<double>(r[c]) * r[c] + 1e-2);
+    }
+    ++counted;
+  }
+  if (counted > 0) {
+    e.rmse = std::sqrt(se / (3.0 * counted));
+    e.relmse = rel / (3.0 * counted);
+  }
+  return e;
+}
+
+}  // namespace lighting

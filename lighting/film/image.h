@@ -1,0 +1,47 @@
+#pragma once
+// A linear RGB float image, its files (EXR through OpenImageIO, plus a tone-mapped sRGB PNG),
+// and the error metrics of docs/results.md.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lighting/core/math.h"
+
+namespace lighting {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<Rgb> pixels;  // row-major, top row first
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h, Rgb(0.0f)) {}
+  Rgb& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
+  const Rgb& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+  std::size_t bytes() const { return pixels.size() * sizeof(Rgb); }
+};
+
+// Writes a linear float EXR (any extension OpenImageIO knows; .exr in practice). The file is
+// written to a temporary name beside the target and renamed, so a failed or interrupted
+// write never leaves a half-written image. Throws std::runtime_error with OIIO's message.
+void writeImage(const std::string& path, const Image& image);
+// Writes an 8-bit sRGB PNG: linear values clamped to [0, 1], then the sRGB transfer curve.
+void writePngSrgb(const std::string& path, const Image& image);
+// Reads any image OpenImageIO reads, as linear float RGB (the first three channels).
+Image readImage(const std::string& path);
+
+// `path` with its extension replaced (out/cornell.exr -> out/cornell.png).
+std::string replaceExtension(const std::string& path, const std::string& extension);
+// Writes `text` atomically (temporary file, then rename).
+void writeTextFile(const std::string& path, const std::string& text);
+
+struct ImageError {
+  double rmse = 0;
+  double relmse = 0;          // mean of (x - r)^2 / (r^2 + 1e-2) over pixels and channels
+  std::int64_t nonfinitePixels = 0;  // pixels with a NaN or Inf channel in either image
+};
+// Throws std::invalid_argument if the sizes differ. Non-finite pixels are left out of the
+// means and counted.
+ImageError compareImages(const Image& test, const Image& reference);
+
+}  // namespace lighting

@@ -1,0 +1,21 @@
+#pragma once
+// Unbiased path tracing: next-event estimation with multiple importance sampling (power
+// heuristic), Fresnel glass, Russian roulette. The converged reference for every comparison.
+
+#include "lighting/render/integrator.h"
+
+namespace lighting {
+
+class PathTracer : public Integrator {
+ public:
+  std::string name() const override { return "path"; }
+
+ protected:
+  void prepare(const Scene& scene, const RenderOptions& options) override { maxDepth_ = options.maxDepth; }
+  Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const override;
+
+ private:
+  int maxDepth_ = 32;
+};
+
+}  // namespace lighting

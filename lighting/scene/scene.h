@@ -1,0 +1,112 @@
+#pragma once
+// A loaded scene: camera, film size, materials, shapes, lights and render defaults, plus the
+// Embree acceleration structure over all visible geometry (area lights included).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lighting/core/math.h"
+#include "lighting/scene/camera.h"
+#include "lighting/scene/light.h"
+#include "lighting/scene/material.h"
+
+namespace lighting {
+
+enum class ShapeKind { Mesh, Sphere, Quad };
+
+struct Shape {
+  std::string name;
+  ShapeKind kind = ShapeKind::Mesh;
+  int material = -1;
+  int light = -1;  // index into Scene::lights when the shape is an area light's surface
+  // Mesh and quad (a quad is 4 positions and one face).
+  std::vector<Vec3> positions;
+  std::vector<std::uint32_t> indices;  // 3 per triangle (mesh) or 4 (quad)
+  std::vector<Vec3> normals;           // per vertex, optional (smooth shading)
+  // Sphere.
+  Vec3 center;
+  float radius = 0;
+
+  std::size_t triangleCount() const { return kind == ShapeKind::Mesh ? indices.size() / 3 : 0; }
+  std::size_t bytes() const {
+    return positions.size() * sizeof(Vec3) + indices.size() * sizeof(std::uint32_t) +
+           normals.size() * sizeof(Vec3);
+  }
+};
+
+struct SurfaceHit {
+  float t = kInfinity;
+  Vec3 p;                 // hit position (reprojected onto spheres)
+  Vec3 ng;                // unit geometric normal (outward for spheres, right-handed for faces)
+  Vec3 ns;                // unit shading normal, on the same side as ng
+  int shape = -1;
+  int material = -1;
+  int light = -1;
+  std::uint32_t primitive = 0;
+};
+
+// Defaults for `ala render`; the command line overrides each of them.
+struct RenderDefaults {
+  std::string integrator = "path";
+  int spp = 16;
+  std::uint64_t seed = 0;
+  int maxDepth = 32;
+  std::int64_t photons = 200000;
+};
+
+class Accel;
+
+class Scene {
+ public:
+  Scene();
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // Loads and validates a JSON scene file (see docs/scene-format.md) and builds the BVH.
+  // Throws framework::json::InputError naming the file and JSON path of any problem.
+  static std::unique_ptr<Scene> load(const std::string& path);
+
+  // Builds the Embree scene; called by load(), or by code that assembles a scene by hand.
+  void commit();
+
+  bool intersect(const Ray& ray, SurfaceHit& hit) const;
+  bool occluded(const Ray& ray) const;
+
+  // Rays leaving a surface: the origin is pushed off the surface along the geometric normal,
+  // by an amount proportional to the coordinates' magnitude, so it holds at any scene scale.
+  Ray spawnRay(const SurfaceHit& hit, const Vec3& direction) const;
+  // A shadow ray from a surface point to a point on a light (stopping just short of it).
+  Ray spawnRayTo(const SurfaceHit& hit, const Vec3& target) const;
+  float offsetFor(const Vec3& p) const;
+
+  // Light selection proportional to emitted flux.
+  int sampleLight(float u, float& pmf) const;
+  float lightPmf(int light) const { return lightPmf_[static_cast<std::size_t>(light)]; }
+
+  const Bounds3& bounds() const { return bounds_; }
+  float radius() const { return radius_; }  // bounding-sphere radius of all geometry
+  bool hasSpecular() const;                 // any mirror or glass surface
+  std::size_t bvhBytes() const;             // bytes Embree allocated for this scene
+  std::size_t geometryBytes() const;        // our own copies of vertices and indices
+  std::size_t triangleCount() const;
+  const Accel& accel() const { return *accel_; }  // the Embree scene, for benchmarks
+
+  std::string sourceFile;
+  Camera camera;
+  int width = 256, height = 256;
+  RenderDefaults defaults;
+  std::vector<Material> materials;
+  std::vector<Shape> shapes;
+  std::vector<Light> lights;
+
+ private:
+  std::unique_ptr<Accel> accel_;
+  Bounds3 bounds_;
+  float radius_ = 1.0f;
+  std::vector<float> lightCdf_, lightPmf_;
+};
+
+}  // namespace lighting

@@ -1,0 +1,309 @@
+// Scene::load: the JSON scene format (docs/scene-format.md), read strictly. Every problem is
+// an InputError naming the file and the JSON path; nothing is rendered from a scene with one.
+
+#include <tiny_obj_loader.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "framework/io/strict_json.h"
+#include "lighting/scene/scene.h"
+
+namespace lighting {
+
+using framework::json::Document;
+using framework::json::Node;
+
+namespace {
+
+constexpr int kMaxFilmSize = 16384;
+constexpr std::int64_t kMaxSpp = 1 << 20;
+constexpr std::int64_t kMaxPhotons = 2000000000;
+
+Vec3 readVec3(const Node& n) {
+  auto v = n.numbers(3);
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+Vec3 readDirection(const Node& n) {
+  Vec3 v = readVec3(n);
+  if (!(lengthSquared(v) > 0)) n.fail("expected a non-zero vector");
+  return v;
+}
+
+Rgb readColor(const Node& n, float maxValue) {
+  Vec3 c = readVec3(n);
+  for (int i = 0; i < 3; ++i)
+    if (!(c[i] >= 0 && c[i] <= maxValue))
+      n.at(static_cast<std::size_t>(i)).fail("expected a colour component in [0, " +
+                                               std::to_string(static_cast<int>(maxValue)) + "]");
+  return c;
+}
+
+Rgb readRadiance(const Node& n) {
+  Vec3 c = readVec3(n);
+  for (int i = 0; i < 3; ++i)
+    if (!(c[i] >= 0)) n.at(static_cast<std::size_t>(i)).fail("expected a radiance component >= 0");
+  return c;
+}
+
+float readPositive(const Node& n) {
+  double x = n.positive();
+  if (x > 1e30) n.fail("expected a number <= 1e30");
+  return static_cast<float>(x);
+}
+
+struct ParsedScene {
+  Scene& scene;
+  std::map<std::string, int> materialByName;
+  std::set<std::string> objectNames;  // shapes and lights share one namespace
+  std::filesystem::path baseDir;
+};
+
+std::string readName(const Node& obj, std::set<std::string>& names) {
+  Node n = obj.at("name");
+  std::string name = n.string();
+  if (name.empty()) n.fail("expected a non-empty name");
+  if (!names.insert(name).second) n.fail("duplicate name '" + name + "'");
+  return name;
+}
+
+int resolveMaterial(const ParsedScene& ps, const Node& ref) {
+  std::string name = ref.string();
+  auto it = ps.materialByName.find(name);
+  if (it == ps.materialByName.end()) ref.fail("no material named '" + name + "'");
+  return it->second;
+}
+
+void readCamera(Scene& scene, const Node& cam) {
+  Vec3 position = readVec3(cam.at("position"));
+  Node lookAtNode = cam.at("look_at");
+  Vec3 lookAt = readVec3(lookAtNode);
+  std::optional<Node> upNode = cam.find("up");
+  Vec3 up = upNode ? readDirection(*upNode) : Vec3(0, 1, 0);
+  float fov = static_cast<float>(cam.at("fov").numberInRange(1e-3, 179.0, "a field of view in degrees"));
+  if (!(lengthSquared(lookAt - position) > 0)) lookAtNode.fail("look_at must differ from position");
+  Vec3 forward = normalize(lookAt - position);
+  if (!(length(cross(forward, normalize(up))) > 1e-4f))
+    (upNode ? *upNode : lookAtNode).fail("up must not be parallel to the viewing direction");
+  scene.camera = Camera(position, lookAt, up, fov);
+}
+
+void readMaterial(ParsedScene& ps, const Node& m, std::set<std::string>& materialNames) {
+  Material mat;
+  mat.name = readName(m, materialNames);
+  std::string type = m.at("type").oneOf({"diffuse", "mirror", "glass", "emission"});
+  if (type == "diffuse") {
+    mat.type = MaterialType::Diffuse;
+    mat.albedo = readColor(m.at("albedo"), 1.0f);
+  } else if (type == "mirror") {
+    mat.type = MaterialType::Mirror;
+    mat.specular = m.has("reflectance") ? readColor(m.at("reflectance"), 1.0f) : Rgb(1.0f);
+  } else if (type == "glass") {
+    mat.type = MaterialType::Glass;
+    Node ior = m.at("ior");
+    double x = ior.number();
+    if (!(x > 1.0)) ior.fail("expected a number > 1, got " + std::to_string(x));
+    if (x > 10.0) ior.fail("expected an index of refraction <= 10");
+    mat.ior = static_cast<float>(x);
+    mat.specular = m.has("tint") ? readColor(m.at("tint"), 1.0f) : Rgb(1.0f);
+  } else {
+    mat.type = MaterialType::Emission;
+    mat.radiance = readRadiance(m.at("radiance"));
+  }
+  ps.materialByName[mat.name] = static_cast<int>(ps.scene.materials.size());
+  ps.scene.materials.push_back(mat);
+}
+
+// Transform applied to mesh vertices: scale, then rotations about x, y, z (degrees), then
+// translation.
+struct MeshTransform {
+  Vec3 scale{1.0f}, rotateDeg{0.0f}, translate{0.0f};
+  Vec3 apply(Vec3 p) const {
+    p = p * scale;
+    auto rot = [](Vec3 v, int axis, float deg) {
+      float a = deg * kPi / 180.0f, c = std::cos(a), s = std::sin(a);
+      int i = (axis + 1) % 3, j = (axis + 2) % 3;
+      Vec3 r = v;
+      r[i] = c * v[i] - s * v[j];
+      r[j] = s * v[i] + c * v[j];
+      return r;
+    };
+    for (int axis = 0; axis < 3; ++axis)
+      if (rotateDeg[axis] != 0) p = rot(p, axis, rotateDeg[axis]);
+    return p + translate;
+  }
+};
+
+MeshTransform readTransform(const Node& t) {
+  MeshTransform x;
+  if (auto s = t.find("scale")) {
+    if (s->isNumber()) {
+      x.scale = Vec3(readPositive(*s));
+    } else {
+      x.scale = readVec3(*s);
+      for (int i = 0; i < 3; ++i)
+        if (!(x.scale[i] > 0)) s->at(static_cast<std::size_t>(i)).fail("expected a scale > 0");
+    }
+  }
+  if (auto r = t.find("rotate")) x.rotateDeg = readVec3(*r);
+  if (auto tr = t.find("translate")) x.translate = readVec3(*tr);
+  return x;
+}
+
+void computeSmoothNormals(Shape& s) {
+  s.normals.assign(s.positions.size(), Vec3(0.0f));
+  for (std::size_t f = 0; f + 2 < s.indices.size(); f += 3) {
+    const Vec3& a = s.positions[s.indices[f]];
+    Vec3 n = cross(s.positions[s.indices[f + 1]] - a, s.positions[s.indices[f + 2]] - a);  // area-weighted
+    for (int k = 0; k < 3; ++k) s.normals[s.indices[f + k]] += n;
+  }
+  for (Vec3& n : s.normals) {
+    float len = length(n);
+    n = len > 0 ? n / len : Vec3(0, 0, 1);
+  }
+}
+
+void loadMesh(const ParsedScene& ps, const Node& fileNode, Shape& shape) {
+  std::filesystem::path rel = fileNode.string();
+  std::filesystem::path full = rel.is_absolute() ? rel : ps.baseDir / rel;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(full, ec))
+    fileNode.fail("cannot read mesh '" + full.string() + "': no such file");
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(full.string(), config)) {
+    std::string err = reader.Error();
+    while (!err.empty() && err.back() == '\n') err.pop_back();
+    fileNode.fail("cannot read mesh '" + full.string() + "': " + (err.empty() ? "parse error" : err));
+  }
+  const auto& attrib = reader.GetAttrib();
+  std::size_t vertexCount = attrib.vertices.size() / 3;
+  for (float c : attrib.vertices)
+    if (!std::isfinite(c)) fileNode.fail("mesh '" + full.string() + "' has a non-finite vertex coordinate");
+  shape.positions.resize(vertexCount);
+  for (std::size_t i = 0; i < vertexCount; ++i)
+    shape.positions[i] = Vec3(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+  for (const auto& sh : reader.GetShapes()) {
+    for (const auto& idx : sh.mesh.indices) {
+      if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= vertexCount)
+        fileNode.fail("mesh '" + full.string() + "' has a face index out of range");
+      shape.indices.push_back(static_cast<std::uint32_t>(idx.vertex_index));
+    }
+  }
+  if (shape.indices.empty()) fileNode.fail("mesh '" + full.string() + "' has no triangles");
+}
+
+void readShape(ParsedScene& ps, const Node& s) {
+  Shape shape;
+  shape.name = readName(s, ps.objectNames);
+  std::string type = s.at("type").oneOf({"mesh", "sphere", "quad"});
+  Node matNode = s.at("material");
+  shape.material = resolveMaterial(ps, matNode);
+  if (ps.scene.materials[static_cast<std::size_t>(shape.material)].type == MaterialType::Emission)
+    matNode.fail("emission material '" + matNode.string() +
+                 "' can only be used by a light (declare the emitter under \"lights\")");
+  if (type == "sphere") {
+    shape.kind = ShapeKind::Sphere;
+    shape.center = readVec3(s.at("center"));
+    shape.radius = readPositive(s.at("radius"));
+  } else if (type == "quad") {
+    shape.kind = ShapeKind::Quad;
+    Vec3 corner = readVec3(s.at("corner"));
+    Node eu = s.at("edge_u"), ev = s.at("edge_v");
+    Vec3 u = readDirection(eu), v = readDirection(ev);
+    if (!(length(cross(u, v)) > 0)) ev.fail("edge_v must not be parallel to edge_u");
+    shape.positions = {corner, corner + u, corner + u + v, corner + v};
+    shape.indices = {0, 1, 2, 3};
+  } else {
+    shape.kind = ShapeKind::Mesh;
+    loadMesh(ps, s.at("file"), shape);
+    if (auto t = s.find("transform")) {
+      MeshTransform x = readTransform(*t);
+      for (Vec3& p : shape.positions) p = x.apply(p);
+    }
+    if (s.booleanOr("smooth_normals", false)) computeSmoothNormals(shape);
+  }
+  ps.scene.shapes.push_back(std::move(shape));
+}
+
+void readLight(ParsedScene& ps, const Node& l) {
+  std::string name = readName(l, ps.objectNames);
+  std::string type = l.at("type").oneOf({"sphere", "quad", "point"});
+  int lightIndex = static_cast<int>(ps.scene.lights.size());
+  if (type == "point") {
+    ps.scene.lights.push_back(Light::point(name, readVec3(l.at("position")), readRadiance(l.at("intensity"))));
+    return;
+  }
+  Node matNode = l.at("material");
+  int material = resolveMaterial(ps, matNode);
+  const Material& mat = ps.scene.materials[static_cast<std::size_t>(material)];
+  if (mat.type != MaterialType::Emission)
+    matNode.fail("a light needs an emission material, '" + mat.name + "' is not one");
+  Shape shape;
+  shape.name = name;
+  shape.material = material;
+  shape.light = lightIndex;
+  if (type == "sphere") {
+    Vec3 c = readVec3(l.at("center"));
+    float r = readPositive(l.at("radius"));
+    ps.scene.lights.push_back(Light::sphere(name, c, r, mat.radiance));
+    shape.kind = ShapeKind::Sphere;
+    shape.center = c;
+    shape.radius = r;
+  } else {
+    Vec3 corner = readVec3(l.at("corner"));
+    Node ev = l.at("edge_v");
+    Vec3 u = readDirection(l.at("edge_u")), v = readDirection(ev);
+    if (!(length(cross(u, v)) > 0)) ev.fail("edge_v must not be parallel to edge_u");
+    bool twoSided = l.booleanOr("two_sided", false);
+    ps.scene.lights.push_back(Light::quad(name, corner, u, v, mat.radiance, twoSided));
+    shape.kind = ShapeKind::Quad;
+    shape.positions = {corner, corner + u, corner + u + v, corner + v};
+    shape.indices = {0, 1, 2, 3};
+  }
+  ps.scene.shapes.push_back(std::move(shape));
+}
+
+void readRender(Scene& scene, const Node& r) {
+  RenderDefaults& d = scene.defaults;
+  if (auto n = r.find("integrator")) d.integrator = n->string();
+  if (auto n = r.find("spp")) d.spp = static_cast<int>(n->integerInRange(1, kMaxSpp));
+  if (auto n = r.find("seed")) d.seed = static_cast<std::uint64_t>(n->integerInRange(0, INT64_MAX));
+  if (auto n = r.find("max_depth")) d.maxDepth = static_cast<int>(n->integerInRange(1, 1024));
+  if (auto n = r.find("photons")) d.photons = n->integerInRange(1, kMaxPhotons);
+}
+
+}  // namespace
+
+std::unique_ptr<Scene> Scene::load(const std::string& path) {
+  Document doc = Document::fromFile(path);
+  Node root = doc.root();
+  if (!root.isObject()) root.fail("expected a JSON object at the top level");
+  auto scene = std::make_unique<Scene>();
+  scene->sourceFile = path;
+  ParsedScene ps{*scene, {}, {}, std::filesystem::path(path).parent_path()};
+
+  readCamera(*scene, root.at("camera"));
+  Node film = root.at("film");
+  scene->width = static_cast<int>(film.at("width").integerInRange(1, kMaxFilmSize));
+  scene->height = static_cast<int>(film.at("height").integerInRange(1, kMaxFilmSize));
+  if (auto r = root.find("render")) readRender(*scene, *r);
+
+  std::set<std::string> materialNames;
+  for (const Node& m : root.at("materials").elements()) readMaterial(ps, m, materialNames);
+  // Lights first, so that their indices are known; their shapes are appended to the list.
+  if (auto lights = root.find("lights"))
+    for (const Node& l : lights->elements()) readLight(ps, l);
+  for (const Node& s : root.at("shapes").elements()) readShape(ps, s);
+  if (scene->lights.empty()) root.fail("the scene has no light (add one under \"lights\")");
+
+  doc.requireAllRead();
+  scene->commit();
+  return scene;
+}
+
+}  // namespace lighting

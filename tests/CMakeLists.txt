@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per top-level module, mirroring the source tree.
+foreach(module framework lighting)
+  file(GLOB_RECURSE ${module}_TEST_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(${module}_TEST_SOURCES)
+    add_executable(${module}_tests ${${module}_TEST_SOURCES})
+    target_link_libraries(${module}_tests PRIVATE ala_${module} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${module}_tests PRIVATE
+      ALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ALA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${module}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                         DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
+
+# Command-line tests: the `ala` program as a user runs it (exit codes, messages, files).
+file(GLOB CLI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${CLI_TEST_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:ala> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
+endforeach()

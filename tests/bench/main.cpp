@@ -1,0 +1,18 @@
+#include <iostream>
+
+#include "tests/bench/bench.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ala-bench: benchmarks of the ALA renderer and agent runtime (one JSON object each)"};
+  app.require_subcommand(1);
+  bench::registerRays(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "ala-bench: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,109 @@
+// ala-bench rays SCENE: the path tracer's rays per second against raw Embree rtcIntersect1
+// throughput for random rays in the same scene, measured in one run.
+
+#include <embree3/rtcore.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <iostream>
+
+#include "lighting/core/sampler.h"
+#include "lighting/render/integrator.h"
+#include "lighting/scene/accel.h"
+#include "lighting/scene/scene.h"
+#include "tests/bench/bench.h"
+
+namespace bench {
+
+namespace {
+struct RaysArgs {
+  std::string scene;
+  int threads = 2, spp = 4, width = 256, height = 256;
+  std::int64_t embreeRays = 8000000;
+};
+
+// Random rays: origins uniform in the scene's bounding box, directions uniform on the
+// sphere. Incoherent by construction, like the indirect rays of a path tracer.
+double embreeRaysPerSecond(const lighting::Scene& scene, std::int64_t count, int threads) {
+  const lighting::Bounds3& b = scene.bounds();
+  RTCScene embree = scene.accel().scene();
+  std::atomic<std::int64_t> hits{0};
+  tbb::task_arena arena(threads);
+  auto t0 = std::chrono::steady_clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count, 4096), [&](const tbb::blocked_range<std::int64_t>& r) {
+      std::int64_t localHits = 0;
+      for (std::int64_t i = r.begin(); i != r.end(); ++i) {
+        lighting::Sampler s(7, lighting::RandomDomain::Bench, static_cast<std::uint64_t>(i));
+        lighting::Vec3 o = b.lo + b.diagonal() * lighting::Vec3(s.next1D(), s.next1D(), s.next1D());
+        lighting::Vec3 d = lighting::sampleUniformSphere(s.next2D());
+        RTCRayHit rh;
+        rh.ray.org_x = o.x;
+        rh.ray.org_y = o.y;
+        rh.ray.org_z = o.z;
+        rh.ray.dir_x = d.x;
+        rh.ray.dir_y = d.y;
+        rh.ray.dir_z = d.z;
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = lighting::kInfinity;
+        rh.ray.time = 0;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.ray.id = 0;
+        rh.ray.flags = 0;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        rtcIntersect1(embree, &context, &rh);
+        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) ++localHits;
+      }
+      hits += localHits;
+    });
+  });
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (hits.load() == 0) throw std::runtime_error("no random ray hit the scene");
+  return static_cast<double>(count) / seconds;
+}
+}  // namespace
+
+void registerRays(CLI::App& app) {
+  auto args = std::make_shared<RaysArgs>();
+  CLI::App* cmd = app.add_subcommand("rays", "Path tracer rays/s against raw Embree rtcIntersect1 rays/s");
+  cmd->add_option("scene", args->scene, "Scene file")->required();
+  cmd->add_option("--threads", args->threads, "Threads for both measurements")->check(CLI::Range(1, 4096));
+  cmd->add_option("--spp", args->spp, "Path tracer samples per pixel")->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1, 16384));
+  cmd->add_option("--embree-rays", args->embreeRays, "Random rays for the Embree measurement")
+      ->check(CLI::Range(int64_t{1000}, int64_t{1} << 40));
+  cmd->callback([args] {
+    auto scene = lighting::Scene::load(args->scene);
+    lighting::RenderOptions o;
+    o.width = args->width;
+    o.height = args->height;
+    o.spp = args->spp;
+    o.threads = args->threads;
+    o.seed = 1;
+    o.maxDepth = scene->defaults.maxDepth;
+    auto pt = lighting::makeIntegrator("path");
+    lighting::RenderResult r = pt->render(*scene, o);
+    double renderSeconds = r.stats["time"]["render_s"].get<double>();
+    double rendererRps = static_cast<double>(r.rays.total()) / renderSeconds;
+    // Raw rtcIntersect1 on the same Embree scene; the random-number generation for the rays
+    // is included (the renderer pays for its own too).
+    double embreeRps = embreeRaysPerSecond(*scene, args->embreeRays, args->threads);
+    nlohmann::json out = {{"scene", args->scene},
+                          {"threads", args->threads},
+                          {"renderer_rays", r.rays.total()},
+                          {"renderer_seconds", renderSeconds},
+                          {"renderer_rays_per_s", rendererRps},
+                          {"embree_rays", args->embreeRays},
+                          {"embree_rays_per_s", embreeRps},
+                          {"ratio", rendererRps / embreeRps}};
+    std::cout << out.dump(2) << "\n";
+  });
+}
+
+}  // namespace bench
