@@ -240,7 +240,14 @@ Document Document::fromString(const std::string& text, const std::string& name) 
   }
 }
 
-Node Document::root() const { return Node(value_.get(), "", ctx_); }
+Document Document::fromValue(nlohmann::json value, const std::string& name,
+                             const std::string& rootPath) {
+  Document d(std::move(value), name);
+  d.rootPath_ = rootPath;
+  return d;
+}
+
+Node Document::root() const { return Node(value_.get(), rootPath_, ctx_); }
 
 namespace {
 void findUnread(const nlohmann::json& v, const std::string& path, const detail::Context& ctx,
@@ -270,7 +277,7 @@ void findUnread(const nlohmann::json& v, const std::string& path, const detail::
 
 void Document::requireAllRead() const {
   std::optional<std::string> first;
-  findUnread(*value_, "", *ctx_, first);
+  findUnread(*value_, rootPath_, *ctx_, first);
   if (first) throw InputError(ctx_->file, *first, "unknown key (nothing reads it; check the spelling)");
 }
 

@@ -97,6 +97,10 @@ class Document {
  public:
   static Document fromFile(const std::string& filePath);  // throws InputError
   static Document fromString(const std::string& text, const std::string& name);
+  // A document over an already parsed value that sits at `rootPath` inside file `name` (e.g.
+  // the parameters object of one behaviour), so errors name the full path in that file.
+  static Document fromValue(nlohmann::json value, const std::string& name,
+                            const std::string& rootPath);
 
   Node root() const;
   const std::string& file() const { return ctx_->file; }
@@ -107,6 +111,7 @@ class Document {
  private:
   Document(nlohmann::json value, std::string name);
   std::shared_ptr<nlohmann::json> value_;
+  std::string rootPath_;
   std::shared_ptr<detail::Context> ctx_;
 };
 

@@ -1,0 +1,25 @@
+#pragma once
+// Builders of graph topologies from agent data: the kNN proximity network over positions and
+// chains of agents (e.g. the clones along one cast path). Both return edges between ids, ready
+// for MessageGraph::setEdges, in a deterministic order.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "framework/graph/message_graph.h"
+#include "framework/graph/spatial_index.h"
+
+namespace framework {
+
+// Edges i -> j for each of i's k nearest other agents (weight: distance). For an undirected
+// network the pair {i, j} appears once, when either is among the other's k nearest.
+std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids,
+                                     std::size_t k, bool directed);
+
+// Agents with equal group key, sorted by (order key, id), linked one after the next.
+std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids,
+                                       std::span<const std::int64_t> group,
+                                       std::span<const double> order);
+
+}  // namespace framework

@@ -1,0 +1,101 @@
+#include "framework/graph/mailbox.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <tbb/parallel_for.h>
+
+namespace framework {
+
+MessageWriter Outbox::start(std::uint32_t sender, std::uint64_t order,
+                            const MessageLayout& layout) {
+  std::size_t offset = payload_.size();
+  payload_.resize(offset + layout.recordSize());
+  layout.initialise(payload_.data() + offset);
+  entries_.push_back({sender, order, offset});
+  return MessageWriter(&payload_, offset, &layout);
+}
+
+Mailbox::Mailbox(const MessageGraphDescription& description) : layout_(description) {}
+
+void Mailbox::reset(std::size_t receivers) {
+  payloads_.clear();
+  entries_.clear();
+  offsets_.assign(receivers + 1, 0);
+  sentCount_ = 0;
+}
+
+void Mailbox::deliver(const MessageGraph& graph, std::span<const AgentId> ids,
+                      const std::vector<const Outbox*>& outboxes) {
+  const MessageGraph::Csr& g = graph.csr();
+  const std::size_t n = ids.size();
+  if (boost::num_vertices(g) != n)
+    throw std::logic_error("message graph '" + graph.name() + "' is not bound to the population");
+
+  // 1. Everything sent, in (sender, order): which thread sent it no longer matters.
+  struct Sent {
+    std::uint32_t sender;
+    std::uint64_t order;
+    const std::byte* record;
+  };
+  std::vector<Sent> sent;
+  for (const Outbox* box : outboxes)
+    for (const auto& e : box->entries()) sent.push_back({e.sender, e.order, box->payload().data() + e.offset});
+  std::sort(sent.begin(), sent.end(), [](const Sent& a, const Sent& b) {
+    return a.sender != b.sender ? a.sender < b.sender : a.order < b.order;
+  });
+  const std::size_t size = layout_.recordSize();
+  payloads_.resize(sent.size() * size);
+  std::vector<std::uint32_t> firstOf(n + 1, 0);  // messages of sender u: [firstOf[u], firstOf[u+1])
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    if (size) std::copy_n(sent[i].record, size, payloads_.data() + i * size);
+    ++firstOf[sent[i].sender + 1];
+  }
+  for (std::size_t u = 0; u < n; ++u) firstOf[u + 1] += firstOf[u];
+  sentCount_ = sent.size();
+
+  // 2. Inbox sizes, then their contents, each receiver walking its in-edges (ascending source).
+  std::vector<std::uint32_t> counts(n + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
+                    [&](const auto& r) {
+                      for (std::uint32_t v = r.begin(); v != r.end(); ++v) {
+                        std::uint32_t c = 0;
+                        for (auto [e, end] = boost::in_edges(v, g); e != end; ++e) {
+                          std::uint32_t u = boost::source(*e, g);
+                          c += firstOf[u + 1] - firstOf[u];
+                        }
+                        counts[v + 1] = c;
+                      }
+                    });
+  offsets_.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) offsets_[v + 1] = offsets_[v] + counts[v + 1];
+  entries_.resize(offsets_[n]);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
+                    [&](const auto& r) {
+                      for (std::uint32_t v = r.begin(); v != r.end(); ++v) {
+                        std::uint32_t at = offsets_[v];
+                        for (auto [e, end] = boost::in_edges(v, g); e != end; ++e) {
+                          std::uint32_t u = boost::source(*e, g);
+                          for (std::uint32_t m = firstOf[u]; m < firstOf[u + 1]; ++m)
+                            entries_[at++] = {ids[u], m};
+                        }
+                      }
+                    });
+}
+
+void Mailbox::remap(const std::vector<std::uint32_t>* survivors, std::size_t born) {
+  if (survivors) {
+    std::vector<std::uint32_t> offsets{0};
+    std::vector<Delivered> entries;
+    offsets.reserve(survivors->size() + born + 1);
+    for (std::uint32_t old : *survivors) {
+      for (std::uint32_t i = offsets_[old]; i < offsets_[old + 1]; ++i)
+        entries.push_back(entries_[i]);
+      offsets.push_back(static_cast<std::uint32_t>(entries.size()));
+    }
+    offsets_ = std::move(offsets);
+    entries_ = std::move(entries);
+  }
+  offsets_.insert(offsets_.end(), born, offsets_.back());
+}
+
+}  // namespace framework

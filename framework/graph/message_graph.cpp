@@ -1,0 +1,105 @@
+#include "framework/graph/message_graph.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace framework {
+
+MessageGraph::MessageGraph(const MessageGraphDescription& description)
+    : description_(&description) {}
+
+void MessageGraph::normalise() const {
+  if (sorted_) return;
+  std::stable_sort(edges_.begin(), edges_.end(), [](const GraphEdge& a, const GraphEdge& b) {
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
+  });
+  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  sorted_ = true;
+}
+
+void MessageGraph::setEdges(std::vector<GraphEdge> edges) {
+  edges_.clear();
+  edges_.reserve(edges.size());
+  for (auto& e : edges) addEdge(e.from, e.to, e.weight);
+}
+
+void MessageGraph::addEdge(AgentId from, AgentId to, float weight) {
+  if (from == to)
+    throw std::invalid_argument("message graph '" + name() + "': self loop on agent " +
+                                from.toString());
+  if (!from.valid() || !to.valid())
+    throw std::invalid_argument("message graph '" + name() + "': edge with an invalid id");
+  if (!directed() && to < from) std::swap(from, to);
+  if (!edges_.empty() && sorted_) {
+    const GraphEdge& last = edges_.back();
+    sorted_ = last.from < from || (last.from == from && last.to < to);
+  }
+  edges_.push_back({from, to, weight});
+  dirty_ = true;
+}
+
+void MessageGraph::clear() {
+  edges_.clear();
+  sorted_ = true;
+  dirty_ = true;
+}
+
+const std::vector<GraphEdge>& MessageGraph::edges() const {
+  normalise();
+  return edges_;
+}
+
+void MessageGraph::bind(std::span<const AgentId> ids) {
+  normalise();
+  auto indexOf = [&](AgentId id) -> std::int64_t {
+    auto it = std::lower_bound(ids.begin(), ids.end(), id);
+    return it != ids.end() && *it == id ? it - ids.begin() : -1;
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  std::vector<EdgeWeight> weights;
+  pairs.reserve(edges_.size() * (directed() ? 1 : 2));
+  weights.reserve(pairs.capacity());
+  std::size_t kept = 0;
+  for (const GraphEdge& e : edges_) {
+    std::int64_t u = indexOf(e.from), v = indexOf(e.to);
+    if (u < 0 || v < 0) continue;
+    edges_[kept++] = e;
+    pairs.emplace_back(static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v));
+    weights.push_back({e.weight});
+    if (!directed()) {
+      pairs.emplace_back(static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(u));
+      weights.push_back({e.weight});
+    }
+  }
+  edges_.resize(kept);
+  // The unsorted constructor is a stable counting sort by source, so out-edges keep ascending
+  // targets and in-edges (built by transposing) ascending sources: the inbox order.
+  csr_ = Csr(boost::edges_are_unsorted_multi_pass, pairs.begin(), pairs.end(), weights.begin(),
+             static_cast<std::uint32_t>(ids.size()));
+  boundIds_.assign(ids.begin(), ids.end());
+  dirty_ = false;
+}
+
+std::vector<AgentId> MessageGraph::sendersTo(AgentId id) const {
+  std::vector<AgentId> out;
+  auto it = std::lower_bound(boundIds_.begin(), boundIds_.end(), id);
+  if (it == boundIds_.end() || *it != id) return out;
+  auto v = static_cast<std::uint32_t>(it - boundIds_.begin());
+  for (auto [e, end] = boost::in_edges(v, csr_); e != end; ++e)
+    out.push_back(boundIds_[boost::source(*e, csr_)]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<AgentId> MessageGraph::receiversOf(AgentId id) const {
+  std::vector<AgentId> out;
+  auto it = std::lower_bound(boundIds_.begin(), boundIds_.end(), id);
+  if (it == boundIds_.end() || *it != id) return out;
+  auto u = static_cast<std::uint32_t>(it - boundIds_.begin());
+  for (auto [e, end] = boost::out_edges(u, csr_); e != end; ++e)
+    out.push_back(boundIds_[boost::target(*e, csr_)]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace framework

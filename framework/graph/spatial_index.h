@@ -1,0 +1,52 @@
+#pragma once
+// Spatial queries over agent positions: k nearest and within radius, through an exact FLANN
+// kd-tree (KDTreeSingleIndex). Results are indices into the point set, ordered by distance and
+// then by agent id, so equal distances never make the order depend on the tree's layout.
+// Queries are const and thread-safe; build once, query from many threads.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "framework/core/agent_id.h"
+#include "framework/model/value_type.h"
+
+namespace framework {
+
+class SpatialIndex {
+ public:
+  struct Neighbour {
+    std::uint32_t index;  // into the points given to build()
+    float distance2;      // squared Euclidean distance
+  };
+
+  SpatialIndex();
+  ~SpatialIndex();
+  SpatialIndex(SpatialIndex&&) noexcept;
+  SpatialIndex& operator=(SpatialIndex&&) noexcept;
+
+  // Copies the points; ids[i] is the id of point i (for tie-breaking), ids.size() == points.size().
+  void build(std::span<const Vec3> points, std::span<const AgentId> ids);
+  std::size_t size() const { return points_.size(); }
+  const std::vector<Vec3>& points() const { return points_; }
+
+  // The min(k, size()) points nearest to q (q itself included when it is a point).
+  std::vector<Neighbour> kNearest(const Vec3& q, std::size_t k) const;
+  // Every point with distance <= radius from q.
+  std::vector<Neighbour> withinRadius(const Vec3& q, float radius) const;
+  // For every indexed point, its k nearest other points (itself excluded), ordered as above:
+  // a row-major table of size() rows of rowLength = min(k, size() - 1) indices. Parallel over
+  // points with TBB (in the caller's task arena); the result does not depend on the threads.
+  std::vector<std::uint32_t> kNearestOfEach(std::size_t k, std::size_t& rowLength,
+                                            std::vector<float>* distances2 = nullptr) const;
+
+ private:
+  struct Impl;
+  void order(std::vector<Neighbour>& result) const;
+  std::vector<Vec3> points_;
+  std::vector<AgentId> ids_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace framework

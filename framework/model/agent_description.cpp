@@ -1,0 +1,90 @@
+#include "framework/model/agent_description.h"
+
+#include <cctype>
+
+#include "framework/model/model_description.h"
+
+namespace framework {
+
+namespace {
+// Names become JSON keys, CSV columns and PLY properties: keep them to identifier characters.
+bool isIdentifier(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+  return !std::isdigit(static_cast<unsigned char>(s[0]));
+}
+}  // namespace
+
+AgentDescription::AgentDescription(ModelDescription* model, std::string name)
+    : model_(model), name_(std::move(name)) {}
+
+void AgentDescription::fail(const std::string& message) const {
+  throw ModelError("agent '" + name_ + "': " + message);
+}
+
+AgentDescription& AgentDescription::newVariable(const std::string& name, ValueType type,
+                                                Value initial) {
+  if (!isIdentifier(name)) fail("invalid variable name '" + name + "'");
+  if (name == "id") fail("variable name 'id' is reserved for the agent id");
+  if (findVariable(name)) fail("duplicate variable '" + name + "'");
+  if (typeOf(initial) != type)
+    fail("variable '" + name + "' is declared " + std::string(typeName(type)) +
+         " but its default is " + std::string(typeName(typeOf(initial))));
+  variables_.push_back({name, type, initial});
+  return *this;
+}
+
+AgentDescription& AgentDescription::newSensorKind(const std::string& kind,
+                                                  nlohmann::json parameters) {
+  if (!isIdentifier(kind)) fail("invalid sensor kind name '" + kind + "'");
+  if (sensorKindIndex(kind) >= 0) fail("duplicate sensor kind '" + kind + "'");
+  if (sensorKinds_.size() >= 65535) fail("too many sensor kinds");
+  sensorKinds_.push_back({kind, std::move(parameters)});
+  return *this;
+}
+
+AgentDescription& AgentDescription::setPositionVariable(const std::string& name) {
+  const VariableDescription* v = findVariable(name);
+  if (!v) fail("position variable '" + name + "' is not a variable of this agent");
+  if (v->type != ValueType::Vec3)
+    fail("position variable '" + name + "' must be vec3, not " + std::string(typeName(v->type)));
+  position_ = name;
+  return *this;
+}
+
+AgentDescription& AgentDescription::setInitialCount(std::size_t count) {
+  initialCount_ = count;
+  return *this;
+}
+
+BehaviourDescription& AgentDescription::newBehaviour(const std::string& name,
+                                                     const std::string& function) {
+  return model_->newBehaviour(name_, name, function);
+}
+
+const VariableDescription* AgentDescription::findVariable(const std::string& name) const {
+  for (const auto& v : variables_)
+    if (v.name == name) return &v;
+  return nullptr;
+}
+
+int AgentDescription::variableIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < variables_.size(); ++i)
+    if (variables_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int AgentDescription::sensorKindIndex(const std::string& kind) const {
+  for (std::size_t i = 0; i < sensorKinds_.size(); ++i)
+    if (sensorKinds_[i].name == kind) return static_cast<int>(i);
+  return -1;
+}
+
+std::string AgentDescription::positionVariable() const {
+  if (!position_.empty()) return position_;
+  const VariableDescription* v = findVariable("position");
+  return v && v->type == ValueType::Vec3 ? "position" : "";
+}
+
+}  // namespace framework

@@ -1,0 +1,66 @@
+#pragma once
+// A message graph: a named graph over the agents of one type, along whose edges messages of
+// one declared layout travel. Its topology is either built by the runtime (a kNN proximity
+// network over positions, or chains of agents grouped by one variable and ordered by another)
+// or given edge by edge by the user.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "framework/model/agent_description.h"
+#include "framework/model/value_type.h"
+
+namespace framework {
+
+enum class GraphTopology { Knn, Chain, Custom };
+// Once: built before the first step, then only follows births and deaths (dead agents lose
+// their edges, newborns start unconnected). EveryStep: rebuilt at the end of every step.
+enum class GraphRebuild { Once, EveryStep };
+
+class MessageGraphDescription {
+ public:
+  MessageGraphDescription(std::string name, std::string agentType, GraphTopology topology);
+
+  const std::string& name() const { return name_; }
+  const std::string& agentType() const { return agentType_; }
+  GraphTopology topology() const { return topology_; }
+
+  // Directed: a message sent by u reaches every v with an edge u -> v. Undirected: an edge
+  // {u, v} carries u's messages to v and v's to u. A kNN network that is undirected links u and
+  // v when either is among the other's k nearest.
+  MessageGraphDescription& setDirected(bool directed);
+  MessageGraphDescription& setRebuild(GraphRebuild rebuild);
+  bool directed() const { return directed_; }
+  GraphRebuild rebuild() const { return rebuild_; }
+
+  template <typename T>
+  MessageGraphDescription& newField(const std::string& name, T initial = T{}) {
+    return newField(name, ValueTypeOf<T>::value, Value(initial));
+  }
+  MessageGraphDescription& newField(const std::string& name, ValueType type, Value initial);
+  const std::vector<VariableDescription>& fields() const { return fields_; }
+  int fieldIndex(const std::string& name) const;
+
+  // Topology parameters (set by ModelDescription::new*Graph).
+  std::size_t k() const { return k_; }
+  const std::string& positionVariable() const { return position_; }
+  const std::string& groupVariable() const { return group_; }
+  const std::string& orderVariable() const { return order_; }
+
+ private:
+  friend class ModelDescription;
+  [[noreturn]] void fail(const std::string& message) const;
+
+  std::string name_, agentType_;
+  GraphTopology topology_;
+  bool directed_ = true;
+  GraphRebuild rebuild_ = GraphRebuild::Once;
+  std::vector<VariableDescription> fields_;
+  std::size_t k_ = 0;
+  std::string position_, group_, order_;
+};
+
+std::string_view topologyName(GraphTopology t);
+
+}  // namespace framework

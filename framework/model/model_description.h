@@ -1,0 +1,90 @@
+#pragma once
+// The model, declared before it runs (FLAME GPU 2 style): agent types, message graphs,
+// behaviours and their order, plus the registry of behaviour functions they bind to by name.
+// Every declaration is checked when it is made and throws ModelError naming what is wrong;
+// validate() adds the checks that need the whole model. A Simulation copies the model and
+// freezes the copy, so later edits to the original cannot change a running simulation.
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "framework/model/agent_description.h"
+#include "framework/model/behaviour_description.h"
+#include "framework/model/behaviour_registry.h"
+#include "framework/model/message_graph_description.h"
+#include "framework/model/model_error.h"
+
+namespace framework {
+
+class ModelDescription {
+ public:
+  explicit ModelDescription(std::string name, BehaviourRegistry registry = {});
+  ModelDescription(const ModelDescription& other);
+  ModelDescription& operator=(const ModelDescription& other);
+  ModelDescription(ModelDescription&& other) : ModelDescription(static_cast<const ModelDescription&>(other)) {}
+  ModelDescription& operator=(ModelDescription&& other) { return *this = static_cast<const ModelDescription&>(other); }
+
+  const std::string& name() const { return name_; }
+  BehaviourRegistry& registry() { return registry_; }
+  const BehaviourRegistry& registry() const { return registry_; }
+
+  // Agent types.
+  AgentDescription& newAgent(const std::string& name);
+  AgentDescription& agent(const std::string& name);  // throws ModelError when absent
+  const AgentDescription& agent(const std::string& name) const;
+  const AgentDescription* findAgent(const std::string& name) const;
+  int agentIndex(const std::string& name) const;  // -1 when absent
+  const std::deque<AgentDescription>& agents() const { return agents_; }
+
+  // Message graphs.
+  MessageGraphDescription& newKnnGraph(const std::string& name, const std::string& agentType,
+                                       std::size_t k, const std::string& positionVariable = "");
+  // Chains: agents with equal `groupVariable` (an integer) are linked in increasing order of
+  // `orderVariable` (ties broken by id): the light path of one cast, a supply chain.
+  MessageGraphDescription& newChainGraph(const std::string& name, const std::string& agentType,
+                                         const std::string& groupVariable,
+                                         const std::string& orderVariable);
+  MessageGraphDescription& newCustomGraph(const std::string& name, const std::string& agentType);
+  const MessageGraphDescription* findGraph(const std::string& name) const;
+  MessageGraphDescription& graph(const std::string& name);  // throws ModelError when absent
+  int graphIndex(const std::string& name) const;
+  const std::deque<MessageGraphDescription>& graphs() const { return graphs_; }
+
+  // Behaviours. The function must be in the registry.
+  BehaviourDescription& newBehaviour(const std::string& agentType, const std::string& name,
+                                     const std::string& function);
+  BehaviourDescription& behaviour(const std::string& name);  // throws ModelError when absent
+  const BehaviourDescription* findBehaviour(const std::string& name) const;
+  int behaviourIndex(const std::string& name) const;
+  const std::deque<BehaviourDescription>& behaviours() const { return behaviours_; }
+
+  // Ordering: either explicit layers (every step behaviour in exactly one layer, dependencies in
+  // earlier layers), or, when no layer is declared, layers derived from dependsOn.
+  ModelDescription& newLayer(const std::vector<std::string>& behaviourNames);
+  const std::vector<std::vector<std::string>>& declaredLayers() const { return layers_; }
+  // Step behaviours in the groups they run in; throws ModelError on an inconsistent order.
+  std::vector<std::vector<std::string>> executionLayers() const;
+  std::vector<std::string> initBehaviours() const;  // in declaration order
+
+  // A dependency cycle as "a, b, c, a", or empty. Used by dependsOn() to refuse a cycle at once.
+  std::vector<std::string> findDependencyCycle() const;
+
+  // Checks that need the whole model: the order, message graphs received from but never sent
+  // on, and behaviours of one layer that touch the same variable with at least one writing.
+  void validate() const;
+
+ private:
+  void repoint();
+  [[noreturn]] void fail(const std::string& message) const;
+  void requireNewGraphName(const std::string& name, const std::string& agentType) const;
+
+  std::string name_;
+  BehaviourRegistry registry_;
+  std::deque<AgentDescription> agents_;
+  std::deque<MessageGraphDescription> graphs_;
+  std::deque<BehaviourDescription> behaviours_;
+  std::vector<std::vector<std::string>> layers_;
+};
+
+}  // namespace framework

@@ -1,0 +1,63 @@
+#pragma once
+// The value types an agent variable or a message field may have, and the small vector type
+// used for positions. Values are stored by their storage type: bool is kept as one byte, so
+// columns never use std::vector<bool> (which cannot hand out spans or be written in parallel).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+
+namespace framework {
+
+struct Vec3 {
+  float x = 0, y = 0, z = 0;
+  constexpr Vec3() = default;
+  constexpr Vec3(float x_, float y_, float z_) : x(x_), y(y_), z(z_) {}
+  constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+  constexpr Vec3 operator+(const Vec3& o) const { return {x + o.x, y + o.y, z + o.z}; }
+  constexpr Vec3 operator-(const Vec3& o) const { return {x - o.x, y - o.y, z - o.z}; }
+  constexpr Vec3 operator*(float s) const { return {x * s, y * s, z * s}; }
+  constexpr bool operator==(const Vec3&) const = default;
+  constexpr float dot(const Vec3& o) const { return x * o.x + y * o.y + z * o.z; }
+};
+
+enum class ValueType : std::uint8_t { Float, Double, Int32, Int64, UInt8, Bool, Vec3 };
+
+// A value of any ValueType; the alternative index equals the enum value.
+using Value = std::variant<float, double, std::int32_t, std::int64_t, std::uint8_t, bool, Vec3>;
+
+std::string_view typeName(ValueType t);                      // "float", "vec3", ...
+std::optional<ValueType> parseTypeName(std::string_view s);  // inverse of typeName
+std::size_t storageSize(ValueType t);                        // bytes of the storage type
+ValueType typeOf(const Value& v);
+Value defaultValue(ValueType t);  // zero of the type
+double toDouble(const Value& v);  // scalars only; vec3 gives its x
+
+// The C++ type a ValueType is declared with, and the type it is stored as.
+template <typename T>
+struct ValueTypeOf;
+template <> struct ValueTypeOf<float> { static constexpr ValueType value = ValueType::Float; };
+template <> struct ValueTypeOf<double> { static constexpr ValueType value = ValueType::Double; };
+template <> struct ValueTypeOf<std::int32_t> { static constexpr ValueType value = ValueType::Int32; };
+template <> struct ValueTypeOf<std::int64_t> { static constexpr ValueType value = ValueType::Int64; };
+template <> struct ValueTypeOf<std::uint8_t> { static constexpr ValueType value = ValueType::UInt8; };
+template <> struct ValueTypeOf<bool> { static constexpr ValueType value = ValueType::Bool; };
+template <> struct ValueTypeOf<Vec3> { static constexpr ValueType value = ValueType::Vec3; };
+
+template <typename T>
+using StorageOf = std::conditional_t<std::is_same_v<T, bool>, std::uint8_t, T>;
+
+// Whether a column of declared type `t` can be viewed as C++ type T (bool columns may be viewed
+// as uint8_t, their storage type, and uint8_t columns as bool).
+template <typename T>
+constexpr bool accessibleAs(ValueType t) {
+  if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::uint8_t>)
+    return t == ValueType::Bool || t == ValueType::UInt8;
+  else
+    return t == ValueTypeOf<T>::value;
+}
+
+}  // namespace framework

@@ -1,0 +1,84 @@
+#pragma once
+// What a behaviour factory sees when its behaviour is bound: the declaration, strict access to
+// its parameters (errors name the model file and JSON path, unread parameters are errors), and
+// the issuing of typed handles, each refused unless the declaration allows the access.
+
+#include <string>
+
+#include "framework/graph/message_layout.h"
+#include "framework/io/strict_json.h"
+#include "framework/model/model_description.h"
+#include "framework/sim/handles.h"
+
+namespace framework {
+
+class BehaviourSetup {
+ public:
+  BehaviourSetup(const ModelDescription& model, const BehaviourDescription& behaviour);
+
+  const ModelDescription& model() const { return *model_; }
+  const BehaviourDescription& description() const { return *behaviour_; }
+  const AgentDescription& agent() const { return *agent_; }
+
+  // The parameters object; read it with the strict JSON API, e.g.
+  // parameters().at("beta").numberInRange(0, 1, "a probability").
+  json::Node parameters() const { return parameters_.root(); }
+  void requireAllParametersRead() const { parameters_.requireAllRead(); }
+
+  template <typename T>
+  VarRead<T> read(const std::string& variable) const {
+    if (!behaviour_->canRead(variable))
+      fail("reads variable '" + variable + "' without declaring it (add it to reads or writes)");
+    return {column<T>(variable)};
+  }
+  template <typename T>
+  VarWrite<T> write(const std::string& variable) const {
+    if (!behaviour_->canWrite(variable))
+      fail("writes variable '" + variable + "' without declaring it (add it to writes)");
+    return {column<T>(variable)};
+  }
+  SensorKindRef readSensors(const std::string& kind) const;
+  SensorKindRef writeSensors(const std::string& kind) const;
+  MessageInput input(const std::string& graph) const;
+  MessageOutput output(const std::string& graph) const;
+  template <typename T>
+  MessageField<T> field(MessageInput in, const std::string& name) const {
+    return fieldOf<T>(in.graph, name);
+  }
+  template <typename T>
+  MessageField<T> field(MessageOutput out, const std::string& name) const {
+    return fieldOf<T>(out.graph, name);
+  }
+  BirthType birth(const std::string& agentType) const;
+
+  // Throws ModelError "behaviour 'b' of agent 'A': <message>".
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  template <typename T>
+  int column(const std::string& variable) const {
+    int c = agent_->variableIndex(variable);
+    ValueType t = agent_->variables()[c].type;
+    if (!accessibleAs<T>(t))
+      fail("variable '" + variable + "' is " + std::string(typeName(t)) + ", not " +
+           std::string(typeName(ValueTypeOf<T>::value)));
+    return c;
+  }
+  template <typename T>
+  MessageField<T> fieldOf(int graph, const std::string& name) const {
+    const MessageGraphDescription& g = model_->graphs()[graph];
+    int i = g.fieldIndex(name);
+    if (i < 0) fail("message graph '" + g.name() + "' has no field '" + name + "'");
+    if (!accessibleAs<T>(g.fields()[i].type))
+      fail("message field '" + name + "' of graph '" + g.name() + "' is " +
+           std::string(typeName(g.fields()[i].type)));
+    return MessageLayout(g).field<T>(name);
+  }
+
+  const ModelDescription* model_;
+  const BehaviourDescription* behaviour_;
+  const AgentDescription* agent_;
+  json::Document parameters_;
+};
+
+}  // namespace framework

@@ -1,0 +1,61 @@
+// Keeping message graphs in step with the population: building kNN and chain topologies from
+// agent variables, and rebinding graphs after births, deaths and user edits.
+#include <stdexcept>
+
+#include "framework/graph/graph_builders.h"
+#include "framework/sim/simulation.h"
+
+namespace framework {
+
+void Simulation::buildTopology(int g) {
+  const MessageGraphDescription& d = model_->graphs()[g];
+  const AgentPopulation& pop = populations_[model_->agentIndex(d.agentType())];
+  switch (d.topology()) {
+    case GraphTopology::Knn: {
+      SpatialIndex index;
+      std::vector<GraphEdge> edges;
+      inArena([&] {
+        index.build(pop.column<Vec3>(d.positionVariable()), pop.ids());
+        edges = buildKnnEdges(index, pop.ids(), d.k(), d.directed());
+      });
+      graphs_[g].setEdges(std::move(edges));
+      break;
+    }
+    case GraphTopology::Chain: {
+      int gv = pop.requireVariable(d.groupVariable()), ov = pop.requireVariable(d.orderVariable());
+      std::vector<std::int64_t> group(pop.size());
+      std::vector<double> order(pop.size());
+      for (std::size_t i = 0; i < pop.size(); ++i) {
+        group[i] = static_cast<std::int64_t>(toDouble(pop.get(i, gv)));
+        order[i] = toDouble(pop.get(i, ov));
+      }
+      graphs_[g].setEdges(buildChainEdges(pop.ids(), group, order));
+      break;
+    }
+    case GraphTopology::Custom:
+      break;  // the user's edges are the topology
+  }
+}
+
+void Simulation::rebuildGraph(const std::string& name) {
+  int g = model_->graphIndex(name);
+  if (g < 0) throw std::out_of_range("simulation: unknown message graph '" + name + "'");
+  if (!initialised_) initialise();
+  buildTopology(g);
+  graphs_[g].bind(populations_[model_->agentIndex(model_->graphs()[g].agentType())].ids());
+}
+
+void Simulation::bindGraphs(bool endOfStep) {
+  if (!initialised_) return;
+  for (std::size_t g = 0; g < graphs_.size(); ++g) {
+    const MessageGraphDescription& d = model_->graphs()[g];
+    int t = model_->agentIndex(d.agentType());
+    bool rebuild = endOfStep && d.rebuild() == GraphRebuild::EveryStep;
+    if (rebuild) buildTopology(static_cast<int>(g));
+    if (rebuild || populationChanged_[t] || graphs_[g].dirty())
+      graphs_[g].bind(populations_[t].ids());
+  }
+  std::fill(populationChanged_.begin(), populationChanged_.end(), false);
+}
+
+}  // namespace framework

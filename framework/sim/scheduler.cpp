@@ -1,0 +1,119 @@
+// The step: behaviours layer by layer, each parallel over its agents; then the step boundary,
+// where every buffered effect is merged in key order (never in thread order).
+#include <algorithm>
+#include <tbb/parallel_for.h>
+
+#include "framework/sim/agent_context.h"
+#include "framework/sim/scratch_pool.h"
+#include "framework/sim/simulation.h"
+
+namespace framework {
+
+void Simulation::initialise() {
+  if (initialised_) return;
+  initialised_ = true;
+  for (const auto& b : initBehaviours_) runBehaviour(b);
+  endOfStep(false);
+  for (std::size_t g = 0; g < graphs_.size(); ++g) {
+    if (model_->graphs()[g].topology() != GraphTopology::Custom) buildTopology(static_cast<int>(g));
+    int t = model_->agentIndex(model_->graphs()[g].agentType());
+    graphs_[g].bind(populations_[t].ids());
+    mailboxes_[g].reset(populations_[t].size());
+  }
+  std::fill(populationChanged_.begin(), populationChanged_.end(), false);
+}
+
+void Simulation::step() {
+  if (!initialised_) initialise();
+  bindGraphs(false);  // agents added or custom edges edited since the last step
+  for (const auto& layer : layers_)
+    for (const auto& b : layer) runBehaviour(b);
+  endOfStep(true);
+  ++step_;
+  for (const auto& observer : observers_) observer(*this);
+}
+
+void Simulation::runBehaviour(const BoundBehaviour& b) {
+  const int t = b.agentType;
+  AgentPopulation& pop = populations_[t];
+  const std::size_t n = pop.size();
+  dead_[t].resize(n, 0);
+  columnPointers_[t].clear();
+  for (std::size_t c = 0; c < pop.description().variables().size(); ++c)
+    columnPointers_[t].push_back(pop.columnData(static_cast<int>(c)));
+  const std::uint8_t* dead = dead_[t].data();
+  inArena([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
+      AgentContext ctx(*this, b, scratch_->local.local());
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        if (dead[i]) continue;  // died earlier in this step: takes no further part
+        ctx.bind(i);
+        b.function(ctx);
+      }
+    });
+  });
+}
+
+void Simulation::endOfStep(bool inStep) {
+  // 1. Messages: delivered along the graphs as they were during the step.
+  for (std::size_t g = 0; g < graphs_.size(); ++g) {
+    std::vector<const Outbox*> boxes;
+    for (const auto& s : scratch_->local) boxes.push_back(&s.outboxes[g]);
+    if (inStep) {
+      int t = model_->agentIndex(model_->graphs()[g].agentType());
+      inArena([&] { mailboxes_[g].deliver(graphs_[g], populations_[t].ids(), boxes); });
+    }
+    for (auto& s : scratch_->local) s.outboxes[g].clear();
+  }
+
+  // 2. Births in (parent id, behaviour rank, birth index) order: that order gives the ids.
+  std::vector<PendingBirth> births;
+  for (auto& s : scratch_->local) {
+    std::move(s.births.begin(), s.births.end(), std::back_inserter(births));
+    s.births.clear();
+  }
+  std::sort(births.begin(), births.end(), [](const PendingBirth& a, const PendingBirth& b) {
+    return a.parent != b.parent ? a.parent < b.parent : a.order < b.order;
+  });
+  std::vector<std::size_t> born(populations_.size(), 0);
+  for (const auto& b : births) ++born[b.agentType];
+
+  // 3. Per type: deaths (stable compaction), sensor edits, then the newborns appended.
+  for (std::size_t t = 0; t < populations_.size(); ++t) {
+    AgentPopulation& pop = populations_[t];
+    std::vector<std::uint8_t>& dead = dead_[t];
+    dead.resize(pop.size(), 0);
+    std::vector<std::uint32_t> survivors;
+    bool anyDead = std::find(dead.begin(), dead.end(), 1) != dead.end();
+    if (anyDead) {
+      survivors.reserve(pop.size());
+      for (std::size_t i = 0; i < pop.size(); ++i)
+        if (!dead[i]) survivors.push_back(static_cast<std::uint32_t>(i));
+      pop.compact(survivors);
+    }
+    std::vector<SensorEdit> edits;
+    for (auto& s : scratch_->local) {
+      auto& e = s.sensorEdits[t];
+      edits.insert(edits.end(), e.begin(), e.end());
+      e.clear();
+    }
+    if (anyDead || !edits.empty())
+      pop.sensors().update(std::move(edits), anyDead ? &survivors : nullptr, 0);
+    for (std::size_t g = 0; g < graphs_.size(); ++g)
+      if (model_->agentIndex(model_->graphs()[g].agentType()) == static_cast<int>(t))
+        mailboxes_[g].remap(anyDead ? &survivors : nullptr, born[t]);
+    if (anyDead || born[t]) populationChanged_[t] = true;
+    spatial_[t].reset();  // positions may have moved
+  }
+  for (const auto& b : births) {
+    AgentPopulation& pop = populations_[b.agentType];
+    std::size_t i = pop.append(ids_.next());
+    for (const auto& [variable, value] : b.values) pop.set(i, variable, value);
+  }
+  for (std::size_t t = 0; t < populations_.size(); ++t) dead_[t].assign(populations_[t].size(), 0);
+
+  // 4. Graphs follow the population (or are rebuilt, if declared so).
+  if (inStep) bindGraphs(true);
+}
+
+}  // namespace framework

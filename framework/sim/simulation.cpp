@@ -1,0 +1,171 @@
+// Simulation: construction (freeze, validate, bind) and the between-steps API. The step itself
+// is in scheduler.cpp, graph upkeep in graph_upkeep.cpp.
+#include "framework/sim/simulation.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+
+#include "framework/sim/behaviour_setup.h"
+#include "framework/sim/scratch_pool.h"
+
+namespace framework {
+
+Simulation::Simulation(const ModelDescription& model, SimulationConfig config)
+    : model_(std::make_unique<ModelDescription>(model)), config_(config) {
+  model_->validate();
+  setThreadCount(config.threads);
+  for (const auto& a : model_->agents()) {
+    populations_.emplace_back(a);
+    dead_.emplace_back();
+    columnPointers_.emplace_back();
+    spatial_.emplace_back();
+    populationChanged_.push_back(true);
+  }
+  for (const auto& g : model_->graphs()) {
+    graphs_.emplace_back(g);
+    mailboxes_.emplace_back(g);
+  }
+  scratch_ = std::make_unique<ScratchPool>(model_->graphs().size(), model_->agents().size());
+  bindBehaviours();
+  for (std::size_t t = 0; t < model_->agents().size(); ++t) {
+    std::size_t n = model_->agents()[t].initialCount();
+    populations_[t].reserve(n);
+    for (std::size_t i = 0; i < n; ++i) populations_[t].append(ids_.next());
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::bindBehaviours() {
+  auto bind = [&](const BehaviourDescription& d) {
+    BoundBehaviour b;
+    b.description = &d;
+    b.agentType = model_->agentIndex(d.agentType());
+    b.rank = static_cast<std::uint32_t>(model_->behaviourIndex(d.name()));
+    const AgentDescription& agent = model_->agents()[b.agentType];
+    for (const auto& v : agent.variables())
+      if (d.canRead(v.name))
+        b.variables.push_back({v.name, agent.variableIndex(v.name), v.type, d.canWrite(v.name)});
+    for (const auto& g : d.inputs()) b.inputs.push_back(model_->graphIndex(g));
+    for (const auto& g : d.outputs()) b.outputs.push_back(model_->graphIndex(g));
+    for (const auto& t : d.birthTypes()) b.births.push_back(model_->agentIndex(t));
+    BehaviourSetup setup(*model_, d);
+    b.function = model_->registry().factory(d.function())(setup);
+    if (!b.function)
+      throw ModelError("behaviour '" + d.name() + "' of agent '" + d.agentType() +
+                       "': function '" + d.function() + "' returned no agent function");
+    setup.requireAllParametersRead();  // an unused parameter is a typo until proven otherwise
+    return b;
+  };
+  for (const auto& name : model_->initBehaviours())
+    initBehaviours_.push_back(bind(*model_->findBehaviour(name)));
+  for (const auto& layer : model_->executionLayers()) {
+    layers_.emplace_back();
+    for (const auto& name : layer) layers_.back().push_back(bind(*model_->findBehaviour(name)));
+  }
+}
+
+int Simulation::threadCount() const { return arena_->max_concurrency(); }
+
+void Simulation::setThreadCount(int threads) {
+  int n = threads > 0 ? threads : tbb::info::default_concurrency();
+  arena_ = std::make_unique<tbb::task_arena>(n);
+  config_.threads = threads;
+}
+
+AgentPopulation& Simulation::population(const std::string& agentType) {
+  int t = model_->agentIndex(agentType);
+  if (t < 0) throw std::out_of_range("simulation: unknown agent type '" + agentType + "'");
+  return populations_[t];
+}
+
+const AgentPopulation& Simulation::population(const std::string& agentType) const {
+  return const_cast<Simulation*>(this)->population(agentType);
+}
+
+std::size_t Simulation::agentCount() const {
+  std::size_t n = 0;
+  for (const auto& p : populations_) n += p.size();
+  return n;
+}
+
+AgentId Simulation::addAgent(const std::string& agentType) {
+  return addAgents(agentType, 1).front();
+}
+
+std::vector<AgentId> Simulation::addAgents(const std::string& agentType, std::size_t count) {
+  AgentPopulation& p = population(agentType);
+  int t = model_->agentIndex(agentType);
+  std::vector<AgentId> out;
+  out.reserve(count);
+  p.reserve(p.size() + count);
+  for (std::size_t i = 0; i < count; ++i) {
+    AgentId id = ids_.next();
+    p.append(id);
+    out.push_back(id);
+  }
+  for (std::size_t g = 0; g < graphs_.size(); ++g)
+    if (model_->graphs()[g].agentType() == agentType) mailboxes_[g].remap(nullptr, count);
+  populationChanged_[t] = true;
+  spatial_[t].reset();
+  return out;
+}
+
+std::optional<AgentLocation> Simulation::locate(AgentId id) const {
+  for (std::size_t t = 0; t < populations_.size(); ++t)
+    if (auto i = populations_[t].indexOf(id)) return AgentLocation{static_cast<int>(t), *i};
+  return std::nullopt;
+}
+
+MessageGraph& Simulation::graph(const std::string& name) {
+  int g = model_->graphIndex(name);
+  if (g < 0) throw std::out_of_range("simulation: unknown message graph '" + name + "'");
+  return graphs_[g];
+}
+
+const MessageGraph& Simulation::graph(const std::string& name) const {
+  return const_cast<Simulation*>(this)->graph(name);
+}
+
+const Mailbox& Simulation::mailbox(const std::string& name) const {
+  int g = model_->graphIndex(name);
+  if (g < 0) throw std::out_of_range("simulation: unknown message graph '" + name + "'");
+  return mailboxes_[g];
+}
+
+const SpatialIndex& Simulation::spatialIndex(const std::string& agentType) {
+  int t = model_->agentIndex(agentType);
+  if (t < 0) throw std::out_of_range("simulation: unknown agent type '" + agentType + "'");
+  if (!spatial_[t]) {
+    const AgentPopulation& p = populations_[t];
+    std::string pos = p.description().positionVariable();
+    if (pos.empty())
+      throw std::logic_error("simulation: agent '" + agentType + "' has no position variable");
+    SpatialIndex index;
+    inArena([&] { index.build(p.column<Vec3>(pos), p.ids()); });
+    spatial_[t] = std::move(index);
+  }
+  return *spatial_[t];
+}
+
+std::size_t Simulation::addObserver(Observer observer) {
+  observers_.push_back(std::move(observer));
+  return observers_.size() - 1;
+}
+
+void Simulation::run(std::uint64_t steps) {
+  for (std::uint64_t i = 0; i < steps; ++i) step();
+}
+
+std::uint64_t Simulation::runUntil(const std::function<bool(const Simulation&)>& done,
+                                   std::uint64_t maxSteps) {
+  std::uint64_t n = 0;
+  while (n < maxSteps) {
+    step();
+    ++n;
+    if (done(*this)) break;
+  }
+  return n;
+}
+
+}  // namespace framework

@@ -1,0 +1,123 @@
+#pragma once
+// The scheduler (Mesa/Agents.jl step and run-until, FLAME GPU 2 layers, Repast HPC ticks).
+// It freezes a copy of the model, owns one AgentPopulation per agent type, one MessageGraph and
+// Mailbox per message graph, and runs steps:
+//   1. every behaviour, layer by layer, each over its agents in parallel (TBB, in an arena of
+//      the configured thread count), reading the inboxes delivered at the previous boundary;
+//   2. at the step's end, in this order: messages are delivered along the graphs; deaths,
+//      births (ids assigned in (parent id, behaviour, birth index) order) and sensor edits are
+//      applied; graphs follow the population (rebuilt if declared so); observers are called.
+// Every effect is keyed by agent and merged in key order, and every random number is a function
+// of (seed, agent id, step, behaviour, stream), so results do not depend on the thread count.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tbb/task_arena.h>
+#include <vector>
+
+#include "framework/core/agent_id.h"
+#include "framework/graph/mailbox.h"
+#include "framework/graph/message_graph.h"
+#include "framework/graph/spatial_index.h"
+#include "framework/model/model_description.h"
+#include "framework/sim/step_scratch.h"
+#include "framework/storage/agent_population.h"
+
+namespace framework {
+
+struct SimulationConfig {
+  std::uint64_t seed = 0;
+  int threads = 0;  // 0: all hardware threads
+};
+
+struct AgentLocation {
+  int agentType;
+  std::size_t index;
+};
+
+class Simulation {
+ public:
+  using Observer = std::function<void(const Simulation&)>;
+
+  // Copies and freezes the model, validates it, binds every behaviour (calling its factory,
+  // which reads its parameters) and creates each type's initial agents. Throws ModelError.
+  explicit Simulation(const ModelDescription& model, SimulationConfig config = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const ModelDescription& model() const { return *model_; }
+  std::uint64_t seed() const { return config_.seed; }
+  int threadCount() const;
+  void setThreadCount(int threads);  // between steps; 0: all hardware threads
+  std::uint64_t stepCount() const { return step_; }  // completed steps
+  bool initialised() const { return initialised_; }
+
+  // Agents. Adding is allowed between steps (ids keep increasing); new agents take defaults.
+  AgentPopulation& population(const std::string& agentType);
+  const AgentPopulation& population(const std::string& agentType) const;
+  AgentPopulation& population(int agentType) { return populations_.at(agentType); }
+  const AgentPopulation& population(int agentType) const { return populations_.at(agentType); }
+  std::size_t agentCount() const;  // all types
+  AgentId addAgent(const std::string& agentType);
+  std::vector<AgentId> addAgents(const std::string& agentType, std::size_t count);
+  std::optional<AgentLocation> locate(AgentId id) const;
+  std::uint64_t idsIssued() const { return ids_.issued(); }
+
+  // Message graphs and the messages delivered at the last step boundary.
+  MessageGraph& graph(const std::string& name);  // edit custom graphs between steps
+  const MessageGraph& graph(const std::string& name) const;
+  const Mailbox& mailbox(const std::string& name) const;
+  void rebuildGraph(const std::string& name);  // recompute a kNN or chain topology now
+
+  // A kd-tree over the current positions of an agent type (rebuilt when positions may have
+  // changed, i.e. once per step at most); for queries between steps.
+  const SpatialIndex& spatialIndex(const std::string& agentType);
+
+  // Runs the init behaviours and builds the graphs; step() does it first if needed.
+  void initialise();
+  void step();
+  void run(std::uint64_t steps);
+  // Steps until `done` (checked after each step) returns true or maxSteps steps have run;
+  // returns the number of steps run.
+  std::uint64_t runUntil(const std::function<bool(const Simulation&)>& done,
+                         std::uint64_t maxSteps);
+  std::size_t addObserver(Observer observer);  // called after every step, in order added
+
+ private:
+  friend class AgentContext;
+  struct ScratchPool;  // per-thread ThreadScratch (tbb::enumerable_thread_specific)
+
+  void bindBehaviours();
+  void runBehaviour(const BoundBehaviour& b);
+  void endOfStep(bool inStep);
+  void bindGraphs(bool endOfStep);
+  void buildTopology(int graph);
+  template <typename F>
+  void inArena(F&& f) {
+    arena_->execute(std::forward<F>(f));
+  }
+
+  std::unique_ptr<ModelDescription> model_;
+  SimulationConfig config_;
+  std::unique_ptr<tbb::task_arena> arena_;
+  AgentIdAllocator ids_;
+  std::vector<AgentPopulation> populations_;
+  std::vector<std::vector<std::uint8_t>> dead_;       // per type, per agent: death requested
+  std::vector<std::vector<void*>> columnPointers_;  // per type, refreshed before each behaviour
+  std::vector<MessageGraph> graphs_;
+  std::vector<Mailbox> mailboxes_;
+  std::vector<BoundBehaviour> initBehaviours_;
+  std::vector<std::vector<BoundBehaviour>> layers_;
+  std::unique_ptr<ScratchPool> scratch_;
+  std::vector<std::optional<SpatialIndex>> spatial_;     // per type, cached
+  std::vector<Observer> observers_;
+  std::vector<bool> populationChanged_;  // per type, since graphs were last bound
+  std::uint64_t step_ = 0;
+  bool initialised_ = false;
+};
+
+}  // namespace framework
