@@ -29,8 +29,9 @@ class NewAgent {
     int c = type_->variableIndex(variable);
     if (c < 0)
       throw std::out_of_range("agent '" + type_->name() + "': no variable '" + variable + "'");
-    Value v = (type_->variables()[c].type == ValueType::Bool) ? Value(static_cast<bool>(value))
-                                                              : Value(value);
+    Value v{value};
+    if constexpr (std::is_arithmetic_v<T>)
+      if (type_->variables()[c].type == ValueType::Bool) v = Value(value != T{});
     if (typeOf(v) != type_->variables()[c].type)
       throw std::invalid_argument("agent '" + type_->name() + "': variable '" + variable +
                                   "' is " + std::string(typeName(type_->variables()[c].type)));

@@ -43,7 +43,7 @@ void Simulation::runBehaviour(const BoundBehaviour& b) {
     columnPointers_[t].push_back(pop.columnData(static_cast<int>(c)));
   const std::uint8_t* dead = dead_[t].data();
   inArena([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
       AgentContext ctx(*this, b, scratch_->local.local());
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         if (dead[i]) continue;  // died earlier in this step: takes no further part

@@ -5,7 +5,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 
-#include "framework/sim/behaviour_setup.h"
+#include "framework/sim/behaviour_binding.h"
 #include "framework/sim/scratch_pool.h"
 
 namespace framework {
@@ -37,31 +37,12 @@ Simulation::Simulation(const ModelDescription& model, SimulationConfig config)
 Simulation::~Simulation() = default;
 
 void Simulation::bindBehaviours() {
-  auto bind = [&](const BehaviourDescription& d) {
-    BoundBehaviour b;
-    b.description = &d;
-    b.agentType = model_->agentIndex(d.agentType());
-    b.rank = static_cast<std::uint32_t>(model_->behaviourIndex(d.name()));
-    const AgentDescription& agent = model_->agents()[b.agentType];
-    for (const auto& v : agent.variables())
-      if (d.canRead(v.name))
-        b.variables.push_back({v.name, agent.variableIndex(v.name), v.type, d.canWrite(v.name)});
-    for (const auto& g : d.inputs()) b.inputs.push_back(model_->graphIndex(g));
-    for (const auto& g : d.outputs()) b.outputs.push_back(model_->graphIndex(g));
-    for (const auto& t : d.birthTypes()) b.births.push_back(model_->agentIndex(t));
-    BehaviourSetup setup(*model_, d);
-    b.function = model_->registry().factory(d.function())(setup);
-    if (!b.function)
-      throw ModelError("behaviour '" + d.name() + "' of agent '" + d.agentType() +
-                       "': function '" + d.function() + "' returned no agent function");
-    setup.requireAllParametersRead();  // an unused parameter is a typo until proven otherwise
-    return b;
-  };
   for (const auto& name : model_->initBehaviours())
-    initBehaviours_.push_back(bind(*model_->findBehaviour(name)));
+    initBehaviours_.push_back(bindBehaviour(*model_, *model_->findBehaviour(name)));
   for (const auto& layer : model_->executionLayers()) {
     layers_.emplace_back();
-    for (const auto& name : layer) layers_.back().push_back(bind(*model_->findBehaviour(name)));
+    for (const auto& name : layer)
+      layers_.back().push_back(bindBehaviour(*model_, *model_->findBehaviour(name)));
   }
 }
 

@@ -51,6 +51,10 @@ class AgentPopulation {
     auto& v = std::get<std::vector<StorageOf<T>>>(columns_[variable]);
     return {v.data(), v.size()};
   }
+  template <typename T>
+  std::span<const StorageOf<T>> column(int variable) const {
+    return const_cast<AgentPopulation*>(this)->column<T>(variable);
+  }
   void* columnData(int variable);  // untyped base pointer (the scheduler's fast path)
 
   Value get(std::size_t index, int variable) const;

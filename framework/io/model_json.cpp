@@ -1,0 +1,193 @@
+#include "framework/io/model_json.h"
+
+#include <limits>
+
+#include "framework/sim/behaviour_binding.h"
+
+namespace framework {
+
+namespace {
+
+// Runs a builder call; a declaration error becomes an InputError at the node that caused it.
+template <typename F>
+void declare(const json::Node& at, F&& f) {
+  try {
+    f();
+  } catch (const ModelError& e) {
+    at.fail(e.what());
+  }
+}
+
+ValueType readType(const json::Node& node) {
+  std::vector<std::string> names;
+  for (ValueType t : {ValueType::Float, ValueType::Double, ValueType::Int32, ValueType::Int64,
+                      ValueType::UInt8, ValueType::Bool, ValueType::Vec3})
+    names.emplace_back(typeName(t));
+  return *parseTypeName(node.oneOf(names));
+}
+
+// A typed variable or field list: [{"name", "type", "default"?}].
+template <typename Add>
+void readVariables(const json::Node& list, Add&& add) {
+  for (const auto& v : list.elements()) {
+    std::string name = v.at("name").string();
+    ValueType type = readType(v.at("type"));
+    Value initial = defaultValue(type);
+    if (auto d = v.find("default")) initial = readValue(*d, type);
+    declare(v.at("name"), [&] { add(name, type, initial); });
+  }
+}
+
+void readAgent(ModelDescription& model, const json::Node& a) {
+  std::string name = a.at("name").string();
+  AgentDescription* agent = nullptr;
+  declare(a.at("name"), [&] { agent = &model.newAgent(name); });
+  if (auto vars = a.find("variables"))
+    readVariables(*vars, [&](const std::string& n, ValueType t, const Value& v) {
+      agent->newVariable(n, t, v);
+    });
+  if (auto sensors = a.find("sensors"))
+    for (const auto& s : sensors->elements()) {
+      std::string kind = s.at("kind").string();
+      nlohmann::json params = nlohmann::json::object();
+      if (auto p = s.find("parameters")) {
+        if (!p->isObject()) p->fail("expected an object");
+        p->markSubtreeRead();  // domain data, handed on verbatim
+        params = p->raw();
+      }
+      declare(s.at("kind"), [&] { agent->newSensorKind(kind, params); });
+    }
+  if (auto pos = a.find("position")) declare(*pos, [&] { agent->setPositionVariable(pos->string()); });
+  if (auto count = a.find("population"))
+    agent->setInitialCount(static_cast<std::size_t>(count->integerInRange(0, 1LL << 32)));
+}
+
+void readGraph(ModelDescription& model, const json::Node& g) {
+  std::string name = g.at("name").string();
+  std::string agent = g.at("agent").string();
+  std::string topology = g.at("topology").oneOf({"knn", "chain", "custom"});
+  MessageGraphDescription* graph = nullptr;
+  if (topology == "knn") {
+    auto k = static_cast<std::size_t>(g.at("k").integerInRange(1, 1024));
+    std::string position = g.stringOr("position", "");
+    declare(g, [&] { graph = &model.newKnnGraph(name, agent, k, position); });
+  } else if (topology == "chain") {
+    std::string group = g.at("group").string(), order = g.at("order").string();
+    declare(g, [&] { graph = &model.newChainGraph(name, agent, group, order); });
+  } else {
+    declare(g, [&] { graph = &model.newCustomGraph(name, agent); });
+  }
+  if (auto d = g.find("directed")) graph->setDirected(d->boolean());
+  if (auto r = g.find("rebuild")) {
+    GraphRebuild rebuild =
+        r->oneOf({"once", "every_step"}) == "once" ? GraphRebuild::Once : GraphRebuild::EveryStep;
+    declare(*r, [&] { graph->setRebuild(rebuild); });
+  }
+  if (auto fields = g.find("fields"))
+    readVariables(*fields, [&](const std::string& n, ValueType t, const Value& v) {
+      graph->newField(n, t, v);
+    });
+}
+
+// First pass: the behaviour and everything except its dependencies (which may name behaviours
+// declared further down the file).
+void readBehaviour(ModelDescription& model, const json::Node& b) {
+  std::string name = b.at("name").string();
+  std::string agent = b.at("agent").string();
+  std::string function = b.at("function").string();
+  BehaviourDescription* d = nullptr;
+  declare(b.at("function"), [&] { d = &model.newBehaviour(agent, name, function); });
+  if (auto phase = b.find("phase"))
+    d->setPhase(phase->oneOf({"init", "step"}) == "init" ? BehaviourPhase::Init
+                                                           : BehaviourPhase::Step);
+  if (auto p = b.find("parameters")) {
+    if (!p->isObject()) p->fail("expected an object, the behaviour's parameters");
+    // Not marked read here: the behaviour's factory reads them, through the same strict reader
+    // and with this path, when the behaviour is bound below.
+    d->setParameters(p->raw(), ParameterOrigin{p->file(), p->path()});
+    p->markSubtreeRead();
+  } else {
+    d->setParameters(nlohmann::json::object(), ParameterOrigin{b.file(), b.path() + ".parameters"});
+  }
+  auto each = [&](const char* key, auto member) {
+    if (auto list = b.find(key))
+      for (const auto& e : list->elements()) {
+        std::string s = e.string();
+        declare(e, [&] { (d->*member)(s); });
+      }
+  };
+  each("reads", &BehaviourDescription::reads);
+  each("writes", &BehaviourDescription::writes);
+  each("readsSensors", &BehaviourDescription::readsSensors);
+  each("writesSensors", &BehaviourDescription::writesSensors);
+  each("inputs", &BehaviourDescription::messageInput);
+  each("outputs", &BehaviourDescription::messageOutput);
+  each("births", &BehaviourDescription::births);
+  if (auto death = b.find("allowDeath")) d->allowDeath(death->boolean());
+}
+
+}  // namespace
+
+Value readValue(const json::Node& node, ValueType type) {
+  switch (type) {
+    case ValueType::Float: return static_cast<float>(node.number());
+    case ValueType::Double: return node.number();
+    case ValueType::Int32:
+      return static_cast<std::int32_t>(node.integerInRange(std::numeric_limits<std::int32_t>::min(),
+                                                           std::numeric_limits<std::int32_t>::max()));
+    case ValueType::Int64: return node.integer();
+    case ValueType::UInt8: return static_cast<std::uint8_t>(node.integerInRange(0, 255));
+    case ValueType::Bool: return node.boolean();
+    case ValueType::Vec3: {
+      auto v = node.numbers(3);
+      return Vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
+    }
+  }
+  node.fail("unsupported type");
+}
+
+ModelDescription loadModel(const json::Document& doc, const BehaviourRegistry& registry) {
+  json::Node root = doc.root();
+  std::string name = root.at("model").string();
+  ModelDescription model(name, registry);
+  for (const auto& a : root.at("agents").elements()) readAgent(model, a);
+  if (auto graphs = root.find("graphs"))
+    for (const auto& g : graphs->elements()) readGraph(model, g);
+  std::vector<json::Node> behaviours;
+  if (auto list = root.find("behaviours")) behaviours = list->elements();
+  for (const auto& b : behaviours) readBehaviour(model, b);
+  for (const auto& b : behaviours)
+    if (auto deps = b.find("dependsOn"))
+      for (const auto& e : deps->elements()) {
+        std::string dep = e.string();
+        declare(e, [&] { model.behaviour(b.at("name").string()).dependsOn(dep); });
+      }
+  if (auto layers = root.find("layers"))
+    for (const auto& layer : layers->elements()) {
+      std::vector<std::string> names;
+      for (const auto& e : layer.elements()) names.push_back(e.string());
+      declare(layer, [&] { model.newLayer(names); });
+    }
+  doc.requireAllRead();
+
+  // Whole-model checks, then each behaviour bound once so that a bad parameter is reported
+  // now, with its path in this file, rather than when a simulation starts.
+  json::Node where = root.find("layers")       ? *root.find("layers")
+                     : root.find("behaviours") ? *root.find("behaviours")
+                                               : root;
+  declare(where, [&] { model.validate(); });
+  for (const auto& b : behaviours)
+    declare(b, [&] { bindBehaviour(model, *model.findBehaviour(b.at("name").string())); });
+  return model;
+}
+
+ModelDescription loadModelFile(const std::string& path, const BehaviourRegistry& registry) {
+  return loadModel(json::Document::fromFile(path), registry);
+}
+
+ModelDescription loadModelString(const std::string& text, const std::string& name,
+                                 const BehaviourRegistry& registry) {
+  return loadModel(json::Document::fromString(text, name), registry);
+}
+
+}  // namespace framework

@@ -1,0 +1,31 @@
+#pragma once
+// Exports of a simulation's state after any step: every agent (id, variables, sensors) and
+// every message graph as JSON; agents (and optionally one graph's edges) or sensors as ASCII
+// PLY point clouds, which any mesh viewer opens. Output is a pure function of the state, so
+// equal states give equal bytes (the thread-count determinism tests compare these).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "framework/sim/simulation.h"
+
+namespace framework {
+
+nlohmann::json snapshotJson(const Simulation& sim);
+std::string snapshotText(const Simulation& sim);  // snapshotJson, dumped with indent 1
+void writeSnapshotJson(const Simulation& sim, const std::string& path);
+
+// Vertices are the agents of `agentType` at their position variable, with the id and every
+// other variable as properties; with `graph`, its edges become PLY edge elements.
+std::string agentsPly(const Simulation& sim, const std::string& agentType,
+                      const std::string& graph = "");
+void writeAgentsPly(const Simulation& sim, const std::string& agentType, const std::string& path,
+                    const std::string& graph = "");
+// Vertices are the sensors of `agentType`, with kind, owner id and value as properties.
+std::string sensorsPly(const Simulation& sim, const std::string& agentType);
+void writeSensorsPly(const Simulation& sim, const std::string& agentType, const std::string& path);
+
+// Writes `text` to `path`, throwing std::runtime_error naming the path on failure.
+void writeTextFile(const std::string& path, const std::string& text);
+
+}  // namespace framework
