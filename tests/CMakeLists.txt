@@ -10,15 +10,10 @@ foreach(module framework lighting)
     target_link_libraries(${module}_tests PRIVATE ala_${module} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${module}_tests PRIVATE
       ALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ALA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    if(module STREQUAL "lighting")
+      add_dependencies(${module}_tests ala)  # the CLI tests run the real program
+    endif()
     gtest_discover_tests(${module}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                          DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
-endforeach()
-
-# Command-line tests: the `ala` program as a user runs it (exit codes, messages, files).
-file(GLOB CLI_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
-foreach(script ${CLI_TEST_SCRIPTS})
-  get_filename_component(name ${script} NAME_WE)
-  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:ala> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
 endforeach()

@@ -10,6 +10,7 @@
 #include "lighting/film/image.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
+#include "lighting/scene/scene_hash.h"
 
 namespace {
 
@@ -79,6 +80,26 @@ int runCompare(const std::string& a, const std::string& b, std::optional<double>
   return 0;
 }
 
+int runInfo(const std::string& path) {
+  auto scene = lighting::Scene::load(path);
+  nlohmann::json lights = nlohmann::json::array();
+  for (const auto& l : scene->lights) lights.push_back(l.name());
+  const lighting::Bounds3& b = scene->bounds();
+  nlohmann::json out = {{"scene", path},
+                        {"fingerprint", lighting::sceneFingerprint(path)},
+                        {"width", scene->width},
+                        {"height", scene->height},
+                        {"materials", scene->materials.size()},
+                        {"shapes", scene->shapes.size()},
+                        {"triangles", scene->triangleCount()},
+                        {"lights", lights},
+                        {"has_specular", scene->hasSpecular()},
+                        {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
+                        {"bvh_bytes", scene->bvhBytes()}};
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,8 +128,13 @@ int main(int argc, char** argv) {
   compare->add_option("reference", cb, "Reference image")->required();
   compare->add_option("--max-relmse", maxRelmse, "Exit with status 1 if relMSE exceeds this");
 
+  std::string infoScene;
+  CLI::App* info = app.add_subcommand("info", "Validate a scene and print a summary (with its content fingerprint) as JSON");
+  info->add_option("scene", infoScene, "Scene file")->required();
+
   try {
     app.parse(argc, argv);
+    if (*info) return runInfo(infoScene);
     if (*render) return runRender(ra);
     if (*compare) return runCompare(ca, cb, maxRelmse);
   } catch (const CLI::ParseError& e) {

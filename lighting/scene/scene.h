@@ -95,6 +95,7 @@ class Scene {
   const Accel& accel() const { return *accel_; }  // the Embree scene, for benchmarks
 
   std::string sourceFile;
+  std::string description;  // free text from the file's optional "description"
   Camera camera;
   int width = 256, height = 256;
   RenderDefaults defaults;

@@ -287,6 +287,7 @@ std::unique_ptr<Scene> Scene::load(const std::string& path) {
   scene->sourceFile = path;
   ParsedScene ps{*scene, {}, {}, std::filesystem::path(path).parent_path()};
 
+  if (auto d = root.find("description")) scene->description = d->string();
   readCamera(*scene, root.at("camera"));
   Node film = root.at("film");
   scene->width = static_cast<int>(film.at("width").integerInRange(1, kMaxFilmSize));

@@ -1,0 +1,33 @@
+// The same seed gives the same bytes whatever the thread count.
+
+#include <sstream>
+
+#include "lighting/film/image.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Determinism, PathTracerOneAndTwoThreadsGiveIdenticalExr) {
+  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto dir = testutil::tempDir("determinism");
+  auto one = testutil::render(*scene, "path", 64, 64, 4, 7, 1);
+  auto two = testutil::render(*scene, "path", 64, 64, 4, 7, 2);
+  lighting::writeImage((dir / "one.exr").string(), one.image);
+  lighting::writeImage((dir / "two.exr").string(), two.image);
+  std::string a = fileBytes((dir / "one.exr").string()), b = fileBytes((dir / "two.exr").string());
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "EXR bytes differ between 1 and 2 threads";
+  EXPECT_EQ(one.rays.total(), two.rays.total());
+  // And a different seed really changes the image (the test can fail).
+  auto other = testutil::render(*scene, "path", 64, 64, 4, 8, 2);
+  EXPECT_GT(lighting::compareImages(other.image, one.image).rmse, 0.0);
+}
+
+}  // namespace

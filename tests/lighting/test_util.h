@@ -1,0 +1,62 @@
+#pragma once
+// Helpers shared by the lighting tests: temporary files, scene loading and rendering.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "lighting/render/integrator.h"
+#include "lighting/scene/scene.h"
+
+namespace testutil {
+
+inline std::string sourcePath(const std::string& relative) { return std::string(ALA_SOURCE_DIR) + "/" + relative; }
+
+// A fresh directory under the build tree for one test.
+inline std::filesystem::path tempDir(const std::string& name) {
+  std::filesystem::path p = std::filesystem::path(ALA_BINARY_DIR) / "test-output" / name;
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+inline std::string writeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+inline nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,
+                                     int height, int spp, std::uint64_t seed = 1, int threads = 0) {
+  lighting::RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.spp = spp;
+  o.seed = seed;
+  o.threads = threads;
+  o.maxDepth = scene.defaults.maxDepth;
+  o.photons = scene.defaults.photons;
+  return lighting::makeIntegrator(integrator)->render(scene, o);
+}
+
+inline double meanLuminance(const lighting::Image& img) {
+  double s = 0;
+  for (const auto& p : img.pixels) s += lighting::luminance(p);
+  return s / static_cast<double>(img.pixels.size());
+}
+
+inline double meanChannel(const lighting::Image& img, int c) {
+  double s = 0;
+  for (const auto& p : img.pixels) s += p[c];
+  return s / static_cast<double>(img.pixels.size());
+}
+
+}  // namespace testutil
