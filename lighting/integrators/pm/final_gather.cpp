@@ -1,0 +1,142 @@
+#include "lighting/integrators/pm/final_gather.h"
+
+#include "lighting/render/bsdf.h"
+
+namespace lighting {
+
+namespace {
+thread_local std::vector<float> tlsFlux;
+thread_local std::vector<int> tlsCount;
+thread_local std::vector<Rgb> tlsRadiance;
+thread_local std::vector<float> tlsInvDistance;
+
+// Extra rays per stratum in proportion to `weights` (largest remainder, ties to the lower
+// index, so the allocation is a pure function of the weights).
+void allocate(const std::vector<float>& weights, int extra, std::vector<int>& count) {
+  const std::size_t n = weights.size();
+  double total = 0;
+  for (float w : weights) total += w;
+  if (extra <= 0) return;
+  if (!(total > 0)) {
+    for (int i = 0; i < extra; ++i) ++count[static_cast<std::size_t>(i) % n];
+    return;
+  }
+  std::vector<std::pair<double, std::size_t>> remainder(n);
+  int given = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    double share = extra * weights[c] / total;
+    int whole = static_cast<int>(share);
+    count[c] += whole;
+    given += whole;
+    remainder[c] = {-(share - whole), c};
+  }
+  std::sort(remainder.begin(), remainder.end());
+  for (int i = 0; i < extra - given; ++i) ++count[remainder[static_cast<std::size_t>(i) % n].second];
+}
+}  // namespace
+
+Rgb FinalGather::traceGatherRay(Ray ray, Sampler& sampler, RayCounts& counts, float& distance) const {
+  Rgb beta(1.0f);
+  distance = kInfinity;
+  for (int depth = 0; depth <= settings_.gatherSpecularDepth; ++depth) {
+    SurfaceHit hit;
+    ++counts.indirect;
+    if (!scene_.intersect(ray, hit)) return Rgb(0.0f);
+    if (depth == 0) distance = hit.t;
+    // Emitters seen by a gather ray are direct light (depth 0) or caustics (after specular
+    // bounces): both are estimated elsewhere, so they count zero here.
+    if (hit.light >= 0) return Rgb(0.0f);
+    const Material& m = scene_.materials[static_cast<std::size_t>(hit.material)];
+    Vec3 wo = -ray.direction;
+    if (m.isDiffuse()) {
+      Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
+      return beta * m.albedo * kInvPi * maps_.irradiance(hit.p, n);
+    }
+    BsdfSample bs;
+    Vec2 u = sampler.next2D();
+    if (!bsdfSample(m, hit, wo, u, sampler.next1D(), TransportMode::Radiance, bs)) return Rgb(0.0f);
+    beta *= bs.weight;
+    ray = scene_.spawnRay(hit, bs.wi);
+  }
+  return Rgb(0.0f);
+}
+
+GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
+  const int M = settings_.gatherTheta, N = settings_.gatherPhi;
+  const std::size_t cells = static_cast<std::size_t>(M * N);
+  const Frame frame(n);
+  std::vector<float>& flux = tlsFlux;
+  std::vector<int>& count = tlsCount;
+  std::vector<Rgb>& radiance = tlsRadiance;
+  std::vector<float>& invDistance = tlsInvDistance;
+  maps_.fluxHistogram(hit.p, frame, M, N, flux);
+  count.assign(cells, 1);
+  allocate(flux, settings_.gatherExtra, count);
+  radiance.assign(cells, Rgb(0.0f));
+  invDistance.assign(cells, 0.0f);
+
+  GatherResult r;
+  double invDistanceSum = 0;
+  for (int j = 0; j < M; ++j)
+    for (int k = 0; k < N; ++k) {
+      const std::size_t c = static_cast<std::size_t>(j * N + k);
+      Rgb sum(0.0f);
+      float inv = 0;
+      for (int s = 0; s < count[c]; ++s) {
+        Vec2 u = sampler.next2D();
+        float sin2 = (j + u.x) / M, phi = 2.0f * kPi * (k + u.y) / N;
+        float sinTheta = std::sqrt(sin2), cosTheta = std::sqrt(std::max(0.0f, 1.0f - sin2));
+        Vec3 dir = frame.toWorld({sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta});
+        float d = kInfinity;
+        sum += traceGatherRay(scene_.spawnRay(hit, normalize(dir)), sampler, counts, d);
+        inv += std::isfinite(d) && d > 0 ? 1.0f / d : 0.0f;
+      }
+      radiance[c] = sum / static_cast<float>(count[c]);
+      invDistance[c] = inv / static_cast<float>(count[c]);
+      invDistanceSum += inv;
+      r.rays += count[c];
+    }
+  r.harmonicDistance = invDistanceSum > 0 ? static_cast<float>(r.rays / invDistanceSum) : kInfinity;
+
+  // E = pi / (M N) sum L_jk, and the gradients of Ward and Heckbert (1992) in the notation of
+  // Krivanek and Gautron, "Practical Global Illumination with Irradiance Caching" (2009).
+  const float cellWeight = kPi / static_cast<float>(M * N);
+  auto planar = [&](float phi) { return frame.toWorld({std::cos(phi), std::sin(phi), 0.0f}); };
+  auto minDistance = [&](std::size_t a, std::size_t b) {
+    float inv = std::max(invDistance[a], invDistance[b]);  // min distance = max inverse
+    return inv > 0 ? 1.0f / inv : kInfinity;
+  };
+  for (int c = 0; c < 3; ++c) r.rotationGradient[c] = r.translationGradient[c] = Vec3(0.0f);
+  for (int j = 0; j < M; ++j) {
+    const float sinMinus = std::sqrt(static_cast<float>(j) / M), cosMinus = std::sqrt(1.0f - static_cast<float>(j) / M);
+    const float cosPlus = std::sqrt(std::max(0.0f, 1.0f - static_cast<float>(j + 1) / M));
+    const float sinMid = std::sqrt((j + 0.5f) / M), cosMid = std::sqrt(1.0f - (j + 0.5f) / M);
+    const float tanMid = sinMid / cosMid;
+    for (int k = 0; k < N; ++k) {
+      const std::size_t c = static_cast<std::size_t>(j * N + k);
+      const float phiMid = 2.0f * kPi * (k + 0.5f) / N, phiMinus = 2.0f * kPi * k / N;
+      const Vec3 vk = planar(phiMid + 0.5f * kPi), uk = planar(phiMid), vkMinus = planar(phiMinus + 0.5f * kPi);
+      r.irradiance += radiance[c] * cellWeight;
+      for (int ch = 0; ch < 3; ++ch) r.rotationGradient[ch] += vk * (-tanMid * radiance[c][ch] * cellWeight);
+      if (j > 0) {  // across the theta boundary between strata j-1 and j
+        const std::size_t below = static_cast<std::size_t>((j - 1) * N + k);
+        float dmin = minDistance(c, below);
+        if (std::isfinite(dmin)) {
+          float factor = 2.0f * kPi * cosMinus * cosMinus * sinMinus / (N * dmin);
+          for (int ch = 0; ch < 3; ++ch)
+            r.translationGradient[ch] += uk * ((radiance[c][ch] - radiance[below][ch]) * factor);
+        }
+      }
+      const std::size_t prev = static_cast<std::size_t>(j * N + (k + N - 1) % N);  // across the phi boundary
+      float dmin = minDistance(c, prev);
+      if (std::isfinite(dmin)) {
+        float factor = cosMid * (cosMinus - cosPlus) / (sinMid * dmin);
+        for (int ch = 0; ch < 3; ++ch)
+          r.translationGradient[ch] += vkMinus * ((radiance[c][ch] - radiance[prev][ch]) * factor);
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace lighting

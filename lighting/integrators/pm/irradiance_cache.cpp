@@ -1,0 +1,164 @@
+#include "lighting/integrators/pm/irradiance_cache.h"
+
+#include <tbb/parallel_for.h>
+
+#include "lighting/render/bsdf.h"
+
+namespace lighting {
+
+namespace {
+thread_local std::vector<Neighbour> tlsRecords;
+
+// Ward's weight: 1 / (d / R_i + sqrt(1 - n . n_i)); the record serves when that sum < a.
+float wardError(const CacheRecord& r, const Vec3& p, const Vec3& n) {
+  float d = length(p - r.position);
+  return d / r.radius + std::sqrt(std::max(0.0f, 1.0f - dot(n, r.normal)));
+}
+
+struct Candidate {
+  SurfaceHit hit;
+  Vec3 normal;
+  float footprint = 0;
+  std::uint64_t pixel = 0;
+  bool needed = false;
+};
+}  // namespace
+
+bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit,
+                     Vec3& wo, Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted) {
+  throughput = Rgb(1.0f);
+  distance = 0;
+  for (int depth = 0; depth + 1 <= maxDepth; ++depth) {
+    if (depth > 0) ++counts.indirect;
+    if (!scene.intersect(ray, hit)) return false;
+    distance += hit.t;
+    wo = -ray.direction;
+    if (hit.light >= 0) {  // seen directly or through mirrors and glass: L S* E
+      if (emitted) *emitted += throughput * scene.lights[static_cast<std::size_t>(hit.light)].emitted(hit.ng, wo);
+      return false;
+    }
+    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    if (m.isDiffuse()) return true;
+    BsdfSample bs;
+    Vec2 u = sampler.next2D();
+    if (!bsdfSample(m, hit, wo, u, sampler.next1D(), TransportMode::Radiance, bs)) return false;
+    throughput *= bs.weight;
+    if (isBlack(throughput)) return false;
+    ray = scene.spawnRay(hit, bs.wi);
+  }
+  return false;
+}
+
+CacheRecord IrradianceCache::makeRecord(const SurfaceHit& hit, const Vec3& n, float footprint,
+                                        const GatherResult& g) const {
+  CacheRecord r;
+  r.position = hit.p;
+  r.normal = n;
+  r.irradiance = g.irradiance;
+  float R = g.harmonicDistance;
+  // Gradient limit (Krivanek et al. 2006): where irradiance changes fast, a record may not
+  // serve further than E / |grad E|.
+  for (int c = 0; c < 3; ++c) {
+    float gl = length(g.translationGradient[c]);
+    if (gl > 0 && g.irradiance[c] > 0) R = std::min(R, g.irradiance[c] / gl);
+  }
+  // Screen-space clamp (Tabellion and Lamourlette 2004): at least a few pixels, so corners do
+  // not swallow the budget; at most some tens, so large flat walls still get records.
+  R = std::clamp(R, settings_.cacheMinPixels * footprint, settings_.cacheMaxPixels * footprint);
+  r.radius = R;
+  for (int c = 0; c < 3; ++c) {
+    r.rotationGradient[c] = settings_.gradients ? g.rotationGradient[c] : Vec3(0.0f);
+    r.translationGradient[c] = settings_.gradients ? g.translationGradient[c] : Vec3(0.0f);
+  }
+  return r;
+}
+
+void IrradianceCache::build(const Scene& scene, const FinalGather& gather, int width, int height,
+                            std::uint64_t seed, int maxDepth) {
+  stats_ = CacheBuildStats();
+  std::vector<CacheRecord> records;
+  const float tanHalf = std::tan(0.5f * scene.camera.verticalFovDeg() * kPi / 180.0f);
+  const float pixelAngle = 2.0f * tanHalf / static_cast<float>(height);
+  for (int spacing = settings_.cacheCoarseSpacing; spacing >= settings_.cacheFineSpacing; spacing /= 2) {
+    const bool first = spacing == settings_.cacheCoarseSpacing;
+    std::vector<Candidate> candidates;
+    for (int y = spacing / 2; y < height; y += spacing)
+      for (int x = spacing / 2; x < width; x += spacing) {
+        // Skip the pixels of the previous, coarser grid: they were candidates already.
+        bool coarser = !first && (x - spacing) % (2 * spacing) == 0 && (y - spacing) % (2 * spacing) == 0;
+        if (coarser) continue;
+        Candidate c;
+        c.pixel = static_cast<std::uint64_t>(y) * width + x;
+        candidates.push_back(c);
+      }
+    stats_.candidates += candidates.size();
+    tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
+      Candidate& c = candidates[i];
+      int x = static_cast<int>(c.pixel % width), y = static_cast<int>(c.pixel / width);
+      Sampler sampler(seed, RandomDomain::Irradiance, c.pixel, 0);
+      Ray ray = scene.camera.generateRay(x + 0.5f, y + 0.5f, width, height);
+      Rgb throughput;
+      Vec3 wo;
+      float distance = 0;
+      RayCounts ignored;
+      if (!firstDiffuseHit(scene, ray, sampler, maxDepth, c.hit, wo, throughput, distance, ignored)) return;
+      c.normal = dot(c.hit.ng, wo) >= 0 ? c.hit.ns : -c.hit.ns;
+      c.footprint = distance * pixelAngle;
+      Rgb E;
+      c.needed = !interpolate(c.hit.p, c.normal, E);
+    });
+    std::vector<std::size_t> needed;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (candidates[i].needed) needed.push_back(i);
+    std::vector<CacheRecord> fresh(needed.size());
+    std::vector<int> rays(needed.size(), 0);
+    tbb::parallel_for(std::size_t{0}, needed.size(), [&](std::size_t i) {
+      const Candidate& c = candidates[needed[i]];
+      Sampler sampler(seed, RandomDomain::Irradiance, c.pixel, 1);
+      RayCounts counts;
+      GatherResult g = gather.gather(c.hit, c.normal, sampler, counts);
+      rays[i] = g.rays;
+      fresh[i] = makeRecord(c.hit, c.normal, c.footprint, g);
+    });
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      if (!isFinite(fresh[i].irradiance)) continue;
+      stats_.gatherRays += static_cast<std::uint64_t>(rays[i]);
+      records.push_back(fresh[i]);
+    }
+    maxRadius_ = 0;
+    for (const CacheRecord& r : records) maxRadius_ = std::max(maxRadius_, r.radius);
+    tree_.build(records);
+    ++stats_.levels;
+  }
+  stats_.records = records.size();
+}
+
+bool IrradianceCache::interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance) const {
+  if (tree_.empty()) return false;
+  const float a = settings_.cacheError;
+  std::vector<Neighbour>& nb = tlsRecords;
+  float searchRadius = a * maxRadius_;
+  tree_.withinRadius(p, searchRadius * searchRadius, nb);
+  double weightSum = 0;
+  double sum[3] = {0, 0, 0};
+  for (const Neighbour& q : nb) {
+    const CacheRecord& r = tree_.records()[q.index];
+    float error = wardError(r, p, n);
+    if (!(error < a)) continue;
+    // Ward's test against records "in front" of p: they see a different neighbourhood.
+    Vec3 d = p - r.position;
+    if (dot(d, normalize(n + r.normal)) < -0.05f * r.radius) continue;
+    double w = 1.0 / std::max(error, 1e-4f);
+    Vec3 axis = cross(r.normal, n);
+    for (int c = 0; c < 3; ++c) {
+      float e = r.irradiance[c] + dot(axis, r.rotationGradient[c]) + dot(d, r.translationGradient[c]);
+      sum[c] += w * std::max(0.0f, e);
+    }
+    weightSum += w;
+  }
+  if (!(weightSum > 0)) return false;
+  for (int c = 0; c < 3; ++c) irradiance[c] = static_cast<float>(sum[c] / weightSum);
+  return true;
+}
+
+}  // namespace lighting

@@ -1,0 +1,61 @@
+#pragma once
+// Ward's irradiance cache (Ward, Rubinstein and Clear 1988) with rotation and translation
+// gradients (Ward and Heckbert 1992), filled before the pixel loop so that it is parallel and
+// deterministic: records are placed level by level on ever finer pixel grids; at each level
+// every candidate point that no existing record covers becomes a record (computed in
+// parallel, appended in pixel order). The pixel loop then only reads the cache. Which records
+// exist depends on the seed and the scene, never on the threads.
+
+#include <cstdint>
+#include <vector>
+
+#include "lighting/integrators/pm/final_gather.h"
+
+namespace lighting {
+
+struct CacheRecord {
+  Vec3 position;
+  Vec3 normal;
+  Rgb irradiance;
+  float radius = 0;  // Ward's R_i after the clamps
+  Vec3 rotationGradient[3], translationGradient[3];
+};
+
+struct CacheBuildStats {
+  std::uint64_t records = 0, candidates = 0, gatherRays = 0;
+  int levels = 0;
+};
+
+class IrradianceCache {
+ public:
+  explicit IrradianceCache(const PmSettings& settings) : settings_(settings) {}
+
+  // Places and computes the records for an image of width x height (runs in the caller's
+  // arena). Candidates are the first diffuse camera hits through pixel centres.
+  void build(const Scene& scene, const FinalGather& gather, int width, int height, std::uint64_t seed,
+             int maxDepth);
+
+  // Ward's interpolation with gradients; false if no record serves (p, n).
+  bool interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance) const;
+
+  const CacheBuildStats& buildStats() const { return stats_; }
+  std::size_t size() const { return tree_.size(); }
+  std::size_t bytes() const { return tree_.bytes(); }
+  const std::vector<CacheRecord>& records() const { return tree_.records(); }
+
+ private:
+  CacheRecord makeRecord(const SurfaceHit& hit, const Vec3& n, float footprint, const GatherResult& g) const;
+
+  PmSettings settings_;
+  PointKdTree<CacheRecord> tree_;
+  float maxRadius_ = 0;
+  CacheBuildStats stats_;
+};
+
+// The first diffuse surface a camera ray reaches through mirrors and glass (lobes chosen by
+// `sampler`); `wo` points back along the last segment, `throughput` is the specular chain's
+// weight and `distance` the path length. Emission met on the way is added to `emitted`.
+bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit,
+                     Vec3& wo, Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted = nullptr);
+
+}  // namespace lighting

@@ -1,0 +1,172 @@
+#include "lighting/integrators/pm/photon_mapper.h"
+
+#include <chrono>
+
+#include "lighting/render/direct_light.h"
+
+namespace lighting {
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool anyReflectingDiffuse(const Scene& scene) {
+  for (const Shape& s : scene.shapes) {
+    if (s.light >= 0 || s.material < 0) continue;
+    const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+    if (m.isDiffuse() && maxComponent(m.albedo) > 0) return true;
+  }
+  return false;
+}
+
+template <typename Record>
+void describeMap(nlohmann::json& stats, const std::string& name, const PointKdTree<Record>& map) {
+  stats["photon_maps"][name] = {{"photons", map.size()},
+                                {"record_bytes", sizeof(Record)},
+                                {"records_bytes", map.recordBytes()},
+                                {"tree_bytes", map.treeBytes()},
+                                {"bytes", map.bytes()}};
+  stats["memory"][name + "_map_bytes"] = map.bytes();
+}
+}  // namespace
+
+PhotonMapper::PhotonMapper(PmSettings settings) : settings_(settings) { settings_.validate(); }
+
+void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
+  maxDepth_ = options.maxDepth;
+  lookups_.clear();
+  plan_ = Plan();
+  plan_.caustics = settings_.caustics;
+  plan_.indirect = settings_.indirect;
+  plan_.shadowPhotons = settings_.shadowPhotons;
+  if (!settings_.caustics) plan_.skipped.emplace_back("caustic_map", "disabled by the settings");
+  if (!settings_.indirect) plan_.skipped.emplace_back("indirect", "disabled by the settings");
+  if (!settings_.shadowPhotons) plan_.skipped.emplace_back("shadow_photons", "disabled by the settings");
+  // Skip rules (docs/photon-mapping.md): decide from the scene before tracing what can be.
+  const bool reflects = anyReflectingDiffuse(scene);
+  if (plan_.caustics && !scene.hasSpecular()) {
+    plan_.caustics = false;
+    plan_.skipped.emplace_back("caustic_map", "no mirror or glass surface in the scene");
+  }
+  if (plan_.indirect && !reflects) {
+    plan_.indirect = false;
+    plan_.skipped.emplace_back("indirect", "no diffuse surface with a non-zero albedo: nothing reflects light");
+  } else if (plan_.indirect && maxDepth_ < 3) {
+    plan_.indirect = false;
+    plan_.skipped.emplace_back("indirect", "max_depth < 3 leaves no segment for indirect light");
+  }
+
+  auto t0 = std::chrono::steady_clock::now();
+  PhotonTraceOptions po;
+  po.photons = options.photons;
+  po.seed = options.seed;
+  po.maxDepth = maxDepth_;
+  po.storeCaustic = plan_.caustics;
+  po.storeGlobal = plan_.indirect;
+  po.storeShadow = plan_.shadowPhotons;
+  po.shadowPhotonDepth = settings_.shadowPhotonDepth;
+  TracedPhotons traced = tracePhotons(scene, po);
+  castSeconds_ = secondsSince(t0);
+  emitted_ = traced.emitted;
+  photonRays_ = traced.rays;
+  // ... and from what the photons found, for what cannot.
+  if (plan_.caustics && traced.caustic.empty()) {
+    plan_.caustics = false;
+    plan_.skipped.emplace_back("caustic_map", "no photon reached a diffuse surface through mirrors or glass");
+  }
+  if (plan_.shadowPhotons && traced.shadow.empty()) {
+    plan_.shadowPhotons = false;
+    plan_.skipped.emplace_back("shadow_photons",
+                               "no occluder: no photon ray continued through its first surface met another");
+  }
+
+  auto t1 = std::chrono::steady_clock::now();
+  maps_.build(std::move(traced), settings_, scene.radius(), plan_.indirect);
+  mapSeconds_ = secondsSince(t1);
+
+  oracle_.reset();
+  if (plan_.shadowPhotons) oracle_ = std::make_unique<ShadowPhotonOracle>(scene, maps_, settings_);
+  gather_.reset();
+  cache_.reset();
+  cacheSeconds_ = 0;
+  if (plan_.indirect) {
+    gather_ = std::make_unique<FinalGather>(scene, maps_, settings_);
+    if (settings_.irradianceCache) {
+      auto t2 = std::chrono::steady_clock::now();
+      cache_ = std::make_unique<IrradianceCache>(settings_);
+      cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_);
+      cacheSeconds_ = secondsSince(t2);
+    }
+  }
+}
+
+Rgb PhotonMapper::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const {
+  SurfaceHit hit;
+  Vec3 wo;
+  Rgb throughput, L(0.0f);
+  float distance = 0;
+  if (!firstDiffuseHit(scene, ray, sampler, maxDepth_, hit, wo, throughput, distance, counts, &L)) return L;
+  const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+  const Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
+
+  // Direct light: light sampling only (no MIS: gather rays never count emission).
+  Rgb direct(0.0f);
+  DirectOptions directOptions{false, oracle_.get()};
+  for (int i = 0; i < settings_.directSamples; ++i)
+    direct += estimateDirect(scene, hit, m, wo, sampler, counts, directOptions);
+  L += throughput * direct / static_cast<float>(settings_.directSamples);
+
+  if (plan_.caustics) L += throughput * maps_.causticRadiance(hit.p, n, m.albedo);
+
+  if (plan_.indirect) {
+    Rgb E(0.0f);
+    LookupCounts& lc = lookups_.local();
+    if (cache_ && cache_->interpolate(hit.p, n, E)) {
+      ++lc.interpolated;
+    } else {
+      // Not covered by the cache (a point only a jittered or reflected ray reaches): gather
+      // here, with this sample's own random numbers.
+      E = gather_->gather(hit, n, sampler, counts).irradiance;
+      ++lc.uncached;
+    }
+    L += throughput * m.albedo * kInvPi * E;
+  }
+  return L;
+}
+
+void PhotonMapper::report(nlohmann::json& stats) const {
+  for (const auto& [stage, reason] : plan_.skipped) addSkipped(stats, stage, reason);
+  stats["photons_emitted"] = emitted_;
+  stats["photon_rays"] = photonRays_;
+  describeMap(stats, "direct", maps_.direct());
+  describeMap(stats, "global", maps_.global());
+  describeMap(stats, "caustic", maps_.caustic());
+  describeMap(stats, "shadow", maps_.shadow());
+  describeMap(stats, "radiance", maps_.radiance());
+  stats["time"]["cast_s"] = castSeconds_;
+  stats["time"]["maps_s"] = mapSeconds_;
+  stats["time"]["cache_s"] = cacheSeconds_;
+  LookupCounts lc;
+  lookups_.combine_each([&](const LookupCounts& c) {
+    lc.interpolated += c.interpolated;
+    lc.uncached += c.uncached;
+  });
+  nlohmann::json ic = {{"records_computed", cache_ ? cache_->buildStats().records : 0},
+                       {"candidates", cache_ ? cache_->buildStats().candidates : 0},
+                       {"levels", cache_ ? cache_->buildStats().levels : 0},
+                       {"gather_rays", cache_ ? cache_->buildStats().gatherRays : 0},
+                       {"lookups_interpolated", lc.interpolated},
+                       {"lookups_uncached", lc.uncached},
+                       {"record_bytes", sizeof(CacheRecord)}};
+  stats["irradiance_cache"] = ic;
+  if (cache_) stats["memory"]["irradiance_cache_bytes"] = cache_->bytes();
+  if (plan_.indirect && !cache_) addSkipped(stats, "irradiance_cache", "disabled by the settings");
+  std::uint64_t traced = stats["rays"]["shadow"].get<std::uint64_t>();
+  std::uint64_t skipped = stats["rays"]["shadow_skipped"].get<std::uint64_t>();
+  stats["shadow_rays"] = {{"traced", traced},
+                          {"skipped", skipped},
+                          {"skipped_share", traced + skipped > 0 ? static_cast<double>(skipped) / (traced + skipped) : 0.0}};
+}
+
+}  // namespace lighting

@@ -1,0 +1,60 @@
+#pragma once
+// The classical photon mapper, the paper's baseline ("standard photon mapping with shadow
+// photons, importance sampling and irradiance caching"), tuned and parallel:
+//   camera rays through mirrors and glass by recursive (sampled) specular tracing;
+//   at the first diffuse hit:
+//     direct light   shadow rays, skipped where shadow photons agree (ShadowPhotonOracle)
+//     caustics       density estimate of the caustic map (cone filter)
+//     indirect       final gather guided by the global map, looked up in precomputed
+//                    irradiance, cached in a Ward irradiance cache with gradients.
+// See docs/photon-mapping.md for every parameter, the skip rules and measured figures.
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <memory>
+
+#include "lighting/integrators/pm/final_gather.h"
+#include "lighting/integrators/pm/irradiance_cache.h"
+#include "lighting/integrators/pm/photon_maps.h"
+#include "lighting/integrators/pm/pm_settings.h"
+#include "lighting/integrators/pm/shadow_photon_oracle.h"
+#include "lighting/render/integrator.h"
+
+namespace lighting {
+
+class PhotonMapper : public Integrator {
+ public:
+  explicit PhotonMapper(PmSettings settings = {});
+  std::string name() const override { return "pm"; }
+
+  const PhotonMaps& maps() const { return maps_; }
+  const IrradianceCache* cache() const { return cache_.get(); }
+
+ protected:
+  void prepare(const Scene& scene, const RenderOptions& options) override;
+  Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const override;
+  void report(nlohmann::json& stats) const override;
+
+ private:
+  struct LookupCounts {
+    std::uint64_t interpolated = 0, uncached = 0;
+  };
+  // Which stages this scene needs (the skip rules); reasons for the ones it does not.
+  struct Plan {
+    bool caustics = true, indirect = true, shadowPhotons = true;
+    std::vector<std::pair<std::string, std::string>> skipped;
+  };
+
+  PmSettings settings_;
+  Plan plan_;
+  int maxDepth_ = 32;
+  PhotonMaps maps_;
+  std::unique_ptr<FinalGather> gather_;
+  std::unique_ptr<IrradianceCache> cache_;
+  std::unique_ptr<ShadowPhotonOracle> oracle_;
+  double castSeconds_ = 0, mapSeconds_ = 0, cacheSeconds_ = 0;
+  std::uint64_t emitted_ = 0, photonRays_ = 0;
+  mutable tbb::enumerable_thread_specific<LookupCounts> lookups_;
+};
+
+}  // namespace lighting

@@ -1,0 +1,114 @@
+#include "lighting/integrators/pm/photon_maps.h"
+
+#include <tbb/parallel_for.h>
+
+namespace lighting {
+
+namespace {
+// Photons on a surface whose normal differs more than this from the query's do not count
+// (corners, the two sides of a thin wall).
+constexpr float kSameSurfaceCos = 0.5f;
+constexpr int kRadianceLookup = 8;
+
+thread_local std::vector<Neighbour> tlsNeighbours;
+}  // namespace
+
+void PhotonMaps::build(TracedPhotons traced, const PmSettings& s, float sceneRadius, bool radiancePhotons) {
+  settings_ = s;
+  causticRadius_ = s.causticRadius * sceneRadius;
+  irradianceRadius_ = s.irradianceRadius * sceneRadius;
+  guideRadius_ = s.guideRadius * sceneRadius;
+  shadowRadius_ = s.shadowRadius * sceneRadius;
+
+  std::vector<RadiancePhoton> radiance;
+  if (radiancePhotons) {
+    // Precomputed irradiance (Christensen 1999): the density estimate of *all* diffuse
+    // photons (direct, caustic, indirect) at every n-th photon position, so that a final-gather
+    // ray pays one nearest-neighbour lookup instead of a k-nearest density estimate.
+    std::vector<Photon> all;
+    all.reserve(traced.direct.size() + traced.caustic.size() + traced.global.size());
+    all.insert(all.end(), traced.direct.begin(), traced.direct.end());
+    all.insert(all.end(), traced.caustic.begin(), traced.caustic.end());
+    all.insert(all.end(), traced.global.begin(), traced.global.end());
+    PointKdTree<Photon> union_;
+    union_.build(std::move(all));
+    const auto& photons = union_.records();
+    const std::size_t stride = static_cast<std::size_t>(s.radianceStride);
+    radiance.resize((photons.size() + stride - 1) / stride);
+    const float maxR2 = irradianceRadius_ * irradianceRadius_;
+    tbb::parallel_for(std::size_t{0}, radiance.size(), [&](std::size_t i) {
+      const Photon& at = photons[i * stride];
+      std::vector<Neighbour>& nb = tlsNeighbours;
+      union_.knn(at.position, s.irradiancePhotons, maxR2, nb);
+      Rgb sum(0.0f);
+      for (const Neighbour& q : nb) {
+        const Photon& p = photons[q.index];
+        if (dot(p.normal, at.normal) > kSameSurfaceCos) sum += p.power;
+      }
+      float r2 = static_cast<int>(nb.size()) == s.irradiancePhotons ? nb.back().distance2 : maxR2;
+      radiance[i] = {at.position, at.normal, r2 > 0 ? sum / (kPi * r2) : Rgb(0.0f)};
+    });
+  }
+  direct_.build(std::move(traced.direct));
+  caustic_.build(std::move(traced.caustic));
+  global_.build(std::move(traced.global));
+  shadow_.build(std::move(traced.shadow));
+  radiance_.build(std::move(radiance));
+}
+
+Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const {
+  if (caustic_.empty()) return Rgb(0.0f);
+  std::vector<Neighbour>& nb = tlsNeighbours;
+  const float maxR2 = causticRadius_ * causticRadius_;
+  caustic_.knn(p, settings_.causticPhotons, maxR2, nb);
+  if (nb.empty()) return Rgb(0.0f);
+  float r2 = static_cast<int>(nb.size()) == settings_.causticPhotons ? nb.back().distance2 : maxR2;
+  float r = std::sqrt(r2);
+  if (!(r > 0)) return Rgb(0.0f);
+  // Cone filter (Jensen 2001, 7.1.1): w = 1 - d / (k r), normalised by 1 - 2 / (3k).
+  const float k = settings_.coneFilterK;
+  Rgb sum(0.0f);
+  for (const Neighbour& q : nb) {
+    const Photon& ph = caustic_.records()[q.index];
+    if (dot(ph.normal, n) <= kSameSurfaceCos) continue;
+    sum += ph.power * (1.0f - std::sqrt(q.distance2) / (k * r));
+  }
+  Rgb E = sum / ((1.0f - 2.0f / (3.0f * k)) * kPi * r2);
+  return albedo * E * kInvPi;
+}
+
+Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
+  if (radiance_.empty()) return Rgb(0.0f);
+  std::vector<Neighbour>& nb = tlsNeighbours;
+  radiance_.knn(p, kRadianceLookup, irradianceRadius_ * irradianceRadius_, nb);
+  for (const Neighbour& q : nb) {
+    const RadiancePhoton& rp = radiance_.records()[q.index];
+    if (dot(rp.normal, n) >= settings_.radianceNormalCos) return rp.irradiance;
+  }
+  return Rgb(0.0f);
+}
+
+bool PhotonMaps::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
+                               std::vector<float>& cells) const {
+  cells.assign(static_cast<std::size_t>(thetaCells * phiCells), 0.0f);
+  if (global_.empty()) return false;
+  std::vector<Neighbour>& nb = tlsNeighbours;
+  global_.knn(p, settings_.guidePhotons, guideRadius_ * guideRadius_, nb);
+  bool any = false;
+  for (const Neighbour& q : nb) {
+    const Photon& ph = global_.records()[q.index];
+    if (dot(ph.normal, frame.n) <= kSameSurfaceCos) continue;
+    Vec3 local = frame.toLocal(ph.wi);
+    if (local.z <= 0) continue;
+    float sin2 = std::clamp(1.0f - local.z * local.z, 0.0f, 1.0f);
+    float phi = std::atan2(local.y, local.x);
+    if (phi < 0) phi += 2.0f * kPi;
+    int j = std::min(thetaCells - 1, static_cast<int>(sin2 * thetaCells));
+    int k = std::min(phiCells - 1, static_cast<int>(phi * (0.5f * kInvPi) * phiCells));
+    cells[static_cast<std::size_t>(j * phiCells + k)] += average(ph.power);
+    any = true;
+  }
+  return any;
+}
+
+}  // namespace lighting

@@ -1,0 +1,47 @@
+#pragma once
+// The photon maps, each in its own kd-tree, and the density estimates read from them:
+// caustic radiance (cone filter), precomputed irradiance (radiance photons, Christensen 1999)
+// and the photon-flux histogram that guides the final gather (Jensen 1995).
+
+#include <cstdint>
+#include <vector>
+
+#include "lighting/integrators/pm/photon_tracer.h"
+#include "lighting/integrators/pm/pm_settings.h"
+#include "lighting/photon/point_kd_tree.h"
+
+namespace lighting {
+
+class PhotonMaps {
+ public:
+  // Builds the trees from the traced photons, then the radiance photons (parallel, in the
+  // caller's arena; each radiance photon depends only on the maps, so any thread count
+  // gives the same values). `sceneRadius` scales the search radii of `settings`.
+  void build(TracedPhotons traced, const PmSettings& settings, float sceneRadius, bool radiancePhotons);
+
+  // Outgoing radiance of caustic photons at a diffuse point (albedo / pi times the
+  // cone-filtered irradiance of the k nearest caustic photons on this side).
+  Rgb causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const;
+  // Irradiance at a diffuse point from the nearest radiance photon with a similar normal.
+  Rgb irradiance(const Vec3& p, const Vec3& n) const;
+  // Photon flux arriving at p from each cell of the (sin^2 theta, phi) grid around `frame`
+  // (thetaCells * phiCells entries, row-major by theta). False if no global photon is near.
+  bool fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
+                     std::vector<float>& cells) const;
+
+  const PointKdTree<Photon>& direct() const { return direct_; }
+  const PointKdTree<Photon>& caustic() const { return caustic_; }
+  const PointKdTree<Photon>& global() const { return global_; }
+  const PointKdTree<ShadowPhoton>& shadow() const { return shadow_; }
+  const PointKdTree<RadiancePhoton>& radiance() const { return radiance_; }
+  float shadowRadius() const { return shadowRadius_; }
+
+ private:
+  PmSettings settings_;
+  PointKdTree<Photon> direct_, caustic_, global_;
+  PointKdTree<ShadowPhoton> shadow_;
+  PointKdTree<RadiancePhoton> radiance_;
+  float causticRadius_ = 0, irradianceRadius_ = 0, guideRadius_ = 0, shadowRadius_ = 0;
+};
+
+}  // namespace lighting

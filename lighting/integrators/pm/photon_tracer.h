@@ -1,0 +1,39 @@
+#pragma once
+// The photon-tracing pass (Jensen 1996): photons leave the lights in proportion to their flux,
+// bounce with Russian roulette and are sorted into the maps by the path they took:
+//   direct   L D      first diffuse hit (for the shadow oracle and precomputed irradiance)
+//   caustic  L S+ D   diffuse hit after only specular bounces
+//   global   L .* D D diffuse hit after at least one diffuse bounce (indirect)
+//   shadow   the first hit's ray continued through the surface (Jensen and Christensen 1995)
+// Photon i's random numbers come from Sampler(seed, Photon, i) alone, and the records are
+// concatenated in photon order, so the maps are the same for any number of threads.
+
+#include <cstdint>
+#include <vector>
+
+#include "lighting/integrators/pm/pm_settings.h"
+#include "lighting/photon/photon.h"
+#include "lighting/scene/scene.h"
+
+namespace lighting {
+
+struct TracedPhotons {
+  std::vector<Photon> direct, caustic, global;
+  std::vector<ShadowPhoton> shadow;
+  std::uint64_t emitted = 0;
+  std::uint64_t rays = 0;        // photon rays traced (bounces and shadow-photon rays)
+  std::uint64_t specularHits = 0;  // photon hits on mirror or glass surfaces
+};
+
+struct PhotonTraceOptions {
+  std::int64_t photons = 0;  // photons emitted in all
+  std::uint64_t seed = 0;
+  int maxDepth = 32;         // segments, as in RenderOptions
+  bool storeCaustic = true, storeGlobal = true, storeShadow = true;
+  int shadowPhotonDepth = 4;
+};
+
+// Runs tbb::parallel_for inside the caller's arena.
+TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& options);
+
+}  // namespace lighting
