@@ -51,7 +51,15 @@ const std::vector<GraphEdge>& MessageGraph::edges() const {
 
 void MessageGraph::bind(std::span<const AgentId> ids) {
   normalise();
+  // Ids are ascending; when they are also consecutive (no deaths yet) an id's index is a
+  // subtraction, otherwise a binary search.
+  const bool dense =
+      !ids.empty() && ids.back().value() - ids.front().value() + 1 == ids.size();
   auto indexOf = [&](AgentId id) -> std::int64_t {
+    if (dense) {
+      if (id < ids.front() || ids.back() < id) return -1;
+      return static_cast<std::int64_t>(id.value() - ids.front().value());
+    }
     auto it = std::lower_bound(ids.begin(), ids.end(), id);
     return it != ids.end() && *it == id ? it - ids.begin() : -1;
   };

@@ -9,6 +9,41 @@
 
 namespace framework {
 
+namespace {
+// Interleaves the bits of three 10-bit coordinates.
+std::uint32_t spreadBits(std::uint32_t x) {
+  x &= 0x3FF;
+  x = (x | (x << 16)) & 0x030000FF;
+  x = (x | (x << 8)) & 0x0300F00F;
+  x = (x | (x << 4)) & 0x030C30C3;
+  x = (x | (x << 2)) & 0x09249249;
+  return x;
+}
+
+std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& p) {
+  Vec3 lo = p.front(), hi = p.front();
+  for (const Vec3& x : p) {
+    lo = Vec3(std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z));
+    hi = Vec3(std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z));
+  }
+  auto cell = [](float v, float l, float h) {
+    float t = h > l ? (v - l) / (h - l) : 0.0f;
+    return static_cast<std::uint32_t>(std::clamp(t, 0.0f, 1.0f) * 1023.0f);
+  };
+  std::vector<std::uint64_t> keys(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::uint32_t code = spreadBits(cell(p[i].x, lo.x, hi.x)) |
+                         (spreadBits(cell(p[i].y, lo.y, hi.y)) << 1) |
+                         (spreadBits(cell(p[i].z, lo.z, hi.z)) << 2);
+    keys[i] = (std::uint64_t{code} << 32) | i;
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) order[i] = static_cast<std::uint32_t>(keys[i]);
+  return order;
+}
+}  // namespace
+
 struct SpatialIndex::Impl {
   using Tree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
   std::unique_ptr<Tree> tree;
@@ -27,8 +62,9 @@ void SpatialIndex::build(std::span<const Vec3> points, std::span<const AgentId> 
   impl_->tree.reset();
   if (points_.empty()) return;
   flann::Matrix<float> data(reinterpret_cast<float*>(points_.data()), points_.size(), 3);
-  // reorder=false: the tree indexes our copy in place instead of keeping a second one.
-  impl_->tree = std::make_unique<Impl::Tree>(data, flann::KDTreeSingleIndexParams(10, false));
+  // reorder=true: the tree keeps its own copy of the points in leaf order, so a leaf's points
+  // are contiguous in memory (a few times faster queries for 12 bytes per point).
+  impl_->tree = std::make_unique<Impl::Tree>(data, flann::KDTreeSingleIndexParams(10, true));
   impl_->tree->buildIndex();
 }
 
@@ -85,13 +121,17 @@ std::vector<std::uint32_t> SpatialIndex::kNearestOfEach(std::size_t k, std::size
   if (distances2) distances2->assign(n * rowLength, 0.0f);
   if (rowLength == 0) return table;
   const std::size_t want = rowLength + 1;  // the point itself comes back too
+  // Queries in Morton (Z-curve) order: consecutive queries visit the same leaves, which stay in
+  // cache. Each result goes to its own row, so the order changes speed, not results.
+  std::vector<std::uint32_t> queryOrder = mortonOrder(points_);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
     flann::KNNSimpleResultSet<float> result(want);
     std::vector<std::size_t> indices(want);
     std::vector<float> dists(want);
     std::vector<Neighbour> row;
     const flann::SearchParams params(-1, 0.0f, true);
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      const std::size_t i = queryOrder[q];
       result.clear();
       impl_->tree->findNeighbors(result, &points_[i].x, params);
       std::size_t got = std::min(result.size(), want);

@@ -6,6 +6,8 @@ int main(int argc, char** argv) {
   CLI::App app{"ala-bench: benchmarks of the ALA renderer and agent runtime (one JSON object each)"};
   app.require_subcommand(1);
   bench::registerRays(app);
+  bench::registerFramework(app);
+  bench::registerPm(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

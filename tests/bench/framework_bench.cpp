@@ -1,0 +1,133 @@
+// ala-bench framework: the agent runtime's throughput on this machine, measured in one run.
+//   agent_steps_per_s  a simple behaviour (position += velocity * dt) over --agents agents,
+//                      with all --threads threads
+//   knn_network_s      building the kNN proximity network (k = --k) over --agents agents:
+//                      FLANN kd-tree, the queries, and the Boost CSR graph
+//   parallel_speedup   time of the same steps with 1 thread over the time with --threads
+// Prints one JSON object on stdout.
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "framework/sim/agent_context.h"
+#include "framework/sim/behaviour_setup.h"
+#include "framework/sim/simulation.h"
+#include "tests/bench/bench.h"
+
+namespace bench {
+
+namespace {
+
+using framework::AgentContext;
+using framework::AgentFunction;
+using framework::BehaviourSetup;
+using framework::Vec3;
+
+struct FrameworkArgs {
+  std::size_t agents = 1000000;
+  std::size_t k = 8;
+  int steps = 100;
+  int threads = 2;
+  std::uint64_t seed = 1;
+};
+
+framework::BehaviourRegistry benchRegistry() {
+  framework::BehaviourRegistry r;
+  r.add("bench.place", [](BehaviourSetup& s) {
+    auto pos = s.write<Vec3>("position");
+    auto vel = s.write<Vec3>("velocity");
+    return AgentFunction([=](AgentContext& a) {
+      framework::CounterRng rng = a.random();
+      a.set(pos, Vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()));
+      a.set(vel, Vec3(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f));
+    });
+  });
+  r.add("bench.move", [](BehaviourSetup& s) {
+    float dt = static_cast<float>(s.parameters().at("dt").positive());
+    auto pos = s.write<Vec3>("position");
+    auto vel = s.read<Vec3>("velocity");
+    return AgentFunction([=](AgentContext& a) { a.set(pos, a.get(pos) + a.get(vel) * dt); });
+  });
+  return r;
+}
+
+framework::ModelDescription benchModel(const FrameworkArgs& args, bool withNetwork) {
+  framework::ModelDescription m("bench", benchRegistry());
+  m.newAgent("Particle")
+      .newVariable<Vec3>("position")
+      .newVariable<Vec3>("velocity")
+      .setInitialCount(args.agents);
+  if (withNetwork) m.newKnnGraph("proximity", "Particle", args.k).setDirected(true);
+  m.agent("Particle")
+      .newBehaviour("place", "bench.place")
+      .setPhase(framework::BehaviourPhase::Init)
+      .writes("position")
+      .writes("velocity");
+  if (!withNetwork)
+    m.agent("Particle")
+        .newBehaviour("move", "bench.move")
+        .setParameters({{"dt", 0.01}})
+        .writes("position")
+        .reads("velocity");
+  return m;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double timeSteps(framework::Simulation& sim, int threads, int steps) {
+  sim.setThreadCount(threads);
+  sim.step();  // warm the arena's threads and caches
+  auto t0 = std::chrono::steady_clock::now();
+  sim.run(static_cast<std::uint64_t>(steps));
+  return seconds(t0);
+}
+
+void runFramework(const FrameworkArgs& args) {
+  nlohmann::json out;
+  out["benchmark"] = "framework";
+  out["agents"] = args.agents;
+  out["k"] = args.k;
+  out["steps"] = args.steps;
+  out["threads"] = args.threads;
+
+  {
+    framework::Simulation sim(benchModel(args, false), {.seed = args.seed, .threads = args.threads});
+    sim.initialise();
+    double t1 = timeSteps(sim, 1, args.steps);
+    double tn = timeSteps(sim, args.threads, args.steps);
+    double agentSteps = static_cast<double>(args.agents) * args.steps;
+    out["agent_steps_per_s"] = agentSteps / tn;
+    out["agent_steps_per_s_1_thread"] = agentSteps / t1;
+    out["step_s"] = tn / args.steps;
+    out["parallel_speedup"] = t1 / tn;
+  }
+  {
+    framework::Simulation sim(benchModel(args, true), {.seed = args.seed, .threads = args.threads});
+    sim.initialise();  // places the agents and builds the network once
+    auto t0 = std::chrono::steady_clock::now();
+    sim.rebuildGraph("proximity");
+    out["knn_network_s"] = seconds(t0);
+    out["knn_edges"] = sim.graph("proximity").edgeCount();
+  }
+  std::cout << out.dump(2) << std::endl;
+}
+
+}  // namespace
+
+void registerFramework(CLI::App& app) {
+  auto args = std::make_shared<FrameworkArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "framework", "agent runtime: agent-steps/s, kNN network build time, parallel speed-up");
+  cmd->add_option("--agents", args->agents, "number of agents")->capture_default_str();
+  cmd->add_option("--k", args->k, "neighbours in the proximity network")->capture_default_str();
+  cmd->add_option("--steps", args->steps, "timed steps per thread count")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "threads of the parallel run")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "random seed")->capture_default_str();
+  cmd->callback([args] { runFramework(*args); });
+}
+
+}  // namespace bench
