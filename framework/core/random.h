@@ -23,9 +23,7 @@ constexpr std::uint64_t hashKey(std::uint64_t a, Rest... rest) {
 }
 
 // Uniform float in [0, 1) from the top 24 bits of a 64-bit hash.
-constexpr float toUnitFloat(std::uint64_t h) {
-  return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
-}
+constexpr float toUnitFloat(std::uint64_t h) { return static_cast<float>(h >> 40) * (1.0f / 16777216.0f); }
 // Uniform double in [0, 1) from the top 53 bits.
 constexpr double toUnitDouble(std::uint64_t h) {
   return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
@@ -36,8 +34,7 @@ constexpr double toUnitDouble(std::uint64_t h) {
 // creates one per pixel sample, per photon, or per agent and step.
 class CounterRng {
  public:
-  constexpr CounterRng(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0,
-                       std::uint64_t c = 0)
+  constexpr CounterRng(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0)
       : key_(hashKey(seed, a, b, c)) {}
 
   constexpr std::uint64_t nextU64() { return mix64(key_ ^ mix64(++dimension_)); }

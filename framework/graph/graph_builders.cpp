@@ -7,10 +7,9 @@
 
 namespace framework {
 
-std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids,
-                                     std::size_t k, bool directed) {
-  if (ids.size() != index.size())
-    throw std::invalid_argument("buildKnnEdges: index and ids differ in size");
+std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids, std::size_t k,
+                                     bool directed) {
+  if (ids.size() != index.size()) throw std::invalid_argument("buildKnnEdges: index and ids differ in size");
   std::size_t row = 0;
   std::vector<float> d2;
   std::vector<std::uint32_t> table = index.kNearestOfEach(k, row, &d2);
@@ -33,8 +32,7 @@ std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const 
   return edges;
 }
 
-std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids,
-                                       std::span<const std::int64_t> group,
+std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids, std::span<const std::int64_t> group,
                                        std::span<const double> order) {
   if (group.size() != ids.size() || order.size() != ids.size())
     throw std::invalid_argument("buildChainEdges: keys and ids differ in size");

@@ -14,12 +14,11 @@ namespace framework {
 
 // Edges i -> j for each of i's k nearest other agents (weight: distance). For an undirected
 // network the pair {i, j} appears once, when either is among the other's k nearest.
-std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids,
-                                     std::size_t k, bool directed);
+std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids, std::size_t k,
+                                     bool directed);
 
 // Agents with equal group key, sorted by (order key, id), linked one after the next.
-std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids,
-                                       std::span<const std::int64_t> group,
+std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids, std::span<const std::int64_t> group,
                                        std::span<const double> order);
 
 }  // namespace framework

@@ -1,13 +1,13 @@
 #include "framework/graph/mailbox.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <stdexcept>
-#include <tbb/parallel_for.h>
 
 namespace framework {
 
-MessageWriter Outbox::start(std::uint32_t sender, std::uint64_t order,
-                            const MessageLayout& layout) {
+MessageWriter Outbox::start(std::uint32_t sender, std::uint64_t order, const MessageLayout& layout) {
   std::size_t offset = payload_.size();
   payload_.resize(offset + layout.recordSize());
   layout.initialise(payload_.data() + offset);
@@ -39,7 +39,8 @@ void Mailbox::deliver(const MessageGraph& graph, std::span<const AgentId> ids,
   };
   std::vector<Sent> sent;
   for (const Outbox* box : outboxes)
-    for (const auto& e : box->entries()) sent.push_back({e.sender, e.order, box->payload().data() + e.offset});
+    for (const auto& e : box->entries())
+      sent.push_back({e.sender, e.order, box->payload().data() + e.offset});
   std::sort(sent.begin(), sent.end(), [](const Sent& a, const Sent& b) {
     return a.sender != b.sender ? a.sender < b.sender : a.order < b.order;
   });
@@ -88,8 +89,7 @@ void Mailbox::remap(const std::vector<std::uint32_t>* survivors, std::size_t bor
     std::vector<Delivered> entries;
     offsets.reserve(survivors->size() + born + 1);
     for (std::uint32_t old : *survivors) {
-      for (std::uint32_t i = offsets_[old]; i < offsets_[old + 1]; ++i)
-        entries.push_back(entries_[i]);
+      for (std::uint32_t i = offsets_[old]; i < offsets_[old + 1]; ++i) entries.push_back(entries_[i]);
       offsets.push_back(static_cast<std::uint32_t>(entries.size()));
     }
     offsets_ = std::move(offsets);

@@ -48,7 +48,7 @@ class Mailbox {
     return MessageView(d.sender, payloads_.data() + d.message * layout_.recordSize(), &layout_);
   }
   std::size_t delivered() const { return entries_.size(); }  // in all inboxes
-  std::size_t sent() const { return sentCount_; }             // messages (not copies) sent
+  std::size_t sent() const { return sentCount_; }            // messages (not copies) sent
 
   // Replaces the inboxes by the messages in `outboxes`, routed along `graph` (bound to the
   // population whose ids are `ids`). Parallel over receivers; deterministic.

@@ -5,8 +5,7 @@
 
 namespace framework {
 
-MessageGraph::MessageGraph(const MessageGraphDescription& description)
-    : description_(&description) {}
+MessageGraph::MessageGraph(const MessageGraphDescription& description) : description_(&description) {}
 
 void MessageGraph::normalise() const {
   if (sorted_) return;
@@ -25,8 +24,7 @@ void MessageGraph::setEdges(std::vector<GraphEdge> edges) {
 
 void MessageGraph::addEdge(AgentId from, AgentId to, float weight) {
   if (from == to)
-    throw std::invalid_argument("message graph '" + name() + "': self loop on agent " +
-                                from.toString());
+    throw std::invalid_argument("message graph '" + name() + "': self loop on agent " + from.toString());
   if (!from.valid() || !to.valid())
     throw std::invalid_argument("message graph '" + name() + "': edge with an invalid id");
   if (!directed() && to < from) std::swap(from, to);
@@ -53,8 +51,7 @@ void MessageGraph::bind(std::span<const AgentId> ids) {
   normalise();
   // Ids are ascending; when they are also consecutive (no deaths yet) an id's index is a
   // subtraction, otherwise a binary search.
-  const bool dense =
-      !ids.empty() && ids.back().value() - ids.front().value() + 1 == ids.size();
+  const bool dense = !ids.empty() && ids.back().value() - ids.front().value() + 1 == ids.size();
   auto indexOf = [&](AgentId id) -> std::int64_t {
     if (dense) {
       if (id < ids.front() || ids.back() < id) return -1;

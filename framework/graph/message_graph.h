@@ -28,9 +28,8 @@ struct EdgeWeight {
 
 class MessageGraph {
  public:
-  using Csr = boost::compressed_sparse_row_graph<boost::bidirectionalS, boost::no_property,
-                                                 EdgeWeight, boost::no_property, std::uint32_t,
-                                                 std::uint32_t>;
+  using Csr = boost::compressed_sparse_row_graph<boost::bidirectionalS, boost::no_property, EdgeWeight,
+                                                 boost::no_property, std::uint32_t, std::uint32_t>;
 
   explicit MessageGraph(const MessageGraphDescription& description);
 

@@ -1,11 +1,12 @@
 #include "framework/graph/spatial_index.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <flann/flann.hpp>
 #include <limits>
 #include <stdexcept>
-#include <tbb/parallel_for.h>
 
 namespace framework {
 
@@ -32,8 +33,7 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& p) {
   };
   std::vector<std::uint64_t> keys(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    std::uint32_t code = spreadBits(cell(p[i].x, lo.x, hi.x)) |
-                         (spreadBits(cell(p[i].y, lo.y, hi.y)) << 1) |
+    std::uint32_t code = spreadBits(cell(p[i].x, lo.x, hi.x)) | (spreadBits(cell(p[i].y, lo.y, hi.y)) << 1) |
                          (spreadBits(cell(p[i].z, lo.z, hi.z)) << 2);
     keys[i] = (std::uint64_t{code} << 32) | i;
   }
@@ -86,14 +86,12 @@ std::vector<SpatialIndex::Neighbour> SpatialIndex::kNearest(const Vec3& q, std::
   std::size_t n = std::min(result.size(), k);
   result.copy(indices.data(), dists.data(), n, true);
   out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    out.push_back({static_cast<std::uint32_t>(indices[i]), dists[i]});
+  for (std::size_t i = 0; i < n; ++i) out.push_back({static_cast<std::uint32_t>(indices[i]), dists[i]});
   order(out);
   return out;
 }
 
-std::vector<SpatialIndex::Neighbour> SpatialIndex::withinRadius(const Vec3& q,
-                                                                float radius) const {
+std::vector<SpatialIndex::Neighbour> SpatialIndex::withinRadius(const Vec3& q, float radius) const {
   std::vector<Neighbour> out;
   if (points_.empty() || !(radius >= 0)) return out;
   // FLANN keeps points with distance strictly below its bound; the next float above r^2 makes
@@ -107,8 +105,7 @@ std::vector<SpatialIndex::Neighbour> SpatialIndex::withinRadius(const Vec3& q,
   std::vector<float> dists(n);
   result.copy(indices.data(), dists.data(), n, true);
   out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    out.push_back({static_cast<std::uint32_t>(indices[i]), dists[i]});
+  for (std::size_t i = 0; i < n; ++i) out.push_back({static_cast<std::uint32_t>(indices[i]), dists[i]});
   order(out);
   return out;
 }

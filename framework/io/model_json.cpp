@@ -43,9 +43,8 @@ void readAgent(ModelDescription& model, const json::Node& a) {
   AgentDescription* agent = nullptr;
   declare(a.at("name"), [&] { agent = &model.newAgent(name); });
   if (auto vars = a.find("variables"))
-    readVariables(*vars, [&](const std::string& n, ValueType t, const Value& v) {
-      agent->newVariable(n, t, v);
-    });
+    readVariables(*vars,
+                  [&](const std::string& n, ValueType t, const Value& v) { agent->newVariable(n, t, v); });
   if (auto sensors = a.find("sensors"))
     for (const auto& s : sensors->elements()) {
       std::string kind = s.at("kind").string();
@@ -84,9 +83,8 @@ void readGraph(ModelDescription& model, const json::Node& g) {
     declare(*r, [&] { graph->setRebuild(rebuild); });
   }
   if (auto fields = g.find("fields"))
-    readVariables(*fields, [&](const std::string& n, ValueType t, const Value& v) {
-      graph->newField(n, t, v);
-    });
+    readVariables(*fields,
+                  [&](const std::string& n, ValueType t, const Value& v) { graph->newField(n, t, v); });
 }
 
 // First pass: the behaviour and everything except its dependencies (which may name behaviours
@@ -98,8 +96,7 @@ void readBehaviour(ModelDescription& model, const json::Node& b) {
   BehaviourDescription* d = nullptr;
   declare(b.at("function"), [&] { d = &model.newBehaviour(agent, name, function); });
   if (auto phase = b.find("phase"))
-    d->setPhase(phase->oneOf({"init", "step"}) == "init" ? BehaviourPhase::Init
-                                                           : BehaviourPhase::Step);
+    d->setPhase(phase->oneOf({"init", "step"}) == "init" ? BehaviourPhase::Init : BehaviourPhase::Step);
   if (auto p = b.find("parameters")) {
     if (!p->isObject()) p->fail("expected an object, the behaviour's parameters");
     // Not marked read here: the behaviour's factory reads them, through the same strict reader
@@ -130,14 +127,19 @@ void readBehaviour(ModelDescription& model, const json::Node& b) {
 
 Value readValue(const json::Node& node, ValueType type) {
   switch (type) {
-    case ValueType::Float: return static_cast<float>(node.number());
-    case ValueType::Double: return node.number();
+    case ValueType::Float:
+      return static_cast<float>(node.number());
+    case ValueType::Double:
+      return node.number();
     case ValueType::Int32:
       return static_cast<std::int32_t>(node.integerInRange(std::numeric_limits<std::int32_t>::min(),
                                                            std::numeric_limits<std::int32_t>::max()));
-    case ValueType::Int64: return node.integer();
-    case ValueType::UInt8: return static_cast<std::uint8_t>(node.integerInRange(0, 255));
-    case ValueType::Bool: return node.boolean();
+    case ValueType::Int64:
+      return node.integer();
+    case ValueType::UInt8:
+      return static_cast<std::uint8_t>(node.integerInRange(0, 255));
+    case ValueType::Bool:
+      return node.boolean();
     case ValueType::Vec3: {
       auto v = node.numbers(3);
       return Vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));

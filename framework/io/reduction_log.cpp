@@ -39,12 +39,22 @@ std::vector<double> ReductionLog::row(const Simulation& sim) {
       };
       auto id = [](auto x) { return x; };
       switch (a.variables()[v].type) {
-        case ValueType::Float: r.push_back(mean(pop.column<float>(c), id)); break;
-        case ValueType::Double: r.push_back(mean(pop.column<double>(c), id)); break;
-        case ValueType::Int32: r.push_back(mean(pop.column<std::int32_t>(c), id)); break;
-        case ValueType::Int64: r.push_back(mean(pop.column<std::int64_t>(c), id)); break;
+        case ValueType::Float:
+          r.push_back(mean(pop.column<float>(c), id));
+          break;
+        case ValueType::Double:
+          r.push_back(mean(pop.column<double>(c), id));
+          break;
+        case ValueType::Int32:
+          r.push_back(mean(pop.column<std::int32_t>(c), id));
+          break;
+        case ValueType::Int64:
+          r.push_back(mean(pop.column<std::int64_t>(c), id));
+          break;
         case ValueType::UInt8:
-        case ValueType::Bool: r.push_back(mean(pop.column<std::uint8_t>(c), id)); break;
+        case ValueType::Bool:
+          r.push_back(mean(pop.column<std::uint8_t>(c), id));
+          break;
         case ValueType::Vec3: {
           auto col = pop.column<Vec3>(c);
           r.push_back(mean(col, [](const Vec3& p) { return p.x; }));

@@ -17,8 +17,7 @@ void writeSnapshotJson(const Simulation& sim, const std::string& path);
 
 // Vertices are the agents of `agentType` at their position variable, with the id and every
 // other variable as properties; with `graph`, its edges become PLY edge elements.
-std::string agentsPly(const Simulation& sim, const std::string& agentType,
-                      const std::string& graph = "");
+std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graph = "");
 void writeAgentsPly(const Simulation& sim, const std::string& agentType, const std::string& path,
                     const std::string& graph = "");
 // Vertices are the sensors of `agentType`, with kind, owner id and value as properties.

@@ -16,13 +16,18 @@ void put(std::string& out, T x) {
 
 const char* plyType(ValueType t) {
   switch (t) {
-    case ValueType::Float: return "float";
+    case ValueType::Float:
+      return "float";
     case ValueType::Double:
-    case ValueType::Int64: return "double";  // PLY has no 64-bit integers
-    case ValueType::Int32: return "int";
+    case ValueType::Int64:
+      return "double";  // PLY has no 64-bit integers
+    case ValueType::Int32:
+      return "int";
     case ValueType::UInt8:
-    case ValueType::Bool: return "uchar";
-    case ValueType::Vec3: return "float";
+    case ValueType::Bool:
+      return "uchar";
+    case ValueType::Vec3:
+      return "float";
   }
   return "float";
 }
@@ -51,8 +56,7 @@ void putValue(std::string& out, const Value& v) {
 }
 }  // namespace
 
-std::string agentsPly(const Simulation& sim, const std::string& agentType,
-                      const std::string& graphName) {
+std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graphName) {
   const AgentPopulation& pop = sim.population(agentType);
   const AgentDescription& type = pop.description();
   std::string position = type.positionVariable();
@@ -61,8 +65,8 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType,
   int posIndex = type.variableIndex(position);
   const MessageGraph* graph = graphName.empty() ? nullptr : &sim.graph(graphName);
   if (graph && graph->description().agentType() != agentType)
-    throw std::logic_error("PLY export: graph '" + graphName + "' does not connect '" +
-                           agentType + "' agents");
+    throw std::logic_error("PLY export: graph '" + graphName + "' does not connect '" + agentType +
+                           "' agents");
 
   std::string out = "ply\nformat ascii 1.0\ncomment model " + sim.model().name() + " step " +
                     std::to_string(sim.stepCount()) + " agents " + agentType + "\n";
@@ -82,8 +86,7 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType,
       auto a = pop.indexOf(e.from), b = pop.indexOf(e.to);
       if (a && b) edges.emplace_back(*a, *b);
     }
-    out += "element edge " + std::to_string(edges.size()) +
-           "\nproperty int vertex1\nproperty int vertex2\n";
+    out += "element edge " + std::to_string(edges.size()) + "\nproperty int vertex1\nproperty int vertex2\n";
   }
   out += "end_header\n";
   for (std::size_t i = 0; i < pop.size(); ++i) {
@@ -112,11 +115,11 @@ std::string sensorsPly(const Simulation& sim, const std::string& agentType) {
   std::string out = "ply\nformat ascii 1.0\ncomment model " + sim.model().name() + " step " +
                     std::to_string(sim.stepCount()) + " sensors of " + agentType + "\n";
   for (std::size_t k = 0; k < pop.description().sensorKinds().size(); ++k)
-    out += "comment kind " + std::to_string(k) + " " + pop.description().sensorKinds()[k].name +
-           "\n";
+    out += "comment kind " + std::to_string(k) + " " + pop.description().sensorKinds()[k].name + "\n";
   out += "element vertex " + std::to_string(s.size()) + "\n";
-  out += "property float x\nproperty float y\nproperty float z\nproperty ushort kind\n"
-         "property double owner\nproperty float value\nend_header\n";
+  out +=
+      "property float x\nproperty float y\nproperty float z\nproperty ushort kind\n"
+      "property double owner\nproperty float value\nend_header\n";
   for (std::size_t j = 0; j < s.size(); ++j) {
     putValue(out, s.positions()[j]);
     out += ' ';
@@ -135,8 +138,7 @@ void writeAgentsPly(const Simulation& sim, const std::string& agentType, const s
   writeTextFile(path, agentsPly(sim, agentType, graph));
 }
 
-void writeSensorsPly(const Simulation& sim, const std::string& agentType,
-                     const std::string& path) {
+void writeSensorsPly(const Simulation& sim, const std::string& agentType, const std::string& path) {
   writeTextFile(path, sensorsPly(sim, agentType));
 }
 

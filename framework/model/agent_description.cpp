@@ -23,20 +23,18 @@ void AgentDescription::fail(const std::string& message) const {
   throw ModelError("agent '" + name_ + "': " + message);
 }
 
-AgentDescription& AgentDescription::newVariable(const std::string& name, ValueType type,
-                                                Value initial) {
+AgentDescription& AgentDescription::newVariable(const std::string& name, ValueType type, Value initial) {
   if (!isIdentifier(name)) fail("invalid variable name '" + name + "'");
   if (name == "id") fail("variable name 'id' is reserved for the agent id");
   if (findVariable(name)) fail("duplicate variable '" + name + "'");
   if (typeOf(initial) != type)
-    fail("variable '" + name + "' is declared " + std::string(typeName(type)) +
-         " but its default is " + std::string(typeName(typeOf(initial))));
+    fail("variable '" + name + "' is declared " + std::string(typeName(type)) + " but its default is " +
+         std::string(typeName(typeOf(initial))));
   variables_.push_back({name, type, initial});
   return *this;
 }
 
-AgentDescription& AgentDescription::newSensorKind(const std::string& kind,
-                                                  nlohmann::json parameters) {
+AgentDescription& AgentDescription::newSensorKind(const std::string& kind, nlohmann::json parameters) {
   if (!isIdentifier(kind)) fail("invalid sensor kind name '" + kind + "'");
   if (sensorKindIndex(kind) >= 0) fail("duplicate sensor kind '" + kind + "'");
   if (sensorKinds_.size() >= 65535) fail("too many sensor kinds");
@@ -58,8 +56,7 @@ AgentDescription& AgentDescription::setInitialCount(std::size_t count) {
   return *this;
 }
 
-BehaviourDescription& AgentDescription::newBehaviour(const std::string& name,
-                                                     const std::string& function) {
+BehaviourDescription& AgentDescription::newBehaviour(const std::string& name, const std::string& function) {
   return model_->newBehaviour(name_, name, function);
 }
 

@@ -12,8 +12,8 @@ bool contains(const std::vector<std::string>& list, const std::string& s) {
 }
 }  // namespace
 
-BehaviourDescription::BehaviourDescription(ModelDescription* model, std::string agentType,
-                                           std::string name, std::string function)
+BehaviourDescription::BehaviourDescription(ModelDescription* model, std::string agentType, std::string name,
+                                           std::string function)
     : model_(model),
       agentType_(std::move(agentType)),
       name_(std::move(name)),
@@ -41,8 +41,7 @@ void BehaviourDescription::requireGraph(const std::string& graph, const char* ve
          g->agentType() + "'");
 }
 
-BehaviourDescription& BehaviourDescription::setParameters(nlohmann::json parameters,
-                                                          ParameterOrigin origin) {
+BehaviourDescription& BehaviourDescription::setParameters(nlohmann::json parameters, ParameterOrigin origin) {
   if (!parameters.is_object()) fail("parameters must be a JSON object");
   parameters_ = std::move(parameters);
   if (origin.file.empty()) origin.file = "<c++>";
@@ -51,8 +50,7 @@ BehaviourDescription& BehaviourDescription::setParameters(nlohmann::json paramet
 }
 
 BehaviourDescription& BehaviourDescription::setPhase(BehaviourPhase phase) {
-  if (phase == BehaviourPhase::Init && (!dependsOn_.empty() || !inputs_.empty() ||
-                                        !outputs_.empty()))
+  if (phase == BehaviourPhase::Init && (!dependsOn_.empty() || !inputs_.empty() || !outputs_.empty()))
     fail("an init behaviour cannot have dependencies or messages");
   phase_ = phase;
   return *this;
@@ -140,8 +138,6 @@ bool BehaviourDescription::canWrite(const std::string& v) const { return contain
 bool BehaviourDescription::canReadSensors(const std::string& k) const {
   return contains(readsSensors_, k) || contains(writesSensors_, k);
 }
-bool BehaviourDescription::canWriteSensors(const std::string& k) const {
-  return contains(writesSensors_, k);
-}
+bool BehaviourDescription::canWriteSensors(const std::string& k) const { return contains(writesSensors_, k); }
 
 }  // namespace framework

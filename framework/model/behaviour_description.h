@@ -75,8 +75,8 @@ class BehaviourDescription {
   nlohmann::json parameters_ = nlohmann::json::object();
   ParameterOrigin origin_{"<c++>", ""};
   BehaviourPhase phase_ = BehaviourPhase::Step;
-  std::vector<std::string> reads_, writes_, readsSensors_, writesSensors_, inputs_, outputs_,
-      births_, dependsOn_;
+  std::vector<std::string> reads_, writes_, readsSensors_, writesSensors_, inputs_, outputs_, births_,
+      dependsOn_;
   bool allowDeath_ = false;
 };
 

@@ -25,8 +25,7 @@ BehaviourRegistry& BehaviourRegistry::merge(const BehaviourRegistry& other) {
 const BehaviourFactory& BehaviourRegistry::factory(const std::string& name) const {
   auto it = factories_.find(name);
   if (it == factories_.end())
-    throw ModelError("unknown behaviour function '" + name + "' (registered: " + namesText() +
-                     ")");
+    throw ModelError("unknown behaviour function '" + name + "' (registered: " + namesText() + ")");
   return it->second;
 }
 

@@ -27,13 +27,13 @@ MessageGraphDescription& MessageGraphDescription::setRebuild(GraphRebuild rebuil
   return *this;
 }
 
-MessageGraphDescription& MessageGraphDescription::newField(const std::string& name,
-                                                           ValueType type, Value initial) {
+MessageGraphDescription& MessageGraphDescription::newField(const std::string& name, ValueType type,
+                                                           Value initial) {
   if (name.empty()) fail("empty field name");
   if (fieldIndex(name) >= 0) fail("duplicate message field '" + name + "'");
   if (typeOf(initial) != type)
-    fail("field '" + name + "' is declared " + std::string(typeName(type)) +
-         " but its default is " + std::string(typeName(typeOf(initial))));
+    fail("field '" + name + "' is declared " + std::string(typeName(type)) + " but its default is " +
+         std::string(typeName(typeOf(initial))));
   fields_.push_back({name, type, initial});
   return *this;
 }
@@ -46,9 +46,12 @@ int MessageGraphDescription::fieldIndex(const std::string& name) const {
 
 std::string_view topologyName(GraphTopology t) {
   switch (t) {
-    case GraphTopology::Knn: return "knn";
-    case GraphTopology::Chain: return "chain";
-    case GraphTopology::Custom: return "custom";
+    case GraphTopology::Knn:
+      return "knn";
+    case GraphTopology::Chain:
+      return "chain";
+    case GraphTopology::Custom:
+      return "custom";
   }
   return "?";
 }

@@ -69,18 +69,15 @@ int ModelDescription::agentIndex(const std::string& name) const {
   return -1;
 }
 
-void ModelDescription::requireNewGraphName(const std::string& name,
-                                           const std::string& agentType) const {
+void ModelDescription::requireNewGraphName(const std::string& name, const std::string& agentType) const {
   if (name.empty()) fail("empty message graph name");
   if (findGraph(name)) fail("duplicate message graph '" + name + "'");
   if (!findAgent(agentType))
     fail("message graph '" + name + "' connects unknown agent type '" + agentType + "'");
 }
 
-MessageGraphDescription& ModelDescription::newKnnGraph(const std::string& name,
-                                                       const std::string& agentType,
-                                                       std::size_t k,
-                                                       const std::string& positionVariable) {
+MessageGraphDescription& ModelDescription::newKnnGraph(const std::string& name, const std::string& agentType,
+                                                       std::size_t k, const std::string& positionVariable) {
   requireNewGraphName(name, agentType);
   const AgentDescription& a = agent(agentType);
   std::string position = positionVariable.empty() ? a.positionVariable() : positionVariable;
@@ -138,19 +135,16 @@ int ModelDescription::graphIndex(const std::string& name) const {
   return -1;
 }
 
-BehaviourDescription& ModelDescription::newBehaviour(const std::string& agentType,
-                                                     const std::string& name,
+BehaviourDescription& ModelDescription::newBehaviour(const std::string& agentType, const std::string& name,
                                                      const std::string& function) {
   if (name.empty()) fail("empty behaviour name");
   if (!findAgent(agentType))
     fail("behaviour '" + name + "' belongs to unknown agent type '" + agentType + "'");
   if (findBehaviour(name))
-    throw ModelError("behaviour '" + name + "' of agent '" + agentType +
-                     "': duplicate behaviour name");
+    throw ModelError("behaviour '" + name + "' of agent '" + agentType + "': duplicate behaviour name");
   if (!registry_.contains(function))
-    throw ModelError("behaviour '" + name + "' of agent '" + agentType +
-                     "': unknown behaviour function '" + function +
-                     "' (registered: " + registry_.namesText() + ")");
+    throw ModelError("behaviour '" + name + "' of agent '" + agentType + "': unknown behaviour function '" +
+                     function + "' (registered: " + registry_.namesText() + ")");
   behaviours_.emplace_back(this, agentType, name, function);
   return behaviours_.back();
 }

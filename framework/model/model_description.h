@@ -22,8 +22,11 @@ class ModelDescription {
   explicit ModelDescription(std::string name, BehaviourRegistry registry = {});
   ModelDescription(const ModelDescription& other);
   ModelDescription& operator=(const ModelDescription& other);
-  ModelDescription(ModelDescription&& other) : ModelDescription(static_cast<const ModelDescription&>(other)) {}
-  ModelDescription& operator=(ModelDescription&& other) { return *this = static_cast<const ModelDescription&>(other); }
+  ModelDescription(ModelDescription&& other)
+      : ModelDescription(static_cast<const ModelDescription&>(other)) {}
+  ModelDescription& operator=(ModelDescription&& other) {
+    return *this = static_cast<const ModelDescription&>(other);
+  }
 
   const std::string& name() const { return name_; }
   BehaviourRegistry& registry() { return registry_; }
@@ -38,13 +41,12 @@ class ModelDescription {
   const std::deque<AgentDescription>& agents() const { return agents_; }
 
   // Message graphs.
-  MessageGraphDescription& newKnnGraph(const std::string& name, const std::string& agentType,
-                                       std::size_t k, const std::string& positionVariable = "");
+  MessageGraphDescription& newKnnGraph(const std::string& name, const std::string& agentType, std::size_t k,
+                                       const std::string& positionVariable = "");
   // Chains: agents with equal `groupVariable` (an integer) are linked in increasing order of
   // `orderVariable` (ties broken by id): the light path of one cast, a supply chain.
   MessageGraphDescription& newChainGraph(const std::string& name, const std::string& agentType,
-                                         const std::string& groupVariable,
-                                         const std::string& orderVariable);
+                                         const std::string& groupVariable, const std::string& orderVariable);
   MessageGraphDescription& newCustomGraph(const std::string& name, const std::string& agentType);
   const MessageGraphDescription* findGraph(const std::string& name) const;
   MessageGraphDescription& graph(const std::string& name);  // throws ModelError when absent

@@ -56,8 +56,8 @@ std::vector<std::vector<std::string>> ModelDescription::executionLayers() const 
                          "must be in one)");
       for (const auto& dep : b.dependencies())
         if (layerOf.at(dep) >= it->second)
-          throw ModelError("behaviour '" + b.name() + "' of agent '" + b.agentType() +
-                           "': depends on '" + dep + "', which is not in an earlier layer");
+          throw ModelError("behaviour '" + b.name() + "' of agent '" + b.agentType() + "': depends on '" +
+                           dep + "', which is not in an earlier layer");
     }
     return layers_;
   }
@@ -99,8 +99,8 @@ void ModelDescription::validate() const {
         if (out == g.name()) sent = true;
     }
     if (receiver && !sent)
-      throw ModelError("behaviour '" + receiver->name() + "' of agent '" +
-                       receiver->agentType() + "': receives from message graph '" + g.name() +
+      throw ModelError("behaviour '" + receiver->name() + "' of agent '" + receiver->agentType() +
+                       "': receives from message graph '" + g.name() +
                        "', but no behaviour sends on it (unbound message)");
   }
 
@@ -123,9 +123,8 @@ void ModelDescription::validate() const {
         if (what.empty()) what = conflict(b, a);
         if (!what.empty())
           throw ModelError("behaviours '" + a.name() + "' and '" + b.name() +
-                           "' run in the same layer over agent '" + a.agentType() +
-                           "' and both touch " + what +
-                           ", one writing it; order them with dependsOn or layers");
+                           "' run in the same layer over agent '" + a.agentType() + "' and both touch " +
+                           what + ", one writing it; order them with dependsOn or layers");
       }
 }
 

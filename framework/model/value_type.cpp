@@ -19,13 +19,19 @@ std::optional<ValueType> parseTypeName(std::string_view s) {
 
 std::size_t storageSize(ValueType t) {
   switch (t) {
-    case ValueType::Float: return sizeof(float);
-    case ValueType::Double: return sizeof(double);
-    case ValueType::Int32: return sizeof(std::int32_t);
-    case ValueType::Int64: return sizeof(std::int64_t);
+    case ValueType::Float:
+      return sizeof(float);
+    case ValueType::Double:
+      return sizeof(double);
+    case ValueType::Int32:
+      return sizeof(std::int32_t);
+    case ValueType::Int64:
+      return sizeof(std::int64_t);
     case ValueType::UInt8:
-    case ValueType::Bool: return 1;
-    case ValueType::Vec3: return sizeof(Vec3);
+    case ValueType::Bool:
+      return 1;
+    case ValueType::Vec3:
+      return sizeof(Vec3);
   }
   return 0;
 }
@@ -34,13 +40,20 @@ ValueType typeOf(const Value& v) { return static_cast<ValueType>(v.index()); }
 
 Value defaultValue(ValueType t) {
   switch (t) {
-    case ValueType::Float: return 0.0f;
-    case ValueType::Double: return 0.0;
-    case ValueType::Int32: return std::int32_t{0};
-    case ValueType::Int64: return std::int64_t{0};
-    case ValueType::UInt8: return std::uint8_t{0};
-    case ValueType::Bool: return false;
-    case ValueType::Vec3: return Vec3{};
+    case ValueType::Float:
+      return 0.0f;
+    case ValueType::Double:
+      return 0.0;
+    case ValueType::Int32:
+      return std::int32_t{0};
+    case ValueType::Int64:
+      return std::int64_t{0};
+    case ValueType::UInt8:
+      return std::uint8_t{0};
+    case ValueType::Bool:
+      return false;
+    case ValueType::Vec3:
+      return Vec3{};
   }
   return 0.0f;
 }

@@ -39,13 +39,34 @@ double toDouble(const Value& v);  // scalars only; vec3 gives its x
 // The C++ type a ValueType is declared with, and the type it is stored as.
 template <typename T>
 struct ValueTypeOf;
-template <> struct ValueTypeOf<float> { static constexpr ValueType value = ValueType::Float; };
-template <> struct ValueTypeOf<double> { static constexpr ValueType value = ValueType::Double; };
-template <> struct ValueTypeOf<std::int32_t> { static constexpr ValueType value = ValueType::Int32; };
-template <> struct ValueTypeOf<std::int64_t> { static constexpr ValueType value = ValueType::Int64; };
-template <> struct ValueTypeOf<std::uint8_t> { static constexpr ValueType value = ValueType::UInt8; };
-template <> struct ValueTypeOf<bool> { static constexpr ValueType value = ValueType::Bool; };
-template <> struct ValueTypeOf<Vec3> { static constexpr ValueType value = ValueType::Vec3; };
+template <>
+struct ValueTypeOf<float> {
+  static constexpr ValueType value = ValueType::Float;
+};
+template <>
+struct ValueTypeOf<double> {
+  static constexpr ValueType value = ValueType::Double;
+};
+template <>
+struct ValueTypeOf<std::int32_t> {
+  static constexpr ValueType value = ValueType::Int32;
+};
+template <>
+struct ValueTypeOf<std::int64_t> {
+  static constexpr ValueType value = ValueType::Int64;
+};
+template <>
+struct ValueTypeOf<std::uint8_t> {
+  static constexpr ValueType value = ValueType::UInt8;
+};
+template <>
+struct ValueTypeOf<bool> {
+  static constexpr ValueType value = ValueType::Bool;
+};
+template <>
+struct ValueTypeOf<Vec3> {
+  static constexpr ValueType value = ValueType::Vec3;
+};
 
 template <typename T>
 using StorageOf = std::conditional_t<std::is_same_v<T, bool>, std::uint8_t, T>;

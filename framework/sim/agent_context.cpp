@@ -6,8 +6,7 @@
 
 namespace framework {
 
-AgentContext::AgentContext(Simulation& sim, const BoundBehaviour& behaviour,
-                           ThreadScratch& scratch)
+AgentContext::AgentContext(Simulation& sim, const BoundBehaviour& behaviour, ThreadScratch& scratch)
     : sim_(&sim),
       behaviour_(&behaviour),
       scratch_(&scratch),
@@ -26,23 +25,19 @@ void AgentContext::bind(std::size_t index) {
 }
 
 void AgentContext::failAccess(const char* verb, const std::string& variable) const {
-  throw std::logic_error("behaviour '" + behaviour().name() + "' of agent '" +
-                         behaviour().agentType() + "': " + verb + " variable '" + variable +
-                         "' without declaring it");
+  throw std::logic_error("behaviour '" + behaviour().name() + "' of agent '" + behaviour().agentType() +
+                         "': " + verb + " variable '" + variable + "' without declaring it");
 }
 
-void AgentContext::failType(const std::string& variable, ValueType declared,
-                            ValueType asked) const {
-  throw std::logic_error("behaviour '" + behaviour().name() + "' of agent '" +
-                         behaviour().agentType() + "': variable '" + variable + "' is " +
-                         std::string(typeName(declared)) + ", not " +
+void AgentContext::failType(const std::string& variable, ValueType declared, ValueType asked) const {
+  throw std::logic_error("behaviour '" + behaviour().name() + "' of agent '" + behaviour().agentType() +
+                         "': variable '" + variable + "' is " + std::string(typeName(declared)) + ", not " +
                          std::string(typeName(asked)));
 }
 
 void AgentContext::requirePort(const std::vector<int>& ports, int graph, const char* what) const {
   if (std::find(ports.begin(), ports.end(), graph) == ports.end())
-    throw std::logic_error("behaviour '" + behaviour().name() + "': " + what +
-                           " it did not declare");
+    throw std::logic_error("behaviour '" + behaviour().name() + "': " + what + " it did not declare");
 }
 
 std::size_t AgentContext::sensorCount(SensorKindRef kind) const {
@@ -53,8 +48,7 @@ std::size_t AgentContext::sensorCount(SensorKindRef kind) const {
 }
 
 void AgentContext::setSensorValue(SensorKindRef kind, std::uint32_t s, float value) {
-  if (!kind.writable || s < sensorsBegin() || s >= sensorsEnd() ||
-      sensors_->kinds()[s] != kind.kind)
+  if (!kind.writable || s < sensorsBegin() || s >= sensorsEnd() || sensors_->kinds()[s] != kind.kind)
     throw std::logic_error("behaviour '" + behaviour().name() +
                            "': setSensorValue on a sensor it may not write");
   sensors_->values()[s] = value;
@@ -70,8 +64,7 @@ void AgentContext::addSensor(SensorKindRef kind, Vec3 position, float value) {
 
 void AgentContext::clearSensors(SensorKindRef kind) {
   if (!kind.writable)
-    throw std::logic_error("behaviour '" + behaviour().name() +
-                           "': clears a read-only sensor kind");
+    throw std::logic_error("behaviour '" + behaviour().name() + "': clears a read-only sensor kind");
   std::uint64_t seq = (std::uint64_t{behaviour_->rank} << 32) | sensorEdits_++;
   scratch_->sensorEdits[type_].push_back(
       {static_cast<std::uint32_t>(index_), seq, true, kind.kind, Vec3{}, 0.0f});
@@ -86,15 +79,14 @@ MessageWriter AgentContext::send(MessageOutput out) {
   requirePort(behaviour_->outputs, out.graph, "sends on a message graph");
   std::uint64_t order = (std::uint64_t{behaviour_->rank} << 32) | sends_++;
   return scratch_->outboxes[out.graph].start(static_cast<std::uint32_t>(index_), order,
-                                              sim_->mailboxes_[out.graph].layout());
+                                             sim_->mailboxes_[out.graph].layout());
 }
 
 NewAgent AgentContext::spawn(BirthType type) {
   requirePort(behaviour_->births, type.agentType, "gives birth to an agent type");
   std::uint64_t order = (std::uint64_t{behaviour_->rank} << 32) | births_++;
   scratch_->births.push_back({type.agentType, id_, order, {}});
-  return NewAgent(&scratch_->births, scratch_->births.size() - 1,
-                  &sim_->model().agents()[type.agentType]);
+  return NewAgent(&scratch_->births, scratch_->births.size() - 1, &sim_->model().agents()[type.agentType]);
 }
 
 void AgentContext::die() {

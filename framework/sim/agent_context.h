@@ -27,14 +27,13 @@ class NewAgent {
   template <typename T>
   NewAgent& set(const std::string& variable, T value) {
     int c = type_->variableIndex(variable);
-    if (c < 0)
-      throw std::out_of_range("agent '" + type_->name() + "': no variable '" + variable + "'");
+    if (c < 0) throw std::out_of_range("agent '" + type_->name() + "': no variable '" + variable + "'");
     Value v{value};
     if constexpr (std::is_arithmetic_v<T>)
       if (type_->variables()[c].type == ValueType::Bool) v = Value(value != T{});
     if (typeOf(v) != type_->variables()[c].type)
-      throw std::invalid_argument("agent '" + type_->name() + "': variable '" + variable +
-                                  "' is " + std::string(typeName(type_->variables()[c].type)));
+      throw std::invalid_argument("agent '" + type_->name() + "': variable '" + variable + "' is " +
+                                  std::string(typeName(type_->variables()[c].type)));
     (*births_)[index_].values.emplace_back(c, v);
     return *this;
   }
@@ -145,8 +144,7 @@ class AgentContext {
     failAccess(write ? "writes" : "reads", variable);
   }
   [[noreturn]] void failAccess(const char* verb, const std::string& variable) const;
-  [[noreturn]] void failType(const std::string& variable, ValueType declared,
-                             ValueType asked) const;
+  [[noreturn]] void failType(const std::string& variable, ValueType declared, ValueType asked) const;
   void requirePort(const std::vector<int>& ports, int graph, const char* what) const;
 
   Simulation* sim_;

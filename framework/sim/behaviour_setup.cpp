@@ -4,32 +4,26 @@
 
 namespace framework {
 
-BehaviourSetup::BehaviourSetup(const ModelDescription& model,
-                               const BehaviourDescription& behaviour)
+BehaviourSetup::BehaviourSetup(const ModelDescription& model, const BehaviourDescription& behaviour)
     : model_(&model),
       behaviour_(&behaviour),
       agent_(&model.agent(behaviour.agentType())),
-      parameters_(json::Document::fromValue(behaviour.parameters(),
-                                            behaviour.parameterOrigin().file,
+      parameters_(json::Document::fromValue(behaviour.parameters(), behaviour.parameterOrigin().file,
                                             behaviour.parameterOrigin().path.empty()
-                                                ? "behaviour '" + behaviour.name() +
-                                                      "'.parameters"
+                                                ? "behaviour '" + behaviour.name() + "'.parameters"
                                                 : behaviour.parameterOrigin().path)) {}
 
 void BehaviourSetup::fail(const std::string& message) const {
-  throw ModelError("behaviour '" + behaviour_->name() + "' of agent '" + agent_->name() +
-                   "': " + message);
+  throw ModelError("behaviour '" + behaviour_->name() + "' of agent '" + agent_->name() + "': " + message);
 }
 
 SensorKindRef BehaviourSetup::readSensors(const std::string& kind) const {
-  if (!behaviour_->canReadSensors(kind))
-    fail("reads sensor kind '" + kind + "' without declaring it");
+  if (!behaviour_->canReadSensors(kind)) fail("reads sensor kind '" + kind + "' without declaring it");
   return {static_cast<std::uint16_t>(agent_->sensorKindIndex(kind)), false};
 }
 
 SensorKindRef BehaviourSetup::writeSensors(const std::string& kind) const {
-  if (!behaviour_->canWriteSensors(kind))
-    fail("writes sensor kind '" + kind + "' without declaring it");
+  if (!behaviour_->canWriteSensors(kind)) fail("writes sensor kind '" + kind + "' without declaring it");
   return {static_cast<std::uint16_t>(agent_->sensorKindIndex(kind)), true};
 }
 

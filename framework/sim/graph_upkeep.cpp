@@ -52,8 +52,7 @@ void Simulation::bindGraphs(bool endOfStep) {
     int t = model_->agentIndex(d.agentType());
     bool rebuild = endOfStep && d.rebuild() == GraphRebuild::EveryStep;
     if (rebuild) buildTopology(static_cast<int>(g));
-    if (rebuild || populationChanged_[t] || graphs_[g].dirty())
-      graphs_[g].bind(populations_[t].ids());
+    if (rebuild || populationChanged_[t] || graphs_[g].dirty()) graphs_[g].bind(populations_[t].ids());
   }
   std::fill(populationChanged_.begin(), populationChanged_.end(), false);
 }

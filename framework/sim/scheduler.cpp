@@ -1,7 +1,8 @@
 // The step: behaviours layer by layer, each parallel over its agents; then the step boundary,
 // where every buffered effect is merged in key order (never in thread order).
-#include <algorithm>
 #include <tbb/parallel_for.h>
+
+#include <algorithm>
 
 #include "framework/sim/agent_context.h"
 #include "framework/sim/scratch_pool.h"
@@ -97,8 +98,7 @@ void Simulation::endOfStep(bool inStep) {
       edits.insert(edits.end(), e.begin(), e.end());
       e.clear();
     }
-    if (anyDead || !edits.empty())
-      pop.sensors().update(std::move(edits), anyDead ? &survivors : nullptr, 0);
+    if (anyDead || !edits.empty()) pop.sensors().update(std::move(edits), anyDead ? &survivors : nullptr, 0);
     for (std::size_t g = 0; g < graphs_.size(); ++g)
       if (model_->agentIndex(model_->graphs()[g].agentType()) == static_cast<int>(t))
         mailboxes_[g].remap(anyDead ? &survivors : nullptr, born[t]);

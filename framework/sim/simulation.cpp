@@ -70,9 +70,7 @@ std::size_t Simulation::agentCount() const {
   return n;
 }
 
-AgentId Simulation::addAgent(const std::string& agentType) {
-  return addAgents(agentType, 1).front();
-}
+AgentId Simulation::addAgent(const std::string& agentType) { return addAgents(agentType, 1).front(); }
 
 std::vector<AgentId> Simulation::addAgents(const std::string& agentType, std::size_t count) {
   AgentPopulation& p = population(agentType);
@@ -120,8 +118,7 @@ const SpatialIndex& Simulation::spatialIndex(const std::string& agentType) {
   if (!spatial_[t]) {
     const AgentPopulation& p = populations_[t];
     std::string pos = p.description().positionVariable();
-    if (pos.empty())
-      throw std::logic_error("simulation: agent '" + agentType + "' has no position variable");
+    if (pos.empty()) throw std::logic_error("simulation: agent '" + agentType + "' has no position variable");
     SpatialIndex index;
     inArena([&] { index.build(p.column<Vec3>(pos), p.ids()); });
     spatial_[t] = std::move(index);

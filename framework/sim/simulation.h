@@ -10,12 +10,13 @@
 // Every effect is keyed by agent and merged in key order, and every random number is a function
 // of (seed, agent id, step, behaviour, stream), so results do not depend on the thread count.
 
+#include <tbb/task_arena.h>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <tbb/task_arena.h>
 #include <vector>
 
 #include "framework/core/agent_id.h"
@@ -52,7 +53,7 @@ class Simulation {
   const ModelDescription& model() const { return *model_; }
   std::uint64_t seed() const { return config_.seed; }
   int threadCount() const;
-  void setThreadCount(int threads);  // between steps; 0: all hardware threads
+  void setThreadCount(int threads);                  // between steps; 0: all hardware threads
   std::uint64_t stepCount() const { return step_; }  // completed steps
   bool initialised() const { return initialised_; }
 
@@ -83,8 +84,7 @@ class Simulation {
   void run(std::uint64_t steps);
   // Steps until `done` (checked after each step) returns true or maxSteps steps have run;
   // returns the number of steps run.
-  std::uint64_t runUntil(const std::function<bool(const Simulation&)>& done,
-                         std::uint64_t maxSteps);
+  std::uint64_t runUntil(const std::function<bool(const Simulation&)>& done, std::uint64_t maxSteps);
   std::size_t addObserver(Observer observer);  // called after every step, in order added
 
  private:
@@ -106,14 +106,14 @@ class Simulation {
   std::unique_ptr<tbb::task_arena> arena_;
   AgentIdAllocator ids_;
   std::vector<AgentPopulation> populations_;
-  std::vector<std::vector<std::uint8_t>> dead_;       // per type, per agent: death requested
+  std::vector<std::vector<std::uint8_t>> dead_;     // per type, per agent: death requested
   std::vector<std::vector<void*>> columnPointers_;  // per type, refreshed before each behaviour
   std::vector<MessageGraph> graphs_;
   std::vector<Mailbox> mailboxes_;
   std::vector<BoundBehaviour> initBehaviours_;
   std::vector<std::vector<BoundBehaviour>> layers_;
   std::unique_ptr<ScratchPool> scratch_;
-  std::vector<std::optional<SpatialIndex>> spatial_;     // per type, cached
+  std::vector<std::optional<SpatialIndex>> spatial_;  // per type, cached
   std::vector<Observer> observers_;
   std::vector<bool> populationChanged_;  // per type, since graphs were last bound
   std::uint64_t step_ = 0;

@@ -20,12 +20,12 @@ namespace framework {
 struct PendingBirth {
   int agentType;
   AgentId parent;
-  std::uint64_t order;  // (behaviour rank << 32) | births so far in the parent's call
+  std::uint64_t order;                        // (behaviour rank << 32) | births so far in the parent's call
   std::vector<std::pair<int, Value>> values;  // (variable index, value); others take defaults
 };
 
 struct ThreadScratch {
-  std::vector<Outbox> outboxes;                   // per message graph
+  std::vector<Outbox> outboxes;                      // per message graph
   std::vector<std::vector<SensorEdit>> sensorEdits;  // per agent type
   std::vector<PendingBirth> births;
 };

@@ -7,20 +7,25 @@ namespace framework {
 namespace {
 AgentPopulation::ColumnData makeColumn(ValueType t) {
   switch (t) {
-    case ValueType::Float: return std::vector<float>();
-    case ValueType::Double: return std::vector<double>();
-    case ValueType::Int32: return std::vector<std::int32_t>();
-    case ValueType::Int64: return std::vector<std::int64_t>();
+    case ValueType::Float:
+      return std::vector<float>();
+    case ValueType::Double:
+      return std::vector<double>();
+    case ValueType::Int32:
+      return std::vector<std::int32_t>();
+    case ValueType::Int64:
+      return std::vector<std::int64_t>();
     case ValueType::UInt8:
-    case ValueType::Bool: return std::vector<std::uint8_t>();
-    case ValueType::Vec3: return std::vector<Vec3>();
+    case ValueType::Bool:
+      return std::vector<std::uint8_t>();
+    case ValueType::Vec3:
+      return std::vector<Vec3>();
   }
   return std::vector<float>();
 }
 }  // namespace
 
-AgentPopulation::AgentPopulation(const AgentDescription& description)
-    : description_(&description) {
+AgentPopulation::AgentPopulation(const AgentDescription& description) : description_(&description) {
   for (const auto& v : description.variables()) columns_.push_back(makeColumn(v.type));
 }
 
@@ -56,10 +61,9 @@ Value AgentPopulation::get(std::size_t index, int variable) const {
 void AgentPopulation::set(std::size_t index, int variable, const Value& value) {
   ValueType t = description_->variables().at(variable).type;
   if (typeOf(value) != t)
-    throw std::invalid_argument("agent '" + typeName() + "': variable '" +
-                                description_->variables()[variable].name + "' is " +
-                                std::string(framework::typeName(t)) + ", not " +
-                                std::string(framework::typeName(typeOf(value))));
+    throw std::invalid_argument(
+        "agent '" + typeName() + "': variable '" + description_->variables()[variable].name + "' is " +
+        std::string(framework::typeName(t)) + ", not " + std::string(framework::typeName(typeOf(value))));
   std::visit(
       [&](auto& v) {
         using T = typename std::decay_t<decltype(v)>::value_type;

@@ -23,9 +23,8 @@ static_assert(sizeof(Vec3) == 3 * sizeof(float), "Vec3 columns are viewed as flo
 
 class AgentPopulation {
  public:
-  using ColumnData = std::variant<std::vector<float>, std::vector<double>,
-                                  std::vector<std::int32_t>, std::vector<std::int64_t>,
-                                  std::vector<std::uint8_t>, std::vector<Vec3>>;
+  using ColumnData = std::variant<std::vector<float>, std::vector<double>, std::vector<std::int32_t>,
+                                  std::vector<std::int64_t>, std::vector<std::uint8_t>, std::vector<Vec3>>;
 
   explicit AgentPopulation(const AgentDescription& description);
 
@@ -75,15 +74,12 @@ class AgentPopulation {
   template <typename T>
   void checkType(int variable) const {
     if (variable < 0 || static_cast<std::size_t>(variable) >= columns_.size())
-      throw std::out_of_range("agent '" + typeName() + "': no variable #" +
-                              std::to_string(variable));
+      throw std::out_of_range("agent '" + typeName() + "': no variable #" + std::to_string(variable));
     if (!accessibleAs<T>(description_->variables()[variable].type))
       throw std::invalid_argument("agent '" + typeName() + "': variable '" +
                                   description_->variables()[variable].name + "' is " +
-                                  std::string(framework::typeName(
-                                      description_->variables()[variable].type)) +
-                                  ", not " +
-                                  std::string(framework::typeName(ValueTypeOf<T>::value)));
+                                  std::string(framework::typeName(description_->variables()[variable].type)) +
+                                  ", not " + std::string(framework::typeName(ValueTypeOf<T>::value)));
   }
 
   const AgentDescription* description_;

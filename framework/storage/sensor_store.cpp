@@ -5,15 +5,12 @@
 
 namespace framework {
 
-void SensorStore::appendAgents(std::size_t count) {
-  offsets_.insert(offsets_.end(), count, offsets_.back());
-}
+void SensorStore::appendAgents(std::size_t count) { offsets_.insert(offsets_.end(), count, offsets_.back()); }
 
 void SensorStore::add(std::uint32_t agent, std::uint16_t kind, Vec3 position, float value) {
   if (agent >= agentCount()) throw std::out_of_range("SensorStore::add: no such agent");
   for (std::size_t a = agent + 1; a < agentCount(); ++a)
-    if (count(a) != 0)
-      throw std::logic_error("SensorStore::add: later agents already carry sensors");
+    if (count(a) != 0) throw std::logic_error("SensorStore::add: later agents already carry sensors");
   kinds_.push_back(kind);
   owners_.push_back(agent);
   positions_.push_back(position);

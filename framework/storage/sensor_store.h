@@ -42,8 +42,7 @@ class SensorStore {
   void appendAgents(std::size_t count);  // new agents carry no sensors
   // Applies edits (any order; sorted here by agent then sequence), drops the sensors of agents
   // not in `survivors` (old indices, ascending) and renumbers owners; then appends `born` agents.
-  void update(std::vector<SensorEdit> edits, const std::vector<std::uint32_t>* survivors,
-              std::size_t born);
+  void update(std::vector<SensorEdit> edits, const std::vector<std::uint32_t>* survivors, std::size_t born);
   // Direct addition outside a step (initial set-up); agent must be the last agent or later
   // agents must carry no sensors yet.
   void add(std::uint32_t agent, std::uint16_t kind, Vec3 position, float value);

@@ -55,8 +55,8 @@ TEST(SirExample, EpidemicSpreadsAlongContactsAndBurnsOut) {
     ++transmitted;
     // The infector is a contact, and was itself infected before.
     auto senders = contacts.sendersTo(pop.id(i));
-    EXPECT_TRUE(std::binary_search(senders.begin(), senders.end(),
-                                   AgentId(static_cast<std::uint64_t>(by[i]))));
+    EXPECT_TRUE(
+        std::binary_search(senders.begin(), senders.end(), AgentId(static_cast<std::uint64_t>(by[i]))));
     auto infector = pop.indexOf(AgentId(static_cast<std::uint64_t>(by[i])));
     ASSERT_TRUE(infector.has_value());
     EXPECT_LT(at[*infector], at[i]);

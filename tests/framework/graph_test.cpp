@@ -114,8 +114,7 @@ TEST(ChainGraph, LinksEachGroupInOrder) {
   // group 0: 3 -> 1; group 1: 2 -> 4 -> 0; group 2: alone.
   std::vector<std::pair<AgentId, AgentId>> got;
   for (const auto& e : edges) got.emplace_back(e.from, e.to);
-  std::vector<std::pair<AgentId, AgentId>> want{
-      {ids[3], ids[1]}, {ids[2], ids[4]}, {ids[4], ids[0]}};
+  std::vector<std::pair<AgentId, AgentId>> want{{ids[3], ids[1]}, {ids[2], ids[4]}, {ids[4], ids[0]}};
   EXPECT_EQ(got, want);
 }
 
@@ -155,7 +154,7 @@ BehaviourRegistry deliveryRegistry() {
         std::int64_t f = m.get(from);
         if (f != static_cast<std::int64_t>(m.sender().value())) ++wrong;
         if (m.get(step) + 1 != static_cast<std::int64_t>(a.step())) ++wrong;  // one step late
-        if (m.get(ordinal) != (n % 2)) ++wrong;                                // in send order
+        if (m.get(ordinal) != (n % 2)) ++wrong;                               // in send order
         if (n % 2 == 1 && f != last) ++wrong;  // the two messages of a sender are adjacent
         if (n % 2 == 0 && f <= last) ++wrong;  // senders ascending, each once
         last = f;

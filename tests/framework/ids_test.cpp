@@ -74,7 +74,9 @@ TEST(AgentId, BirthsAreNumberedByParentThenBirthIndex) {
     });
   });
   ModelDescription m("m", r);
-  m.newAgent("A").newVariable<std::int64_t>("parent", -1).newVariable<std::int32_t>("rank", -1)
+  m.newAgent("A")
+      .newVariable<std::int64_t>("parent", -1)
+      .newVariable<std::int32_t>("rank", -1)
       .setInitialCount(1000);
   m.agent("A").newBehaviour("twins", "twins").reads("parent").births("A");
   Simulation sim(m, {.seed = 1, .threads = 2});

@@ -1,8 +1,9 @@
 // The JSON model file: the same declarations as the builder, and every error names its path.
+#include "framework/io/model_json.h"
+
 #include <gtest/gtest.h>
 
 #include "framework/examples/sir/sir_behaviours.h"
-#include "framework/io/model_json.h"
 #include "framework/sim/agent_context.h"
 
 namespace framework {
@@ -125,8 +126,7 @@ TEST(ModelJson, UnknownKeyIsATypo) {
 TEST(ModelJson, BadAndUnknownParametersNameTheirPath) {
   auto j = baseModel();
   j["behaviours"][1]["parameters"]["beta"] = 2.0;
-  EXPECT_EQ(errorOf(j),
-            "m.json: behaviours[1].parameters.beta: expected a probability in [0, 1], got 2");
+  EXPECT_EQ(errorOf(j), "m.json: behaviours[1].parameters.beta: expected a probability in [0, 1], got 2");
   j = baseModel();
   j["behaviours"][1]["parameters"]["gamma"] = 0.1;
   EXPECT_EQ(errorOf(j),
@@ -141,13 +141,21 @@ TEST(ModelJson, RewiringWithoutRecompiling) {
   // A second catch behaviour bound to the same C++ function, with its own wiring and
   // parameters, declared only in the file.
   auto j = baseModel();
-  j["graphs"].push_back({{"name", "chain"}, {"agent", "P"}, {"topology", "chain"},
-                         {"group", "infected_at"}, {"order", "state"},
+  j["graphs"].push_back({{"name", "chain"},
+                         {"agent", "P"},
+                         {"topology", "chain"},
+                         {"group", "infected_at"},
+                         {"order", "state"},
                          {"fields", {{{"name", "dose"}, {"type", "float"}}}}});
-  j["behaviours"].push_back({{"name", "shed2"}, {"agent", "P"}, {"function", "sir.shed"},
+  j["behaviours"].push_back({{"name", "shed2"},
+                             {"agent", "P"},
+                             {"function", "sir.shed"},
                              {"parameters", {{"graph", "chain"}, {"dose", 0.5}}},
-                             {"reads", {"state"}}, {"outputs", {"chain"}}});
-  j["behaviours"].push_back({{"name", "catch2"}, {"agent", "P"}, {"function", "sir.catch"},
+                             {"reads", {"state"}},
+                             {"outputs", {"chain"}}});
+  j["behaviours"].push_back({{"name", "catch2"},
+                             {"agent", "P"},
+                             {"function", "sir.catch"},
                              {"parameters", {{"graph", "chain"}, {"beta", 0.25}}},
                              {"writes", {"state", "days_infected", "infected_by", "infected_at"}},
                              {"inputs", {"chain"}},
@@ -173,8 +181,7 @@ TEST(ModelJson, MissingFileAndMalformedJson) {
     loadModelString("{\"model\": }", "bad.json", registry());
     FAIL();
   } catch (const json::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json: <root>: malformed JSON at line 1"),
-              std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bad.json: <root>: malformed JSON at line 1"), std::string::npos);
   }
 }
 

@@ -1,4 +1,6 @@
 // Snapshots (JSON, PLY) and per-step reductions (CSV).
+#include "framework/io/snapshot.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,7 +8,6 @@
 #include <sstream>
 
 #include "framework/io/reduction_log.h"
-#include "framework/io/snapshot.h"
 #include "tests/framework/test_models.h"
 
 namespace framework {
@@ -53,9 +54,7 @@ TEST(Snapshot, PlyPointCloudWithEdges) {
   while (std::getline(in, line) && line != "end_header") header.push_back(line);
   EXPECT_EQ(header[0], "ply");
   EXPECT_EQ(header[1], "format ascii 1.0");
-  auto has = [&](const std::string& l) {
-    return std::find(header.begin(), header.end(), l) != header.end();
-  };
+  auto has = [&](const std::string& l) { return std::find(header.begin(), header.end(), l) != header.end(); };
   EXPECT_TRUE(has("element vertex " + std::to_string(pop.size())));
   EXPECT_TRUE(has("element edge " + std::to_string(sim.graph("near").edgeCount())));
   EXPECT_TRUE(has("property float energy"));
@@ -79,8 +78,7 @@ TEST(Snapshot, PlyPointCloudWithEdges) {
   EXPECT_LT(b, pop.size());
 
   std::string sensors = sensorsPly(sim, "Cell");
-  EXPECT_NE(sensors.find("element vertex " + std::to_string(pop.sensors().size()) + "\n"),
-            std::string::npos);
+  EXPECT_NE(sensors.find("element vertex " + std::to_string(pop.sensors().size()) + "\n"), std::string::npos);
   EXPECT_NE(sensors.find("comment kind 0 probe\n"), std::string::npos);
 }
 

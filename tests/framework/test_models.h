@@ -83,15 +83,28 @@ inline ModelDescription cellModel(std::size_t cells) {
       .newSensorKind("probe")
       .setInitialCount(cells);
   m.newKnnGraph("near", "Cell", 5).setRebuild(GraphRebuild::EveryStep).newField<float>("energy");
-  m.agent("Cell").newBehaviour("place", "cells.place").setPhase(BehaviourPhase::Init)
-      .writes("position").writes("energy");
+  m.agent("Cell")
+      .newBehaviour("place", "cells.place")
+      .setPhase(BehaviourPhase::Init)
+      .writes("position")
+      .writes("energy");
   m.agent("Cell").newBehaviour("signal", "cells.signal").reads("energy").messageOutput("near");
-  m.agent("Cell").newBehaviour("absorb", "cells.absorb").writes("energy").writes("heard")
-      .messageInput("near").dependsOn("signal");
-  m.agent("Cell").newBehaviour("live", "cells.live")
+  m.agent("Cell")
+      .newBehaviour("absorb", "cells.absorb")
+      .writes("energy")
+      .writes("heard")
+      .messageInput("near")
+      .dependsOn("signal");
+  m.agent("Cell")
+      .newBehaviour("live", "cells.live")
       .setParameters({{"rate", 0.03}})
-      .writes("position").writes("energy").writes("generation").writesSensors("probe")
-      .births("Cell").allowDeath().dependsOn("absorb");
+      .writes("position")
+      .writes("energy")
+      .writes("generation")
+      .writesSensors("probe")
+      .births("Cell")
+      .allowDeath()
+      .dependsOn("absorb");
   return m;
 }
 

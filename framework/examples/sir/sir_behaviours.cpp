@@ -16,11 +16,9 @@ AgentFunction place(BehaviourSetup& s) {
   auto state = s.write<std::int32_t>("state");
   return [=](AgentContext& a) {
     CounterRng rng = a.random();
-    float x = rng.nextFloat() * extent, y = rng.nextFloat() * extent,
-          z = rng.nextFloat() * extent;
+    float x = rng.nextFloat() * extent, y = rng.nextFloat() * extent, z = rng.nextFloat() * extent;
     a.set(position, Vec3(x, y, z));
-    a.set(state, rng.nextDouble() < seedFraction ? std::int32_t{kInfectious}
-                                                 : std::int32_t{kSusceptible});
+    a.set(state, rng.nextDouble() < seedFraction ? std::int32_t{kInfectious} : std::int32_t{kSusceptible});
   };
 }
 
