@@ -7,6 +7,7 @@
 // Prints one JSON object on stdout.
 
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -50,7 +51,32 @@ framework::BehaviourRegistry benchRegistry() {
     auto vel = s.read<Vec3>("velocity");
     return AgentFunction([=](AgentContext& a) { a.set(pos, a.get(pos) + a.get(vel) * dt); });
   });
+  // Compute-bound: 64 random draws per agent. Separates the scheduler's scaling from the memory
+  // bandwidth that bounds the simple behaviour.
+  r.add("bench.churn", [](BehaviourSetup& s) {
+    auto vel = s.write<Vec3>("velocity");
+    return AgentFunction([=](AgentContext& a) {
+      framework::CounterRng rng = a.random();
+      float sum = 0;
+      for (int i = 0; i < 64; ++i) sum += rng.nextFloat();
+      a.set(vel, Vec3(sum, 0, 0));
+    });
+  });
   return r;
+}
+
+framework::ModelDescription churnModel(const FrameworkArgs& args) {
+  framework::ModelDescription m("bench_churn", benchRegistry());
+  m.newAgent("Particle").newVariable<Vec3>("velocity").setInitialCount(args.agents);
+  m.agent("Particle").newBehaviour("churn", "bench.churn").writes("velocity");
+  return m;
+}
+
+std::string loadAverage() {
+  std::ifstream f("/proc/loadavg");
+  std::string one;
+  f >> one;
+  return one;
 }
 
 framework::ModelDescription benchModel(const FrameworkArgs& args, bool withNetwork) {
@@ -93,6 +119,7 @@ void runFramework(const FrameworkArgs& args) {
   out["k"] = args.k;
   out["steps"] = args.steps;
   out["threads"] = args.threads;
+  out["load_average_1min_at_start"] = loadAverage();  // other work on the machine skews ratios
 
   {
     framework::Simulation sim(benchModel(args, false), {.seed = args.seed, .threads = args.threads});
@@ -104,6 +131,13 @@ void runFramework(const FrameworkArgs& args) {
     out["agent_steps_per_s_1_thread"] = agentSteps / t1;
     out["step_s"] = tn / args.steps;
     out["parallel_speedup"] = t1 / tn;
+  }
+  {
+    framework::Simulation sim(churnModel(args), {.seed = args.seed, .threads = args.threads});
+    int steps = std::max(1, args.steps / 10);
+    double t1 = timeSteps(sim, 1, steps);
+    double tn = timeSteps(sim, args.threads, steps);
+    out["parallel_speedup_compute_bound"] = t1 / tn;
   }
   {
     framework::Simulation sim(benchModel(args, true), {.seed = args.seed, .threads = args.threads});
