@@ -1,0 +1,138 @@
+// Photon maps: memory figures equal to the maps' real sizes, the skip rules, photon tracing
+// independent of the thread count.
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cstring>
+
+#include "lighting/integrators/pm/photon_mapper.h"
+#include "lighting/integrators/pm/photon_tracer.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons) {
+  lighting::RenderOptions o;
+  o.width = w;
+  o.height = h;
+  o.spp = spp;
+  o.photons = photons;
+  o.threads = 2;
+  o.seed = 3;
+  return o;
+}
+
+bool skipped(const nlohmann::json& stats, const std::string& stage) {
+  for (const auto& s : stats["skipped"])
+    if (s["stage"] == stage) return true;
+  return false;
+}
+
+// FLANN's own count for a tree over the same positions, built here independently, plus the
+// reordered copy of the positions the single-index tree keeps.
+template <typename Record>
+std::size_t independentTreeBytes(const std::vector<Record>& records) {
+  if (records.empty()) return 0;
+  std::vector<float> xyz;
+  for (const Record& r : records) xyz.insert(xyz.end(), {r.position.x, r.position.y, r.position.z});
+  flann::Matrix<float> m(xyz.data(), records.size(), 3);
+  flann::KDTreeSingleIndex<flann::L2_Simple<float>> index(m, flann::KDTreeSingleIndexParams(10, true));
+  index.buildIndex();
+  return static_cast<std::size_t>(index.usedMemory()) + records.size() * 3 * sizeof(float);
+}
+
+TEST(PhotonMaps, MemoryFiguresAreCountTimesRecordSizePlusTree) {
+  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  lighting::PhotonMapper pm;
+  lighting::RenderResult r = pm.render(*scene, options(32, 32, 1, 40000));
+  const nlohmann::json& maps = r.stats["photon_maps"];
+  auto check = [&](const std::string& name, const auto& map, std::size_t recordSize) {
+    SCOPED_TRACE(name);
+    ASSERT_GT(map.size(), 0u);
+    std::size_t expected = map.size() * recordSize + independentTreeBytes(map.records());
+    EXPECT_EQ(maps[name]["photons"].get<std::size_t>(), map.size());
+    EXPECT_EQ(maps[name]["bytes"].get<std::size_t>(), expected);
+    EXPECT_EQ(r.stats["memory"][name + "_map_bytes"].get<std::size_t>(), expected);
+  };
+  check("direct", pm.maps().direct(), sizeof(lighting::Photon));
+  check("global", pm.maps().global(), sizeof(lighting::Photon));
+  check("caustic", pm.maps().caustic(), sizeof(lighting::Photon));
+  check("shadow", pm.maps().shadow(), sizeof(lighting::ShadowPhoton));
+  check("radiance", pm.maps().radiance(), sizeof(lighting::RadiancePhoton));
+  EXPECT_EQ(sizeof(lighting::Photon), 52u);
+  EXPECT_EQ(sizeof(lighting::ShadowPhoton), 28u);
+  ASSERT_NE(pm.cache(), nullptr);
+  EXPECT_EQ(r.stats["memory"]["irradiance_cache_bytes"].get<std::size_t>(),
+            pm.cache()->size() * sizeof(lighting::CacheRecord) + independentTreeBytes(pm.cache()->records()));
+  // The base adds every *_bytes entry into the total.
+  std::size_t total = 0;
+  for (const auto& [key, value] : r.stats["memory"].items())
+    if (key != "total_bytes") total += value.get<std::size_t>();
+  EXPECT_EQ(r.stats["memory"]["total_bytes"].get<std::size_t>(), total);
+}
+
+TEST(PhotonMaps, CornellBoxNeedsEveryStage) {
+  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  lighting::RenderResult r = lighting::PhotonMapper().render(*scene, options(16, 16, 1, 40000));
+  EXPECT_TRUE(r.stats["skipped"].empty()) << r.stats["skipped"].dump();
+  EXPECT_GT(r.stats["photon_maps"]["caustic"]["photons"].get<int>(), 100);  // the glass ball's caustic
+  EXPECT_GT(r.stats["photon_maps"]["shadow"]["photons"].get<int>(), 100);   // behind bunny and ball
+}
+
+// A closed sphere around a point light: no mirror or glass (no caustic map) and nothing
+// between the light and any wall (no shadow photons, so no shadow oracle either).
+TEST(PhotonMaps, FurnaceSkipsCausticMapAndShadowPhotons) {
+  auto scene = lighting::Scene::load(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
+  lighting::RenderResult r = lighting::PhotonMapper().render(*scene, options(8, 8, 1, 20000));
+  EXPECT_TRUE(skipped(r.stats, "caustic_map"));
+  EXPECT_TRUE(skipped(r.stats, "shadow_photons"));
+  EXPECT_FALSE(skipped(r.stats, "indirect"));
+  EXPECT_EQ(r.stats["photon_maps"]["caustic"]["photons"], 0);
+  EXPECT_EQ(r.stats["photon_maps"]["shadow"]["photons"], 0);
+  EXPECT_EQ(r.stats["shadow_rays"]["skipped"], 0);
+  EXPECT_GT(r.stats["shadow_rays"]["traced"].get<int>(), 0);
+}
+
+// Black walls reflect nothing: no global map, no radiance photons, no gather, no cache.
+TEST(PhotonMaps, BlackSceneSkipsIndirect) {
+  auto dir = testutil::tempDir("pm-black");
+  std::string path = testutil::writeFile(dir / "black.json", R"({
+    "camera": { "position": [0, 0, 0], "look_at": [0, 0, 1], "up": [0, 1, 0], "fov": 60 },
+    "film": { "width": 8, "height": 8 },
+    "materials": [ { "name": "black", "type": "diffuse", "albedo": [0, 0, 0] } ],
+    "lights": [ { "name": "l", "type": "point", "position": [0, 0, 0], "intensity": [1, 1, 1] } ],
+    "shapes": [ { "name": "s", "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "black" } ]
+  })");
+  auto scene = lighting::Scene::load(path);
+  lighting::PhotonMapper pm;
+  lighting::RenderResult r = pm.render(*scene, options(8, 8, 1, 5000));
+  EXPECT_TRUE(skipped(r.stats, "indirect"));
+  EXPECT_EQ(r.stats["photon_maps"]["global"]["photons"], 0);
+  EXPECT_EQ(r.stats["photon_maps"]["radiance"]["photons"], 0);
+  EXPECT_EQ(pm.cache(), nullptr);
+  EXPECT_EQ(r.stats["irradiance_cache"]["records_computed"], 0);
+}
+
+TEST(PhotonTracer, MapsDoNotDependOnThreadCount) {
+  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  lighting::PhotonTraceOptions o;
+  o.photons = 20000;
+  o.seed = 9;
+  lighting::TracedPhotons one, two;
+  tbb::task_arena(1).execute([&] { one = lighting::tracePhotons(*scene, o); });
+  tbb::task_arena(2).execute([&] { two = lighting::tracePhotons(*scene, o); });
+  ASSERT_EQ(one.global.size(), two.global.size());
+  ASSERT_EQ(one.shadow.size(), two.shadow.size());
+  ASSERT_EQ(one.direct.size(), two.direct.size());
+  EXPECT_EQ(0, std::memcmp(one.global.data(), two.global.data(), one.global.size() * sizeof(lighting::Photon)));
+  EXPECT_EQ(0, std::memcmp(one.direct.data(), two.direct.data(), one.direct.size() * sizeof(lighting::Photon)));
+  // Flux is conserved on emission: the direct photons carry what reached a diffuse wall first.
+  double power = 0;
+  for (const auto& p : one.direct) power += lighting::average(p.power);
+  double emitted = lighting::average(scene->lights[0].flux());
+  EXPECT_GT(power, 0.8 * emitted);  // the glass ball and bunny take a little of it
+  EXPECT_LT(power, 1.0 * emitted);
+}
+
+}  // namespace
