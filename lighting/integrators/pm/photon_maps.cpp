@@ -1,6 +1,7 @@
 #include "lighting/integrators/pm/photon_maps.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 namespace lighting {
 
@@ -49,11 +50,12 @@ void PhotonMaps::build(TracedPhotons traced, const PmSettings& s, float sceneRad
       radiance[i] = {at.position, at.normal, r2 > 0 ? sum / (kPi * r2) : Rgb(0.0f)};
     });
   }
-  direct_.build(std::move(traced.direct));
-  caustic_.build(std::move(traced.caustic));
-  global_.build(std::move(traced.global));
-  shadow_.build(std::move(traced.shadow));
-  radiance_.build(std::move(radiance));
+  // FLANN builds a tree on one thread; the five trees are independent.
+  tbb::parallel_invoke([&] { direct_.build(std::move(traced.direct)); },
+                       [&] { caustic_.build(std::move(traced.caustic)); },
+                       [&] { global_.build(std::move(traced.global)); },
+                       [&] { shadow_.build(std::move(traced.shadow)); },
+                       [&] { radiance_.build(std::move(radiance)); });
 }
 
 Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const {

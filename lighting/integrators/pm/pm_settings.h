@@ -23,9 +23,9 @@ struct PmSettings {
   int causticPhotons = 60;        // k for the caustic estimate at camera hits
   float causticRadius = 0.04f;    // max search radius / scene radius
   float coneFilterK = 1.1f;       // Jensen's cone filter w = 1 - d / (k r)
-  int irradiancePhotons = 100;    // k for the precomputed irradiance (Christensen 1999)
+  int irradiancePhotons = 50;     // k for the precomputed irradiance (Christensen 1999)
   float irradianceRadius = 0.15f; // max search radius / scene radius
-  int radianceStride = 4;         // every n-th diffuse photon becomes a radiance photon
+  int radianceStride = 8;         // every n-th diffuse photon becomes a radiance photon
   float radianceNormalCos = 0.85f;  // a radiance photon serves normals within ~32 degrees
 
   // --- Shadow-photon oracle (Jensen and Christensen 1995) ---
@@ -50,7 +50,7 @@ struct PmSettings {
   bool gradients = true;
 
   // --- Direct lighting ---
-  int directSamples = 1;  // light samples per camera hit and per sample
+  int directSamples = 2;  // light samples per camera hit and per sample
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;

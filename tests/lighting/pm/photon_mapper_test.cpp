@@ -51,7 +51,7 @@ TEST(PhotonMapper, FurnaceMatchesAnalyticRadianceWithin2Percent) {
 
 // relMSE against the converged path-traced reference falls as photons grow (same spp, seed).
 // Small counts: above ~100k photons the error at 8 spp is set by the per-pixel sampling
-// (measured 0.0212, 0.0174, 0.0133 for 500, 3000, 20000 photons; 0.0124 at 150000).
+// (measured 0.0311, 0.0175, 0.0142 for 500, 3000, 20000 photons; 0.0124 at 150000).
 TEST(PhotonMapper, CornellRelMseFallsWithPhotonCount) {
   const std::int64_t counts[] = {500, 3000, 20000};
   double previous = 1e30, first = 0, last = 0;
@@ -83,7 +83,7 @@ TEST(PhotonMapper, ShadowPhotonShortcutIsAccurateAndSkipsMostShadowRays) {
   lighting::ImageError e = lighting::compareImages(withOracle.image, allTraced.image);
   double share = withOracle.stats["shadow_rays"]["skipped_share"].get<double>();
   std::cout << "[ shadow photons ] relMSE " << e.relmse << ", shadow rays skipped " << share << "\n";
-  // Measured at 128x128, 4 spp, 200k photons: relMSE 1.5e-5, 93% of shadow rays skipped.
+  // Measured at 128x128, 4 spp, 200k photons: relMSE 1.4e-5, 93% of shadow rays skipped.
   EXPECT_LT(e.relmse, 1e-4);
   EXPECT_GT(share, 0.85);
   EXPECT_EQ(allTraced.stats["shadow_rays"]["skipped"], 0);
