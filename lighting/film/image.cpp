@@ -31,6 +31,9 @@ void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDes
   auto out = OIIO::ImageOutput::create(path);  // format chosen by the final extension
   if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
   OIIO::ImageSpec spec(width, height, 3, type);
+  // OpenEXR's writer stamps the current time unless told a DateTime; a fixed one keeps the
+  // file a pure function of the pixels (same seed, same bytes, whenever it is written).
+  spec.attribute("DateTime", "1970:01:01 00:00:00");
   bool ok = out->open(tmp, spec) && out->write_image(type, data) && out->close();
   if (!ok) {
     std::string err = out->geterror();

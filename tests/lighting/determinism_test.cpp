@@ -1,6 +1,8 @@
 // The same seed gives the same bytes whatever the thread count.
 
+#include <chrono>
 #include <sstream>
+#include <thread>
 
 #include "lighting/film/image.h"
 #include "tests/lighting/test_util.h"
@@ -20,6 +22,8 @@ TEST(Determinism, PathTracerOneAndTwoThreadsGiveIdenticalExr) {
   auto one = testutil::render(*scene, "path", 64, 64, 4, 7, 1);
   auto two = testutil::render(*scene, "path", 64, 64, 4, 7, 2);
   lighting::writeImage((dir / "one.exr").string(), one.image);
+  // Written a second later: a time stamp in the header would make the files differ.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   lighting::writeImage((dir / "two.exr").string(), two.image);
   std::string a = fileBytes((dir / "one.exr").string()), b = fileBytes((dir / "two.exr").string());
   ASSERT_GT(a.size(), 1000u);
