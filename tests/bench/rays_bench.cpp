@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <iostream>
+#include <vector>
 
 #include "lighting/core/sampler.h"
 #include "lighting/render/integrator.h"
@@ -20,42 +21,49 @@ namespace bench {
 namespace {
 struct RaysArgs {
   std::string scene;
-  int threads = 2, spp = 4, width = 256, height = 256;
+  int threads = 2, spp = 16, width = 256, height = 256;
   std::int64_t embreeRays = 8000000;
 };
 
 // Random rays: origins uniform in the scene's bounding box, directions uniform on the
-// sphere. Incoherent by construction, like the indirect rays of a path tracer.
+// sphere. Incoherent by construction, like the indirect rays of a path tracer. The rays are
+// generated before the clock starts, so the figure is rtcIntersect1 alone.
 double embreeRaysPerSecond(const lighting::Scene& scene, std::int64_t count, int threads) {
   const lighting::Bounds3& b = scene.bounds();
+  std::vector<lighting::Ray> rays(static_cast<std::size_t>(count));
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::int64_t{0}, count, [&](std::int64_t i) {
+      lighting::Sampler s(7, lighting::RandomDomain::Bench, static_cast<std::uint64_t>(i));
+      lighting::Vec3 o = b.lo + b.diagonal() * lighting::Vec3(s.next1D(), s.next1D(), s.next1D());
+      rays[static_cast<std::size_t>(i)] = {o, lighting::sampleUniformSphere(s.next2D()), 0.0f, lighting::kInfinity};
+    });
+  });
   RTCScene embree = scene.accel().scene();
   std::atomic<std::int64_t> hits{0};
-  tbb::task_arena arena(threads);
   auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count, 4096), [&](const tbb::blocked_range<std::int64_t>& r) {
       std::int64_t localHits = 0;
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
       for (std::int64_t i = r.begin(); i != r.end(); ++i) {
-        lighting::Sampler s(7, lighting::RandomDomain::Bench, static_cast<std::uint64_t>(i));
-        lighting::Vec3 o = b.lo + b.diagonal() * lighting::Vec3(s.next1D(), s.next1D(), s.next1D());
-        lighting::Vec3 d = lighting::sampleUniformSphere(s.next2D());
+        const lighting::Ray& ray = rays[static_cast<std::size_t>(i)];
         RTCRayHit rh;
-        rh.ray.org_x = o.x;
-        rh.ray.org_y = o.y;
-        rh.ray.org_z = o.z;
-        rh.ray.dir_x = d.x;
-        rh.ray.dir_y = d.y;
-        rh.ray.dir_z = d.z;
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = lighting::kInfinity;
+        rh.ray.org_x = ray.origin.x;
+        rh.ray.org_y = ray.origin.y;
+        rh.ray.org_z = ray.origin.z;
+        rh.ray.dir_x = ray.direction.x;
+        rh.ray.dir_y = ray.direction.y;
+        rh.ray.dir_z = ray.direction.z;
+        rh.ray.tnear = ray.tMin;
+        rh.ray.tfar = ray.tMax;
         rh.ray.time = 0;
         rh.ray.mask = 0xFFFFFFFFu;
         rh.ray.id = 0;
         rh.ray.flags = 0;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        RTCIntersectContext context;
-        rtcInitIntersectContext(&context);
         rtcIntersect1(embree, &context, &rh);
         if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) ++localHits;
       }
@@ -91,8 +99,7 @@ void registerRays(CLI::App& app) {
     lighting::RenderResult r = pt->render(*scene, o);
     double renderSeconds = r.stats["time"]["render_s"].get<double>();
     double rendererRps = static_cast<double>(r.rays.total()) / renderSeconds;
-    // Raw rtcIntersect1 on the same Embree scene; the random-number generation for the rays
-    // is included (the renderer pays for its own too).
+    // Raw rtcIntersect1 on the same Embree scene and the same number of threads.
     double embreeRps = embreeRaysPerSecond(*scene, args->embreeRays, args->threads);
     nlohmann::json out = {{"scene", args->scene},
                           {"threads", args->threads},
