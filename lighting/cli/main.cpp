@@ -49,7 +49,7 @@ int runRender(const RenderArgs& a) {
   o.photons = a.photons.value_or(scene->defaults.photons);
   o.threads = a.threads;
   o.progress = !a.quiet;
-  auto integrator = lighting::makeIntegrator(a.integrator.empty() ? scene->defaults.integrator : a.integrator);
+  auto integrator = lighting::makeIntegrator(a.integrator.empty() ? scene->defaults.integrator : a.integrator, *scene);
 
   lighting::RenderResult r = integrator->render(*scene, o);
   r.stats["scene"] = a.scene;

@@ -1,5 +1,7 @@
 #include "lighting/render/integrator.h"
 
+#include "lighting/core/memory_budget.h"
+
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -46,6 +48,8 @@ class ProgressBar {
 }  // namespace
 
 RenderResult Integrator::render(const Scene& scene, const RenderOptions& options) {
+  requireMemory(static_cast<double>(options.width) * options.height * sizeof(Rgb),
+                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) + ": the film");
   RenderResult result;
   result.image = Image(options.width, options.height);
   nlohmann::json& stats = result.stats;

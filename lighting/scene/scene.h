@@ -2,7 +2,10 @@
 // A loaded scene: camera, film size, materials, shapes, lights and render defaults, plus the
 // Embree acceleration structure over all visible geometry (area lights included).
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +57,9 @@ struct RenderDefaults {
   std::uint64_t seed = 0;
   int maxDepth = 32;
   std::int64_t photons = 200000;
+  // Per-integrator settings objects ("render.pm": {...}), validated when the scene loads and
+  // parsed again by makeIntegrator(name, scene).
+  std::map<std::string, nlohmann::json> integratorSettings;
 };
 
 class Accel;

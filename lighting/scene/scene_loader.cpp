@@ -8,6 +8,7 @@
 #include <set>
 
 #include "framework/io/strict_json.h"
+#include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -270,7 +271,12 @@ void readLight(ParsedScene& ps, const Node& l) {
 
 void readRender(Scene& scene, const Node& r) {
   RenderDefaults& d = scene.defaults;
-  if (auto n = r.find("integrator")) d.integrator = n->string();
+  if (auto n = r.find("integrator")) d.integrator = n->oneOf(integratorNames());
+  for (const std::string& name : integratorNames())
+    if (auto settings = r.find(name)) {
+      validateIntegratorSettings(name, *settings);
+      d.integratorSettings[name] = settings->raw();
+    }
   if (auto n = r.find("spp")) d.spp = static_cast<int>(n->integerInRange(1, kMaxSpp));
   if (auto n = r.find("seed")) d.seed = static_cast<std::uint64_t>(n->integerInRange(0, INT64_MAX));
   if (auto n = r.find("max_depth")) d.maxDepth = static_cast<int>(n->integerInRange(1, 1024));

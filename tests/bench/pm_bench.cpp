@@ -92,7 +92,7 @@ void registerPm(CLI::App& app) {
     o.photons = args->photons > 0 ? args->photons : scene->defaults.photons;
 
     auto t0 = std::chrono::steady_clock::now();
-    lighting::RenderResult pm = lighting::makeIntegrator("pm")->render(*scene, o);
+    lighting::RenderResult pm = lighting::makeIntegrator("pm", *scene)->render(*scene, o);
     double pmSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double budget = args->seconds > 0 ? args->seconds : pmSeconds;
     PathRun path = pathAtEqualTime(*scene, o, budget);

@@ -162,3 +162,42 @@ TEST(SceneErrors, SceneWithoutLightIsRejected) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SceneErrors, IntegratorSettingsAreReadStrictly) {
+  json s = validScene();
+  s["render"] = {{"integrator", "pm"}, {"pm", {{"gather_extra", 16}, {"cache_error", 0.2}}}};
+  EXPECT_EQ(loadError(s, "pm-settings"), "");
+  s["render"]["pm"]["gather_extr"] = 16;
+  expectError(s, "pm-typo", "render.pm.gather_extr: unknown key");
+  s = validScene();
+  s["render"] = {{"pm", {{"gather_theta", 1}}}};
+  expectError(s, "pm-range", "render.pm.gather_theta: expected an integer in [2, 1024], got 1");
+  s = validScene();
+  s["render"] = {{"pm", {{"shadow_lookup", 4}, {"shadow_min_photons", 8}}}};
+  expectError(s, "pm-cross", "render.pm: pm settings: shadow_min_photons: expected an integer in [1, shadow_lookup]");
+  s = validScene();
+  s["render"] = {{"path", {{"spp", 4}}}};
+  expectError(s, "path-settings", "render.path.spp: unknown key (the path tracer has no settings of its own)");
+  s = validScene();
+  s["render"] = {{"integrator", "radiosity"}};
+  expectError(s, "integrator", "render.integrator: expected one of 'path', 'pm'");
+}
+
+TEST(SceneErrors, IntegratorSettingsReachTheIntegrator) {
+  json s = validScene();
+  s["render"] = {{"pm", {{"irradiance_cache", false}, {"caustics", false}}}};
+  auto dir = testutil::tempDir("scene-settings");
+  auto scene = lighting::Scene::load(testutil::writeFile(dir / "pm.json", s.dump()));
+  auto r = testutil::render(*scene, "pm", 8, 8, 1);
+  bool cacheSkipped = false, causticsSkipped = false;
+  for (const auto& entry : r.stats["skipped"]) {
+    cacheSkipped |= entry["stage"] == "irradiance_cache" && entry["reason"] == "disabled by the settings";
+    causticsSkipped |= entry["stage"] == "caustic_map" && entry["reason"] == "disabled by the settings";
+  }
+  EXPECT_TRUE(cacheSkipped) << r.stats["skipped"].dump();
+  EXPECT_TRUE(causticsSkipped) << r.stats["skipped"].dump();
+}
+
+}  // namespace

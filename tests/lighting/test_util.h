@@ -16,9 +16,12 @@ namespace testutil {
 
 inline std::string sourcePath(const std::string& relative) { return std::string(ALA_SOURCE_DIR) + "/" + relative; }
 
-// A fresh directory under the build tree for one test.
+// A fresh directory under the build tree, private to the running test (ctest runs tests in
+// parallel processes, so two tests must never share one).
 inline std::filesystem::path tempDir(const std::string& name) {
-  std::filesystem::path p = std::filesystem::path(ALA_BINARY_DIR) / "test-output" / name;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string owner = info ? std::string(info->test_suite_name()) + "." + info->name() : "no-test";
+  std::filesystem::path p = std::filesystem::path(ALA_BINARY_DIR) / "test-output" / owner / name;
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;
@@ -44,7 +47,7 @@ inline lighting::RenderResult render(const lighting::Scene& scene, const std::st
   o.threads = threads;
   o.maxDepth = scene.defaults.maxDepth;
   o.photons = scene.defaults.photons;
-  return lighting::makeIntegrator(integrator)->render(scene, o);
+  return lighting::makeIntegrator(integrator, scene)->render(scene, o);
 }
 
 inline double meanLuminance(const lighting::Image& img) {

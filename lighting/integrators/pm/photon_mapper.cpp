@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "lighting/core/memory_budget.h"
 #include "lighting/render/direct_light.h"
 
 namespace lighting {
@@ -35,6 +36,10 @@ PhotonMapper::PhotonMapper(PmSettings settings) : settings_(settings) { settings
 
 void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
+  // Every emitted photon leaves at least one direct-map record and its tree entry (~70 B;
+  // 500k photons measured 170 B each over all maps): refuse what cannot fit.
+  requireMemory(static_cast<double>(options.photons) * 70.0,
+                "--photons " + std::to_string(options.photons) + ": the photon maps");
   lookups_.clear();
   plan_ = Plan();
   plan_.caustics = settings_.caustics;

@@ -1,10 +1,14 @@
 #pragma once
 // Every parameter of the photon mapper, with its default and the reason for it. The photon
 // count, seed, depth, spp and threads come from RenderOptions (`ala render --photons ...`);
-// the rest are fixed here, set through the API (tests, benchmarks) and listed in
-// docs/photon-mapping.md.
+// the rest default here and are set through the API (tests, benchmarks) or the scene's
+// "render.pm" object (fromJson), and are listed in docs/photon-mapping.md.
 
 #include <string>
+
+namespace framework::json {
+class Node;
+}
 
 namespace lighting {
 
@@ -54,6 +58,12 @@ struct PmSettings {
 
   // Throws std::invalid_argument naming the first bad field.
   void validate() const;
+
+  // The scene's "render.pm" object: every field above by its snake_case name
+  // ("gather_extra": 84), each optional, read strictly (an unknown key is an InputError
+  // naming its JSON path); cross-field rules are checked by validate() and reported at the
+  // object's path.
+  static PmSettings fromJson(const framework::json::Node& object);
 };
 
 }  // namespace lighting
