@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include "lighting/core/sampler.h"
+#include "lighting/photon/emission.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {
@@ -35,13 +36,10 @@ void traceOne(const Scene& scene, const PhotonTraceOptions& o, std::uint64_t ind
   int light = scene.sampleLight(sampler.next1D(), pmf);
   Vec2 uPos = sampler.next2D(), uDir = sampler.next2D();
   if (light < 0 || !(pmf > 0)) return;
-  LightEmission e = scene.lights[static_cast<std::size_t>(light)].sampleEmission(uPos, uDir);
+  LightEmission e = leaveLight(scene, light, uPos, uDir);
   Rgb power = e.flux / (pmf * static_cast<float>(o.photons));
   if (isBlack(power)) return;
   Ray ray = e.ray;
-  // An area light is also geometry: leave its surface, or the photon would hit the light
-  // it starts on and be lost.
-  if (!scene.lights[static_cast<std::size_t>(light)].isDelta()) ray.origin += e.normal * scene.offsetFor(ray.origin);
   bool onlySpecular = true;
   for (int bounce = 0; bounce + 1 <= o.maxDepth; ++bounce) {
     SurfaceHit hit;
@@ -49,13 +47,14 @@ void traceOne(const Scene& scene, const PhotonTraceOptions& o, std::uint64_t ind
     if (!scene.intersect(ray, hit) || hit.light >= 0) return;  // emitters do not reflect
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
     Vec3 wo = -ray.direction;
-    if (bounce == 0 && o.storeShadow) storeShadowPhotons(scene, hit, ray.direction, light, o.shadowPhotonDepth, out);
+    if (bounce == 0 && o.storeShadow)
+      storeShadowPhotons(scene, hit, ray.direction, light, o.shadowPhotonDepth, out);
     if (m.isDiffuse()) {
       Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
       Photon p{hit.p, wo, n, power, light};
-      if (bounce == 0)
-        out.direct.push_back(p);
-      else if (onlySpecular) {
+      if (bounce == 0) {
+        if (o.storeDirect) out.direct.push_back(p);
+      } else if (onlySpecular) {
         if (o.storeCaustic) out.caustic.push_back(p);
       } else if (o.storeGlobal) {
         out.global.push_back(p);

@@ -29,7 +29,7 @@ struct PhotonTraceOptions {
   std::int64_t photons = 0;  // photons emitted in all
   std::uint64_t seed = 0;
   int maxDepth = 32;         // segments, as in RenderOptions
-  bool storeCaustic = true, storeGlobal = true, storeShadow = true;
+  bool storeDirect = true, storeCaustic = true, storeGlobal = true, storeShadow = true;
   int shadowPhotonDepth = 4;
 };
 

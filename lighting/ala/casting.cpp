@@ -1,0 +1,74 @@
+#include "lighting/ala/casting.h"
+
+#include <tbb/parallel_for.h>
+
+#include "lighting/core/sampler.h"
+#include "lighting/photon/emission.h"
+
+namespace lighting {
+
+namespace {
+constexpr std::int64_t kBlock = 1024;
+
+struct Part {
+  std::vector<CastAgent> agents;
+  std::uint64_t rays = 0;
+  std::vector<std::uint64_t> perLight;
+};
+
+void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part& out) {
+  Sampler sampler(o.seed, RandomDomain::Agent, static_cast<std::uint64_t>(index));
+  float pmf = 0;
+  int light = scene.sampleLight(sampler.next1D(), pmf);
+  Vec2 uPos = sampler.next2D(), uDir = sampler.next2D();
+  if (light < 0 || !(pmf > 0)) return;
+  ++out.perLight[static_cast<std::size_t>(light)];
+  LightEmission e = leaveLight(scene, light, uPos, uDir);
+  Ray ray = e.ray;
+  const Vec3 direction = ray.direction;
+  float travelled = 0;
+  int crossings = 0;
+  while (crossings < o.maxCrossings) {
+    SurfaceHit hit;
+    ++out.rays;
+    if (!scene.intersect(ray, hit) || hit.light >= 0) return;  // left the scene, or an emitter
+    travelled += length(hit.p - ray.origin);
+    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    if (m.isDiffuse()) {
+      Vec3 n = dot(hit.ns, direction) < 0 ? hit.ns : -hit.ns;
+      out.agents.push_back({hit.p, n, light, index, crossings, travelled});
+    }
+    ++crossings;
+    // The clone passes through the surface (paper 4.2: "like shadow photon").
+    ray = scene.spawnRay(hit, direction);
+    travelled += scene.offsetFor(hit.p);
+  }
+}
+}  // namespace
+
+CastResult castAgents(const Scene& scene, const CastOptions& o) {
+  CastResult all;
+  all.castPerLight.assign(scene.lights.size(), 0);
+  if (o.agents <= 0 || scene.lights.empty()) return all;
+  all.cast = static_cast<std::uint64_t>(o.agents);
+  const std::int64_t blocks = (o.agents + kBlock - 1) / kBlock;
+  std::vector<Part> parts(static_cast<std::size_t>(blocks));
+  tbb::parallel_for(std::int64_t{0}, blocks, [&](std::int64_t b) {
+    Part& part = parts[static_cast<std::size_t>(b)];
+    part.perLight.assign(scene.lights.size(), 0);
+    std::int64_t end = std::min(o.agents, (b + 1) * kBlock);
+    for (std::int64_t i = b * kBlock; i < end; ++i) castOne(scene, o, i, part);
+  });
+  std::size_t n = 0;
+  for (const Part& p : parts) n += p.agents.size();
+  all.agents.reserve(n);
+  for (Part& p : parts) {
+    all.agents.insert(all.agents.end(), p.agents.begin(), p.agents.end());
+    all.rays += p.rays;
+    for (std::size_t l = 0; l < p.perLight.size(); ++l) all.castPerLight[l] += p.perLight[l];
+    p = Part();
+  }
+  return all;
+}
+
+}  // namespace lighting

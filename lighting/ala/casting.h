@@ -1,0 +1,47 @@
+#pragma once
+// ALA casting (paper 4.2). Agents leave the lights as photons do (light chosen by flux, the
+// emitted distribution of positions and directions). At every surface a ray meets, an agent
+// is stored, and a clone continues straight through the surface, like a shadow photon: so
+// agents exist in occluded zones, and each one knows how many surfaces lie between it and the
+// light (`crossings`, 0 for the first hit). The agents of one ray form its light path, a chain
+// ordered by crossings (the `light_path` chain graph of the model, grouped by `path`).
+//
+// Agents are stored on diffuse surfaces only (the oracle is asked at diffuse points); mirror
+// and glass surfaces still count as crossings, as they block shadow rays. A ray stops at an
+// emitter, when it leaves the scene, or after `maxCrossings` surfaces.
+// Cast i takes every random number from Sampler(seed, Agent, i), and casts are joined in
+// index order, so the agents do not depend on the thread count.
+
+#include <cstdint>
+#include <vector>
+
+#include "lighting/scene/scene.h"
+
+namespace lighting {
+
+struct CastAgent {
+  Vec3 position;
+  Vec3 normal;  // unit, on the side the ray arrived from (facing the light)
+  std::int32_t light = -1;
+  std::int64_t path = -1;      // cast index: the agents of one ray share it
+  std::int32_t crossings = 0;  // surfaces crossed between the light and this agent
+  float lightDistance = 0;     // length of the ray from the light to here
+};
+
+struct CastOptions {
+  std::int64_t agents = 50000;  // rays cast in all (the paper's 50,000)
+  std::uint64_t seed = 0;
+  int maxCrossings = 8;  // surfaces one ray is followed through
+};
+
+struct CastResult {
+  std::vector<CastAgent> agents;  // in (path, crossings) order
+  std::uint64_t cast = 0;         // rays cast
+  std::uint64_t rays = 0;         // ray segments traced
+  std::vector<std::uint64_t> castPerLight;
+};
+
+// Runs tbb::parallel_for in the caller's arena.
+CastResult castAgents(const Scene& scene, const CastOptions& options);
+
+}  // namespace lighting

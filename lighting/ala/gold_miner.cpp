@@ -1,0 +1,154 @@
+#include "lighting/ala/gold_miner.h"
+
+#include <cmath>
+#include <string>
+
+#include "framework/sim/agent_context.h"
+#include "framework/sim/behaviour_setup.h"
+#include "lighting/ala/sensors.h"
+#include "lighting/ala/vec_bridge.h"
+
+namespace lighting {
+
+namespace {
+enum class Kind { Penumbra, Irradiance, Geometry, Proximity };
+
+struct GoldMinerParameters {
+  std::vector<Kind> kinds;
+  std::vector<framework::SensorKindRef> refs;
+  double gamma0, epsilon, startDistance, cost, sigmaMax;
+  int maxPerKind, maxSensors;
+  double penumbraMedian, geometryMedian, proximityPerCast;
+  int penumbraSamples, irradianceLightSamples, irradianceGatherRays;
+  double geometryMinDistance;
+};
+
+Kind kindOf(const std::string& name) {
+  if (name == "penumbra") return Kind::Penumbra;
+  if (name == "irradiance") return Kind::Irradiance;
+  if (name == "geometry") return Kind::Geometry;
+  return Kind::Proximity;
+}
+
+framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr<AlaWorld> world) {
+  namespace fj = framework::json;
+  fj::Node p = s.parameters();
+  GoldMinerParameters g;
+  fj::Node kinds = p.at("kinds");
+  for (const fj::Node& k : kinds.elements()) {
+    std::string name = k.oneOf({"penumbra", "irradiance", "geometry", "proximity"});
+    for (Kind seen : g.kinds)
+      if (seen == kindOf(name)) k.fail("sensor kind '" + name + "' listed twice");
+    g.kinds.push_back(kindOf(name));
+    g.refs.push_back(s.writeSensors(name));
+  }
+  if (g.kinds.empty()) kinds.fail("expected at least one sensor kind");
+  g.gamma0 = p.at("gamma0").positive();
+  g.epsilon = p.at("epsilon").positive();
+  g.startDistance = p.at("start_distance").nonNegative();
+  g.cost = p.at("cost").nonNegative();
+  g.sigmaMax = p.at("sigma_max").positive();
+  g.maxPerKind = static_cast<int>(p.at("max_sensors_per_kind").integerInRange(1, 64));
+  g.maxSensors = static_cast<int>(p.at("max_sensors").integerInRange(1, 256));
+  fj::Node median = p.at("median");
+  g.penumbraMedian = median.at("penumbra").positive();
+  g.geometryMedian = median.at("geometry").positive();
+  g.proximityPerCast = median.at("proximity_per_cast").positive();
+  g.penumbraSamples = static_cast<int>(p.at("penumbra_light_samples").integerInRange(1, 64));
+  g.irradianceLightSamples = static_cast<int>(p.at("irradiance_light_samples").integerInRange(1, 64));
+  g.irradianceGatherRays = static_cast<int>(p.at("irradiance_gather_rays").integerInRange(0, 1024));
+  g.geometryMinDistance = p.at("geometry_min_distance").positive();
+  world->maxPerKind = g.maxPerKind;
+  world->penumbraSamples = g.penumbraSamples;
+  world->proximityPerCast = g.proximityPerCast;
+
+  auto position = s.read<framework::Vec3>("position");
+  auto normal = s.read<framework::Vec3>("normal");
+  auto lightVar = s.read<std::int32_t>("light");
+  auto deployed = s.write<std::int32_t>("sensors");
+
+  return [g, world, position, normal, lightVar, deployed](framework::AgentContext& a) {
+    const Scene& scene = *world->scene;
+    const float radius = scene.radius();
+    const SensorSite agent{fromFramework(a.get(position)), normalize(fromFramework(a.get(normal)))};
+    const int light = a.get(lightVar);
+    const Frame frame(agent.n);
+    int total = 0;
+    for (std::size_t k = 0; k < g.kinds.size(); ++k) {
+      framework::CounterRng rng = a.random(k);
+      const Kind kind = g.kinds[k];
+      double gamma = g.gamma0, distance = g.startDistance, sumSigma = 0, irradianceSum = 0;
+      int attempts = 0, placed = 0;
+      while (gamma > 0 && attempts < g.maxPerKind && total < g.maxSensors) {
+        ++attempts;
+        distance += g.epsilon;
+        float phi = 2.0f * kPi * rng.nextFloat();
+        Vec3 tangent = frame.toWorld({std::cos(phi), std::sin(phi), 0.0f});
+        SensorSite site;
+        if (!placeSensor(scene, agent, tangent, static_cast<float>(distance) * radius, site)) {
+          gamma -= g.cost;
+          continue;
+        }
+        float value = 0, median = 1;
+        const std::size_t slot = world->slot(a.index(), placed);
+        switch (kind) {
+          case Kind::Penumbra: {
+            PenumbraReading r = measurePenumbra(scene, site, light, g.penumbraSamples, rng);
+            value = r.value;
+            median = static_cast<float>(g.penumbraMedian);
+            world->penumbraBlocked[slot] = static_cast<std::uint8_t>(r.blocked);
+            break;
+          }
+          case Kind::Irradiance: {
+            IrradianceReading r =
+                measureIrradiance(scene, site, g.irradianceLightSamples, g.irradianceGatherRays, rng);
+            value = r.value;
+            median = placed > 0 ? static_cast<float>(irradianceSum / placed) : value;
+            irradianceSum += value;
+            world->irradianceIndirect[slot] = r.indirect;
+            world->irradianceNormal[slot] = site.n;
+            break;
+          }
+          case Kind::Geometry:
+            value = measureGeometryGradient(scene, site, 2.0f * kPi * rng.nextFloat(),
+                                            static_cast<float>(g.geometryMinDistance));
+            median = static_cast<float>(g.geometryMedian);
+            break;
+          case Kind::Proximity: {
+            value = measureProximity(*world->agents, site.p, world->proximityRadius);
+            std::uint64_t cast = light >= 0 ? world->castPerLight[static_cast<std::size_t>(light)] : 0;
+            median = static_cast<float>(static_cast<double>(cast) * g.proximityPerCast);
+            break;
+          }
+        }
+        float sigma = coefficientOfInterest(value, median, static_cast<float>(g.sigmaMax));
+        sumSigma += sigma;
+        gamma += sigma - sumSigma / 10.0 - g.cost;  // Alg. 1, with the cost per sensor
+        a.addSensor(g.refs[k], toFramework(site.p), value);
+        ++placed;
+        ++total;
+      }
+    }
+    a.set(deployed, static_cast<std::int32_t>(total));
+  };
+}
+}  // namespace
+
+void AlaWorld::resize(std::size_t agentCount) {
+  std::size_t n = agentCount * static_cast<std::size_t>(maxPerKind);
+  irradianceIndirect.assign(n, Rgb(0.0f));
+  irradianceNormal.assign(n, Vec3(0.0f));
+  penumbraBlocked.assign(n, 0);
+}
+
+float coefficientOfInterest(float value, float median, float sigmaMax) {
+  if (!std::isfinite(value)) return sigmaMax;
+  if (std::fabs(median) <= 1e-12f) return std::fabs(value) <= 1e-12f ? 0.0f : sigmaMax;
+  return std::min(sigmaMax, std::fabs(value - median) / std::fabs(median));
+}
+
+void registerAlaBehaviours(framework::BehaviourRegistry& registry, std::shared_ptr<AlaWorld> world) {
+  registry.add("ala.gold_miner", [world](framework::BehaviourSetup& s) { return goldMiner(s, world); });
+}
+
+}  // namespace lighting

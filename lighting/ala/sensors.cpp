@@ -1,0 +1,185 @@
+#include "lighting/ala/sensors.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lighting/ala/vec_bridge.h"
+#include "lighting/core/sampling.h"
+
+namespace lighting {
+
+namespace {
+SurfaceHit asHit(const SensorSite& s) {
+  SurfaceHit h;
+  h.p = s.p;
+  h.ng = h.ns = s.n;
+  return h;
+}
+constexpr float kSameSurfaceCos = 0.9f;
+}  // namespace
+
+bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangent, float distance,
+                 SensorSite& out) {
+  if (!(distance > 0)) {
+    out = agent;
+    return true;
+  }
+  // Lift above the surface, walk along it, then look down: the surface must continue there.
+  const float lift = 0.25f * distance + scene.offsetFor(agent.p);
+  Ray walk;
+  walk.origin = agent.p + agent.n * lift;
+  walk.direction = tangent;
+  walk.tMax = distance;
+  if (scene.occluded(walk)) return false;
+  Ray down;
+  down.origin = walk.origin + tangent * distance;
+  down.direction = -agent.n;
+  down.tMax = 2.0f * lift;
+  SurfaceHit hit;
+  if (!scene.intersect(down, hit) || hit.light >= 0) return false;
+  Vec3 n = dot(hit.ng, agent.n) >= 0 ? hit.ns : -hit.ns;
+  if (dot(n, agent.n) < kSameSurfaceCos) return false;
+  out = {hit.p, n};
+  return true;
+}
+
+PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int light, int samples,
+                                framework::CounterRng& rng, int maxCrossings) {
+  PenumbraReading r;
+  const Light& l = scene.lights[static_cast<std::size_t>(light)];
+  const float radius = scene.radius();
+  double crossings = 0, distance = 0;
+  const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<float>(samples))));
+  for (int k = 0; k < samples; ++k) {
+    // Stratified over a side x side grid (the remainder uniform).
+    float ux = rng.nextFloat(), uy = rng.nextFloat();
+    if (k < side * side) {
+      ux = (static_cast<float>(k % side) + ux) / side;
+      uy = (static_cast<float>(k / side) + uy) / side;
+    }
+    LightSample ls;
+    ++r.samples;
+    if (!l.sampleLi(s.p, {ux, uy}, ls)) {  // sees none of the light: its own surface is in the way
+      crossings += 1;
+      ++r.blocked;
+      distance += length(l.center() - s.p);
+      continue;
+    }
+    distance += ls.distance;
+    int count = 0;
+    if (dot(ls.wi, s.n) <= 0) ++count;  // the sensor's own surface
+    SurfaceHit from = asHit(s);
+    Ray ray = scene.spawnRayTo(from, ls.point);
+    while (count < maxCrossings) {
+      SurfaceHit hit;
+      if (!scene.intersect(ray, hit)) break;
+      ++count;
+      ray = scene.spawnRayTo(hit, ls.point);
+    }
+    crossings += count;
+    if (count > 0) ++r.blocked;
+  }
+  if (r.samples == 0) return r;
+  double meanDistance = std::max(1e-3, distance / r.samples / radius);
+  r.value = static_cast<float>(crossings / r.samples / meanDistance);
+  return r;
+}
+
+float measureGeometryGradient(const Scene& scene, const SensorSite& s, float rotation, float minDistance) {
+  const Frame f(s.n);
+  const float radius = scene.radius();
+  const float c = std::sqrt(0.5f);  // 45 degrees off the normal
+  const SurfaceHit from = asHit(s);
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    float phi = rotation + 2.0f * kPi * static_cast<float>(k) / 3.0f;
+    Vec3 dir = normalize(f.toWorld({c * std::cos(phi), c * std::sin(phi), c}));
+    SurfaceHit hit;
+    if (!scene.intersect(scene.spawnRay(from, dir), hit)) continue;  // open: 1/d = 0
+    float d = std::max(hit.t / radius, minDistance);
+    sum += 1.0 / d;
+  }
+  return static_cast<float>(sum / 3.0);
+}
+
+Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, framework::CounterRng& rng,
+                     std::uint64_t* rays) {
+  Rgb E(0.0f);
+  if (lightSamples <= 0) return E;
+  const SurfaceHit from = asHit(s);
+  for (int k = 0; k < lightSamples; ++k) {
+    float pmf = 0;
+    int light = scene.sampleLight(rng.nextFloat(), pmf);
+    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    if (light < 0 || !(pmf > 0)) continue;
+    LightSample ls;
+    if (!scene.lights[static_cast<std::size_t>(light)].sampleLi(s.p, u, ls) || !(ls.pdf > 0)) continue;
+    float cosTheta = dot(ls.wi, s.n);
+    if (cosTheta <= 0) continue;
+    if (rays) ++*rays;
+    if (scene.occluded(scene.spawnRayTo(from, ls.point))) continue;
+    E += ls.radiance * (cosTheta / (pmf * ls.pdf));
+  }
+  return E / static_cast<float>(lightSamples);
+}
+
+Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, framework::CounterRng& rng,
+                      std::uint64_t* rays) {
+  Rgb sum(0.0f);
+  if (gatherRays <= 0) return sum;
+  const Frame f(s.n);
+  const SurfaceHit from = asHit(s);
+  for (int k = 0; k < gatherRays; ++k) {
+    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
+    SurfaceHit hit;
+    if (rays) ++*rays;
+    if (!scene.intersect(scene.spawnRay(from, dir), hit) || hit.light >= 0)
+      continue;  // emitters: direct term
+    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    if (!m.isDiffuse()) continue;  // through mirrors and glass: the caustic term
+    Vec3 n = dot(hit.ng, dir) < 0 ? hit.ns : -hit.ns;
+    sum += m.albedo * kInvPi * directIrradiance(scene, {hit.p, n}, 1, rng, rays);
+  }
+  // Cosine-distributed rays: E = pi / N sum L.
+  return sum * (kPi / static_cast<float>(gatherRays));
+}
+
+IrradianceReading measureIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, int gatherRays,
+                                    framework::CounterRng& rng) {
+  IrradianceReading r;
+  r.direct = directIrradiance(scene, s, lightSamples, rng);
+  r.indirect = oneBounceIndirect(scene, s, gatherRays, rng);
+  r.value = luminance(r.direct + r.indirect);
+  return r;
+}
+
+float measureProximity(const framework::SpatialIndex& agents, const Vec3& p, float radius) {
+  if (agents.size() == 0 || !(radius > 0)) return 0.0f;
+  return static_cast<float>(agents.withinRadius(toFramework(p), radius).size());
+}
+
+double surfaceArea(const Scene& scene) {
+  double area = 0;
+  for (const Shape& s : scene.shapes) {
+    if (s.light >= 0) continue;
+    switch (s.kind) {
+      case ShapeKind::Sphere:
+        area += 4.0 * kPi * s.radius * s.radius;
+        break;
+      case ShapeKind::Quad:
+        if (s.positions.size() >= 4)
+          area += length(cross(s.positions[1] - s.positions[0], s.positions[3] - s.positions[0]));
+        break;
+      case ShapeKind::Mesh:
+        for (std::size_t t = 0; t + 2 < s.indices.size(); t += 3) {
+          const Vec3& a = s.positions[s.indices[t]];
+          area += 0.5 * length(cross(s.positions[s.indices[t + 1]] - a, s.positions[s.indices[t + 2]] - a));
+        }
+        break;
+    }
+  }
+  return area;
+}
+
+}  // namespace lighting

@@ -1,0 +1,58 @@
+#pragma once
+// The ALA swarm: the three phases of paper 4 before rendering, on the framework runtime.
+//   cast     castAgents (casting.h), then the agents are added to a framework Simulation of
+//            the model in lighting/ala/ala_model.json
+//   network  Simulation::initialise builds the model's graphs: the `light_path` chains (one
+//            per cast ray, ordered by crossings) and the `proximity` kNN network (k from the
+//            model file). Agents never move, so the network built before deployment is the
+//            one "after all sensors are deployed" (4.3).
+//   deploy   one Simulation step: the gold miner behaviour deploys every agent's sensors.
+// Each phase is timed separately.
+
+#include <memory>
+#include <string>
+
+#include "framework/sim/simulation.h"
+#include "lighting/ala/casting.h"
+#include "lighting/ala/gold_miner.h"
+
+namespace lighting {
+
+struct AlaSwarmOptions {
+  std::int64_t agents = 50000;  // rays cast
+  std::uint64_t seed = 0;
+  int threads = 0;
+  int maxCrossings = 8;
+  std::string modelFile;  // empty: defaultAlaModelFile()
+};
+
+// lighting/ala/ala_model.json in the source tree (ALA_MODEL_FILE in the environment overrides).
+std::string defaultAlaModelFile();
+
+class AlaSwarm {
+ public:
+  AlaSwarm() = default;
+  AlaSwarm(const AlaSwarm&) = delete;
+  AlaSwarm& operator=(const AlaSwarm&) = delete;
+
+  // Casts, builds the networks and deploys the sensors. Throws json::InputError for a bad
+  // model file (naming its path) and framework::ModelError for a bad model.
+  void build(const Scene& scene, const AlaSwarmOptions& options);
+
+  framework::Simulation& simulation() { return *sim_; }
+  const framework::Simulation& simulation() const { return *sim_; }
+  const framework::AgentPopulation& agents() const { return sim_->population("Agent"); }
+  const AlaWorld& world() const { return *world_; }
+  const CastResult& cast() const { return cast_; }
+  double castSeconds() const { return castSeconds_; }
+  double networkSeconds() const { return networkSeconds_; }
+  double deploySeconds() const { return deploySeconds_; }
+
+ private:
+  std::shared_ptr<AlaWorld> world_;
+  std::unique_ptr<framework::Simulation> sim_;
+  CastResult cast_;
+  double castSeconds_ = 0, networkSeconds_ = 0, deploySeconds_ = 0;
+};
+
+}  // namespace lighting

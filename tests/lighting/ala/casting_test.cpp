@@ -1,0 +1,117 @@
+// ALA casting (paper 4.2): counts, crossing numbers in a hand-built scene, light paths as
+// framework chain graphs, determinism.
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "lighting/ala/casting.h"
+#include "lighting/ala/swarm.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+// A point light 2 above a 2 x 2 quad at y = 1, above a 8 x 8 floor at y = 0. Seen from the
+// light, the small quad covers |x|, |z| < 2 on the floor.
+const char* kTwoQuads = R"({
+  "camera": {"position": [0, 5, -6], "look_at": [0, 0, 0], "fov": 60},
+  "film": {"width": 16, "height": 16},
+  "materials": [{"name": "white", "type": "diffuse", "albedo": [0.5, 0.5, 0.5]}],
+  "lights": [{"name": "bulb", "type": "point", "position": [0, 2, 0], "intensity": [10, 10, 10]}],
+  "shapes": [
+    {"name": "blocker", "type": "quad", "corner": [-1, 1, -1], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2], "material": "white"},
+    {"name": "floor", "type": "quad", "corner": [-4, 0, -4], "edge_u": [8, 0, 0], "edge_v": [0, 0, 8], "material": "white"}
+  ]
+})";
+
+std::unique_ptr<lighting::Scene> twoQuads() {
+  auto dir = testutil::tempDir("ala-casting");
+  return lighting::Scene::load(testutil::writeFile(dir / "two-quads.json", kTwoQuads));
+}
+
+TEST(AlaCasting, CrossingCountsMatchTheGeometryOfTwoParallelQuads) {
+  auto scene = twoQuads();
+  lighting::CastOptions o;
+  o.agents = 20000;
+  o.seed = 3;
+  lighting::CastResult r = lighting::castAgents(*scene, o);
+  EXPECT_EQ(r.cast, 20000u);
+  ASSERT_EQ(r.castPerLight.size(), 1u);
+  EXPECT_EQ(r.castPerLight[0], 20000u);
+  int onBlocker = 0, shadowed = 0, lit = 0, crossedOne = 0;
+  for (const lighting::CastAgent& a : r.agents) {
+    ASSERT_GE(a.path, 0);
+    ASSERT_LT(a.path, 20000);
+    EXPECT_NEAR(a.lightDistance, lighting::length(a.position - lighting::Vec3(0, 2, 0)), 1e-3f);
+    if (a.crossings == 1) ++crossedOne;
+    if (a.position.y > 0.5f) {
+      EXPECT_EQ(a.crossings, 0);
+      EXPECT_GT(a.normal.y, 0.99f);  // facing the light
+      ++onBlocker;
+    } else if (std::abs(a.position.x) < 1.99f && std::abs(a.position.z) < 1.99f) {
+      EXPECT_EQ(a.crossings, 1) << a.position.x << " " << a.position.z;
+      ++shadowed;
+    } else if (std::abs(a.position.x) > 2.01f || std::abs(a.position.z) > 2.01f) {
+      EXPECT_EQ(a.crossings, 0);
+      ++lit;
+    }
+  }
+  // Every ray that hits the blocker continues to the floor: one clone each.
+  EXPECT_GT(onBlocker, 1000);
+  EXPECT_EQ(crossedOne, onBlocker);
+  EXPECT_GT(shadowed, onBlocker - 50);  // all but the band |x| or |z| in [1.99, 2.01]
+  EXPECT_GT(lit, 1000);
+  // Downward rays only hit something: half the sphere of directions, some miss the floor.
+  EXPECT_LT(static_cast<std::size_t>(onBlocker + lit + shadowed), r.agents.size() + 1);
+}
+
+TEST(AlaCasting, ClonesOfOneRayFormAChainGraphOrderedByCrossings) {
+  auto scene = twoQuads();
+  lighting::AlaSwarm swarm;
+  lighting::AlaSwarmOptions o;
+  o.agents = 3000;
+  o.seed = 5;
+  o.threads = 2;
+  swarm.build(*scene, o);
+  const auto& pop = swarm.agents();
+  ASSERT_EQ(pop.size(), swarm.cast().agents.size());
+  auto path = pop.column<std::int64_t>("path");
+  auto crossings = pop.column<std::int32_t>("crossings");
+  std::map<std::int64_t, int> perPath;
+  for (std::size_t i = 0; i < pop.size(); ++i) ++perPath[path[i]];
+  std::size_t expectedEdges = 0;
+  for (const auto& [p, count] : perPath) expectedEdges += static_cast<std::size_t>(count - 1);
+  const framework::MessageGraph& chain = swarm.simulation().graph("light_path");
+  EXPECT_EQ(chain.edgeCount(), expectedEdges);
+  EXPECT_GT(expectedEdges, 100u);
+  for (const framework::GraphEdge& e : chain.edges()) {
+    std::size_t a = *pop.indexOf(e.from), b = *pop.indexOf(e.to);
+    EXPECT_EQ(path[a], path[b]);
+    EXPECT_EQ(crossings[a] + 1, crossings[b]);
+  }
+}
+
+TEST(AlaCasting, AgentsDoNotDependOnThreadCountAndAreCappedInCrossings) {
+  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  lighting::CastOptions o;
+  o.agents = 4000;
+  o.seed = 9;
+  o.maxCrossings = 3;
+  lighting::CastResult one, two;
+  {
+    tbb::task_arena a1(1);
+    a1.execute([&] { one = lighting::castAgents(*scene, o); });
+  }
+  {
+    tbb::task_arena a2(2);
+    a2.execute([&] { two = lighting::castAgents(*scene, o); });
+  }
+  ASSERT_EQ(one.agents.size(), two.agents.size());
+  for (std::size_t i = 0; i < one.agents.size(); ++i) {
+    EXPECT_EQ(one.agents[i].path, two.agents[i].path);
+    EXPECT_EQ(one.agents[i].position.x, two.agents[i].position.x);
+    EXPECT_LT(one.agents[i].crossings, 3);
+  }
+}
+
+}  // namespace
