@@ -14,7 +14,8 @@
 //   geometry    mean of radius / d_k over three directions 45 degrees off the normal,
 //               120 degrees apart in azimuth (random rotation); d_k is clamped to at least
 //               minDistance scene radii; a direction that leaves the scene counts 0.
-//   proximity   agents within `radius` of the sensor (framework SpatialIndex).
+//   proximity   agent density around the sensor, as the expected number of agents within
+//               `radius` (k-nearest estimate, k = 16, framework SpatialIndex).
 
 #include <cstdint>
 

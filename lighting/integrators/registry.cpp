@@ -2,6 +2,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "lighting/ala/ala_integrator.h"
 #include "lighting/integrators/path/path_tracer.h"
 #include "lighting/integrators/pm/photon_mapper.h"
 #include "lighting/render/integrator.h"
@@ -30,6 +31,7 @@ const std::vector<Entry>& registry() {
        [](const Node* settings) -> std::unique_ptr<Integrator> {
          return std::make_unique<PhotonMapper>(settings ? PmSettings::fromJson(*settings) : PmSettings{});
        }},
+      {"ala", [](const Node* settings) -> std::unique_ptr<Integrator> { if (settings && !settings->keys().empty()) settings->at(settings->keys().front()).fail("unknown key (the ALA model is tuned in lighting/ala/ala_model.json)"); return std::make_unique<AlaIntegrator>(); }},
   };
   return entries;
 }

@@ -92,9 +92,9 @@ TEST(AlaGoldMiner, ATypoInAParameterIsAnErrorNamingItsPath) {
 
 TEST(AlaGoldMiner, ABadValueIsAnErrorNamingItsPath) {
   std::string text = modelText();
-  auto at = text.find("\"gamma0\": 1.0");
+  auto at = text.find("\"gamma0\": ");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, 13, "\"gamma0\": -1");
+  text.replace(at, text.find(',', at) - at, "\"gamma0\": -1");
   auto dir = testutil::tempDir("ala-gold-miner-bad");
   std::string file = testutil::writeFile(dir / "model.json", text);
   lighting::AlaSwarm swarm;

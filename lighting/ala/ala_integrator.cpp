@@ -1,0 +1,158 @@
+#include "lighting/ala/ala_integrator.h"
+
+#include <chrono>
+
+#include "lighting/integrators/pm/irradiance_cache.h"
+#include "lighting/integrators/pm/photon_tracer.h"
+#include "lighting/render/direct_light.h"
+
+namespace lighting {
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::size_t agentRowBytes(const framework::AgentDescription& d) {
+  std::size_t row = sizeof(framework::AgentId);
+  for (const auto& v : d.variables()) row += framework::storageSize(v.type);
+  return row;
+}
+
+std::size_t graphBytes(const framework::MessageGraph& g) {
+  // The edge list plus the Boost CSR graph (out- and in-edges: target + weight each, and two
+  // offset arrays).
+  const std::size_t csrEdges = boost::num_edges(g.csr());
+  return g.edgeCount() * sizeof(framework::GraphEdge) +
+         2 * csrEdges * (sizeof(std::uint32_t) + sizeof(framework::EdgeWeight)) +
+         2 * (g.vertexCount() + 1) * sizeof(std::uint32_t);
+}
+}  // namespace
+
+void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
+  maxDepth_ = options.maxDepth;
+  skipped_.clear();
+  skipped_.emplace_back("direct_map",
+                        "ALA: direct light by light sampling, shadow rays decided by the agents");
+  skipped_.emplace_back("global_map", "ALA: indirect light from the agents' irradiance sensors");
+  skipped_.emplace_back("shadow_photons", "ALA: the agents' penumbra sensors replace them");
+  skipped_.emplace_back("irradiance_cache", "ALA: the agents' irradiance oracle replaces it");
+  indirect_ = maxDepth_ >= 3;
+  if (!indirect_) skipped_.emplace_back("indirect", "max_depth < 3 leaves no segment for indirect light");
+
+  swarm_ = std::make_unique<AlaSwarm>();
+  AlaSwarmOptions so;
+  so.agents = options.agents;
+  so.seed = options.seed;
+  so.threads = options.threads;
+  so.maxCrossings = settings_.maxCrossings;
+  so.modelFile = settings_.modelFile;
+  swarm_->build(scene, so);
+  shadow_.reset();
+  if (settings_.shadowOracle)
+    shadow_ = std::make_unique<AlaShadowOracle>(scene, *swarm_, settings_.oracle);
+  else
+    skipped_.emplace_back("shadow_oracle", "disabled by the settings");
+  auto tr = std::chrono::steady_clock::now();
+  irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracle);
+  refineSeconds_ = secondsSince(tr);
+
+  caustic_ = std::make_unique<PhotonMaps>();
+  caustics_ = false;
+  causticSeconds_ = 0;
+  causticEmitted_ = 0;
+  if (!scene.hasSpecular()) {
+    skipped_.emplace_back("caustic_map", "no mirror or glass surface in the scene");
+  } else {
+    auto t0 = std::chrono::steady_clock::now();
+    PhotonTraceOptions po;
+    po.photons = options.photons;
+    po.seed = options.seed;
+    po.maxDepth = maxDepth_;
+    po.storeDirect = po.storeGlobal = po.storeShadow = false;
+    TracedPhotons traced = tracePhotons(scene, po);
+    causticEmitted_ = traced.emitted;
+    caustics_ = !traced.caustic.empty();
+    if (!caustics_)
+      skipped_.emplace_back("caustic_map", "no photon reached a diffuse surface through mirrors or glass");
+    PmSettings ps;
+    caustic_->build(std::move(traced), ps, scene.radius(), false);
+    causticSeconds_ = secondsSince(t0);
+  }
+}
+
+Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const {
+  SurfaceHit hit;
+  Vec3 wo;
+  Rgb throughput, L(0.0f);
+  float distance = 0;
+  if (!firstDiffuseHit(scene, ray, sampler, maxDepth_, hit, wo, throughput, distance, counts, &L)) return L;
+  const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+  const Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
+
+  Rgb direct(0.0f);
+  DirectOptions directOptions{false, shadow_.get()};
+  for (int i = 0; i < settings_.directSamples; ++i)
+    direct += estimateDirect(scene, hit, m, wo, sampler, counts, directOptions);
+  L += throughput * direct / static_cast<float>(settings_.directSamples);
+  if (caustics_) L += throughput * caustic_->causticRadiance(hit.p, n, m.albedo);
+  if (indirect_) L += throughput * m.albedo * kInvPi * irradiance_->indirect(hit.p, n, sampler, counts);
+  return L;
+}
+
+void AlaIntegrator::report(nlohmann::json& stats) const {
+  for (const auto& [stage, reason] : skipped_) addSkipped(stats, stage, reason);
+  const framework::AgentPopulation& pop = swarm_->agents();
+  const framework::SensorStore& sensors = pop.sensors();
+  nlohmann::json perKind = nlohmann::json::object();
+  const auto& kinds = pop.description().sensorKinds();
+  std::vector<std::uint64_t> counts(kinds.size(), 0);
+  for (std::uint16_t k : sensors.kinds()) ++counts[k];
+  for (std::size_t k = 0; k < kinds.size(); ++k) perKind[kinds[k].name] = counts[k];
+  const framework::MessageGraph& proximity = swarm_->simulation().graph("proximity");
+  const framework::MessageGraph& paths = swarm_->simulation().graph("light_path");
+  stats["ala"] = {{"agents_cast", swarm_->cast().cast},
+                  {"agents", pop.size()},
+                  {"cast_rays", swarm_->cast().rays},
+                  {"sensors", sensors.size()},
+                  {"sensors_per_kind", perKind},
+                  {"network_edges", proximity.edgeCount()},
+                  {"light_path_edges", paths.edgeCount()},
+                  {"irradiance_median_distance", irradiance_->medianDistance()},
+                  {"caustic_photons_emitted", causticEmitted_}};
+  OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{};
+  OracleAnswers i = irradiance_->answers();
+  const std::uint64_t asked = s.traced + s.visible + s.occluded;
+  stats["oracle"] = {
+      {"shadow",
+       {{"traced", s.traced},
+        {"visible", s.visible},
+        {"occluded", s.occluded},
+        {"answered_share", asked > 0 ? static_cast<double>(s.visible + s.occluded) / asked : 0.0}}},
+      {"irradiance", {{"recomputed", i.recomputed}, {"interpolated", i.interpolated}}}};
+  const std::size_t sideBytes = swarm_->world().irradianceIndirect.size() * sizeof(Rgb) +
+                                swarm_->world().irradianceNormal.size() * sizeof(Vec3) +
+                                swarm_->world().penumbraBlocked.size();
+  stats["memory"]["ala_agents_bytes"] =
+      pop.size() * (agentRowBytes(pop.description()) + sizeof(framework::Vec3)) +
+      (shadow_ ? shadow_->bytes() : 0);
+  stats["memory"]["ala_sensors_bytes"] =
+      sensors.size() *
+          (sizeof(std::uint16_t) + sizeof(std::uint32_t) + sizeof(framework::Vec3) + sizeof(float)) +
+      sensors.offsets().size() * sizeof(std::uint32_t) + sideBytes + irradiance_->bytes();
+  stats["memory"]["ala_network_bytes"] = graphBytes(proximity) + graphBytes(paths);
+  if (caustics_) stats["memory"]["caustic_map_bytes"] = caustic_->caustic().bytes();
+  stats["time"]["cast_s"] = swarm_->castSeconds();
+  stats["time"]["network_s"] = swarm_->networkSeconds();
+  stats["time"]["deploy_s"] = swarm_->deploySeconds();
+  stats["time"]["caustic_s"] = causticSeconds_;
+  stats["time"]["irradiance_refine_s"] = refineSeconds_;
+  std::uint64_t traced = stats["rays"]["shadow"].get<std::uint64_t>();
+  std::uint64_t skipped = stats["rays"]["shadow_skipped"].get<std::uint64_t>();
+  stats["shadow_rays"] = {
+      {"traced", traced},
+      {"skipped", skipped},
+      {"skipped_share", traced + skipped > 0 ? static_cast<double>(skipped) / (traced + skipped) : 0.0}};
+}
+
+}  // namespace lighting

@@ -1,0 +1,59 @@
+#pragma once
+// `--integrator ala`: photon mapping with Autonomous Lighting Agents (paper 4.4).
+//   prepare  cast the agents, build the networks, deploy the sensors (AlaSwarm; timed as
+//            cast_s, network_s, deploy_s), then the caustic map if the scene has a mirror or
+//            glass surface (the photon tracer, caustic paths only, `photons` emitted).
+//   Li       the photon mapper's camera path (firstDiffuseHit: mirrors and glass by sampled
+//            specular tracing); at the first diffuse hit:
+//              direct     light sampling, the ALA shadow oracle instead of shadow photons
+//              caustics   the caustic map's density estimate (as pm)
+//              indirect   albedo / pi x the ALA irradiance oracle (interpolated sensors or
+//                         a one-bounce gather), instead of the irradiance cache
+//   No direct, global or shadow photon map is built: listed under `skipped` with the reason.
+// See docs/ala.md.
+
+#include <memory>
+
+#include "lighting/ala/oracle.h"
+#include "lighting/ala/swarm.h"
+#include "lighting/integrators/pm/photon_maps.h"
+#include "lighting/render/integrator.h"
+
+namespace lighting {
+
+struct AlaSettings {
+  std::string modelFile;  // empty: lighting/ala/ala_model.json
+  int maxCrossings = 8;
+  int directSamples = 2;
+  AlaOracleSettings oracle;
+  bool shadowOracle = true;  // off: trace every shadow ray (tests)
+};
+
+class AlaIntegrator : public Integrator {
+ public:
+  explicit AlaIntegrator(AlaSettings settings = {}) : settings_(std::move(settings)) {}
+  std::string name() const override { return "ala"; }
+
+  const AlaSwarm& swarm() const { return *swarm_; }
+  const AlaShadowOracle* shadowOracle() const { return shadow_.get(); }
+  const AlaIrradianceOracle* irradianceOracle() const { return irradiance_.get(); }
+
+ protected:
+  void prepare(const Scene& scene, const RenderOptions& options) override;
+  Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const override;
+  void report(nlohmann::json& stats) const override;
+
+ private:
+  AlaSettings settings_;
+  int maxDepth_ = 32;
+  bool caustics_ = false, indirect_ = true;
+  std::vector<std::pair<std::string, std::string>> skipped_;
+  std::unique_ptr<AlaSwarm> swarm_;
+  std::unique_ptr<AlaShadowOracle> shadow_;
+  std::unique_ptr<AlaIrradianceOracle> irradiance_;
+  std::unique_ptr<PhotonMaps> caustic_;
+  double causticSeconds_ = 0, refineSeconds_ = 0;
+  std::uint64_t causticEmitted_ = 0;
+};
+
+}  // namespace lighting

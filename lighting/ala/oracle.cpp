@@ -1,0 +1,271 @@
+#include "lighting/ala/oracle.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "lighting/ala/sensors.h"
+#include "lighting/ala/vec_bridge.h"
+#include "lighting/core/sampling.h"
+
+namespace lighting {
+
+namespace {
+constexpr float kSameSurfaceCos = 0.7f;
+
+// The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
+// function of the pixel sample.
+framework::CounterRng streamFrom(Sampler& sampler) {
+  auto bits = [&] { return static_cast<std::uint64_t>(sampler.next1D() * 16777216.0f); };
+  std::uint64_t a = bits(), b = bits(), c = bits();
+  return framework::CounterRng(a, b, c, 0xA1A);
+}
+
+// Is the light on one side of the plane (p, ng)? Returns the unit normal facing it, or a zero
+// vector when both sides see part of it.
+Vec3 sideFacing(const Light& light, const SurfaceHit& hit) {
+  const Vec3 n = hit.ng;
+  auto signedDistance = [&](const Vec3& q) { return dot(n, q - hit.p); };
+  switch (light.type()) {
+    case LightType::Point:
+      return signedDistance(light.center()) >= 0 ? n : -n;
+    case LightType::Sphere: {
+      float d = signedDistance(light.center());
+      if (std::fabs(d) <= light.radius()) return Vec3(0.0f);
+      return d > 0 ? n : -n;
+    }
+    case LightType::Quad: {
+      const Vec3 c[4] = {light.corner(), light.corner() + light.edgeU(), light.corner() + light.edgeV(),
+                         light.corner() + light.edgeU() + light.edgeV()};
+      int above = 0;
+      for (const Vec3& q : c) above += signedDistance(q) > 0 ? 1 : 0;
+      if (above == 4) return n;
+      if (above == 0) return -n;
+      return Vec3(0.0f);
+    }
+  }
+  return Vec3(0.0f);
+}
+}  // namespace
+
+AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings)
+    : scene_(scene),
+      settings_(settings),
+      agents_(swarm.world().agents),
+      radius_(settings.shadowRadius * scene.radius()) {
+  const framework::AgentPopulation& pop = swarm.agents();
+  const framework::SensorStore& sensors = pop.sensors();
+  const AlaWorld& world = swarm.world();
+  const int penumbra = pop.description().sensorKindIndex("penumbra");
+  auto position = pop.column<framework::Vec3>("position");
+  auto normal = pop.column<framework::Vec3>("normal");
+  auto light = pop.column<std::int32_t>("light");
+  auto crossings = pop.column<std::int32_t>("crossings");
+  voters_.resize(pop.size());
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    Voter& v = voters_[i];
+    v.position = fromFramework(position[i]);
+    v.normal = fromFramework(normal[i]);
+    v.light = light[i];
+    v.crossings = crossings[i];
+    double sum = 0;
+    int ordinal = 0, unblocked = 0, blocked = 0;
+    for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
+      if (sensors.kinds()[s] != penumbra) continue;
+      sum += sensors.values()[s];
+      int b = world.penumbraBlocked[world.slot(i, ordinal++)];
+      if (b == 0) ++unblocked;
+      if (b == world.penumbraSamples) ++blocked;
+    }
+    v.yes = sum - settings_.penumbraMedian > 0;
+    v.state = ordinal == 0 ? 1 : unblocked == ordinal ? 0 : blocked == ordinal ? 2 : 1;
+  }
+  // The proximity network as adjacency lists over population indices (both directions).
+  const framework::MessageGraph& g = swarm.simulation().graph("proximity");
+  std::vector<std::uint32_t> degree(pop.size() + 1, 0);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  pairs.reserve(g.edgeCount() * 2);
+  for (const framework::GraphEdge& e : g.edges()) {
+    auto a = pop.indexOf(e.from), b = pop.indexOf(e.to);
+    if (!a || !b) continue;
+    pairs.emplace_back(static_cast<std::uint32_t>(*a), static_cast<std::uint32_t>(*b));
+    if (!g.directed()) pairs.emplace_back(static_cast<std::uint32_t>(*b), static_cast<std::uint32_t>(*a));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  offsets_.assign(pop.size() + 1, 0);
+  for (const auto& [a, b] : pairs) ++offsets_[a + 1];
+  for (std::size_t i = 0; i < pop.size(); ++i) offsets_[i + 1] += offsets_[i];
+  neighbours_.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) neighbours_[k] = pairs[k].second;
+}
+
+Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
+  OracleAnswers& count = answers_.local();
+  auto unknown = [&] {
+    ++count.traced;
+    return Visibility::Unknown;
+  };
+  if (voters_.empty()) return unknown();
+  const Vec3 side = sideFacing(scene_.lights[static_cast<std::size_t>(light)], hit);
+  if (isBlack(side)) return unknown();
+  auto nearest = agents_->kNearest(toFramework(hit.p), 1);
+  if (nearest.empty()) return unknown();
+  const std::uint32_t closest = nearest.front().index;
+  const float r2 = radius_ * radius_;
+  int votes = 0, yes = 0;
+  bool allLit = true, allShadowed = true;
+  auto consider = [&](std::uint32_t i) {
+    const Voter& v = voters_[i];
+    if (v.light != light || dot(v.normal, side) <= kSameSurfaceCos) return;
+    Vec3 d = v.position - hit.p;
+    if (dot(d, d) > r2) return;
+    ++votes;
+    if (v.yes) ++yes;
+    if (!(v.crossings == 0 && v.state == 0)) allLit = false;
+    if (!(v.crossings > 0 && v.state == 2)) allShadowed = false;
+  };
+  consider(closest);
+  for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
+  if (votes < settings_.shadowMinAgents) return unknown();
+  if (2 * yes >= votes) return unknown();  // the median answer is YES: trace
+  if (allLit) {
+    ++count.visible;
+    return Visibility::Visible;
+  }
+  if (allShadowed) {
+    ++count.occluded;
+    return Visibility::Occluded;
+  }
+  return unknown();
+}
+
+OracleAnswers AlaShadowOracle::answers() const {
+  OracleAnswers a;
+  answers_.combine_each([&](const OracleAnswers& c) { a.add(c); });
+  return a;
+}
+
+std::size_t AlaShadowOracle::bytes() const {
+  return voters_.size() * sizeof(Voter) + (offsets_.size() + neighbours_.size()) * sizeof(std::uint32_t);
+}
+
+AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm,
+                                         const AlaOracleSettings& settings)
+    : scene_(scene), settings_(settings) {
+  const framework::AgentPopulation& pop = swarm.agents();
+  const framework::SensorStore& sensors = pop.sensors();
+  const AlaWorld& world = swarm.world();
+  const int irradiance = pop.description().sensorKindIndex("irradiance");
+  std::vector<framework::Vec3> points;
+  std::vector<framework::AgentId> ids;
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    int ordinal = 0;
+    for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
+      if (sensors.kinds()[s] != irradiance) continue;
+      std::size_t slot = world.slot(i, ordinal++);
+      positions_.push_back(fromFramework(sensors.positions()[s]));
+      normals_.push_back(world.irradianceNormal[slot]);
+      indirect_.push_back(world.irradianceIndirect[slot]);
+      points.push_back(sensors.positions()[s]);
+      ids.push_back(framework::AgentId(s));  // sensor index: a stable tie-break
+    }
+  }
+  index_.build(points, ids);
+  // Table 1: the median for irradiance is "the mean distance between objects": the mean edge
+  // length of the proximity network.
+  const framework::MessageGraph& g = swarm.simulation().graph("proximity");
+  double sum = 0;
+  for (const framework::GraphEdge& e : g.edges()) sum += e.weight;
+  median_ =
+      g.edgeCount() > 0 ? static_cast<float>(settings_.irradianceMedianFactor * sum / g.edgeCount()) : 0.0f;
+  // Refinement passes (see AlaOracleSettings::refinePasses); sensor s of pass k draws from
+  // (seed, s, k), so the values do not depend on the threads.
+  const std::uint64_t seed = swarm.simulation().seed();
+  for (int pass = 0; pass < settings_.refinePasses; ++pass) {
+    std::vector<Rgb> next(indirect_.size());
+    tbb::parallel_for(std::size_t{0}, indirect_.size(), [&](std::size_t s) {
+      framework::CounterRng rng(seed, 0xA1AF, s, static_cast<std::uint64_t>(pass));
+      next[s] = gather(positions_[s], normals_[s], settings_.refineRays, rng, nullptr);
+    });
+    indirect_ = std::move(next);
+  }
+}
+
+bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const {
+  if (index_.size() == 0) return false;
+  auto near = index_.kNearest(toFramework(p), static_cast<std::size_t>(settings_.irradianceLookup));
+  Rgb sum(0.0f);
+  double weights = 0, distances = 0;
+  int used = 0;
+  const float floor = 1e-4f * scene_.radius();
+  for (const auto& nb : near) {
+    if (dot(normals_[nb.index], n) < settings_.irradianceNormalCos) continue;
+    float d = std::sqrt(nb.distance2);
+    float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
+    sum += indirect_[nb.index] * w;
+    weights += w;
+    distances += d;
+    ++used;
+  }
+  if (used < settings_.irradianceMinSensors || !(weights > 0)) return false;
+  out = sum / static_cast<float>(weights);
+  meanDistance = static_cast<float>(distances / used);
+  return true;
+}
+
+Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, framework::CounterRng& rng,
+                                std::uint64_t* rayCount) const {
+  Rgb sum(0.0f);
+  if (rays <= 0) return sum;
+  const Frame f(n);
+  SurfaceHit from;
+  from.p = p;
+  from.ng = from.ns = n;
+  for (int k = 0; k < rays; ++k) {
+    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
+    SurfaceHit hit;
+    if (rayCount) ++*rayCount;
+    if (!scene_.intersect(scene_.spawnRay(from, dir), hit) || hit.light >= 0)
+      continue;  // emitters: direct term
+    const Material& m = scene_.materials[static_cast<std::size_t>(hit.material)];
+    if (!m.isDiffuse()) continue;  // through mirrors and glass: the caustic term
+    Vec3 nh = dot(hit.ng, dir) < 0 ? hit.ns : -hit.ns;
+    Rgb E = directIrradiance(scene_, {hit.p, nh}, 1, rng, rayCount);
+    Rgb indirect(0.0f);
+    float ignored = 0;
+    if (interpolate(hit.p, nh, indirect, ignored)) E += indirect;
+    sum += m.albedo * kInvPi * E;
+  }
+  return sum * (kPi / static_cast<float>(rays));
+}
+
+Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
+  OracleAnswers& count = answers_.local();
+  Rgb E(0.0f);
+  float meanDistance = 0;
+  // (mean distance to the closest sensors - median) > 0: recompute; else interpolate.
+  if (interpolate(p, n, E, meanDistance) && meanDistance - median_ <= 0) {
+    ++count.interpolated;
+    return E;
+  }
+  ++count.recomputed;
+  framework::CounterRng rng = streamFrom(sampler);
+  std::uint64_t rays = 0;
+  E = gather(p, n, settings_.recomputeRays, rng, &rays);
+  counts.indirect += rays;
+  return E;
+}
+
+OracleAnswers AlaIrradianceOracle::answers() const {
+  OracleAnswers a;
+  answers_.combine_each([&](const OracleAnswers& c) { a.add(c); });
+  return a;
+}
+
+std::size_t AlaIrradianceOracle::bytes() const {
+  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + index_.size() * sizeof(Vec3);
+}
+
+}  // namespace lighting

@@ -1,0 +1,96 @@
+// `--integrator ala`: error against the path-traced reference, determinism across threads,
+// the stages it skips and its statistics.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <set>
+
+#include "lighting/ala/ala_integrator.h"
+#include "lighting/film/image.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+const lighting::Scene& cornell() {
+  static std::unique_ptr<lighting::Scene> scene =
+      lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  return *scene;
+}
+
+lighting::RenderOptions options(int size, int spp, std::int64_t agents, int threads) {
+  lighting::RenderOptions o;
+  o.width = o.height = size;
+  o.spp = spp;
+  o.agents = agents;
+  o.photons = 50000;  // the caustic map's photons (the glass ball)
+  o.threads = threads;
+  o.seed = 1;
+  o.maxDepth = 32;
+  return o;
+}
+
+// Measured 0.037 at 128x128, 4 spp, 50,000 agents (docs/ala.md).
+TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
+  lighting::AlaIntegrator ala;
+  lighting::RenderResult r = ala.render(cornell(), options(128, 4, 50000, 2));
+  lighting::Image ref = lighting::readImage(testutil::sourcePath("tests/data/cornell-box-128-path-ref.exr"));
+  double relmse = lighting::compareImages(r.image, ref).relmse;
+  std::cout << "ala relMSE " << relmse << ", shadow answered "
+            << r.stats["oracle"]["shadow"]["answered_share"] << ", irradiance "
+            << r.stats["oracle"]["irradiance"] << "\n";
+  EXPECT_LT(relmse, 0.045);
+  EXPECT_EQ(r.stats["nonfinite_samples"], 0);
+  EXPECT_GT(r.stats["shadow_rays"]["skipped_share"].get<double>(), 0.5);
+}
+
+TEST(AlaIntegrator, OneAndTwoThreadsGiveByteIdenticalImages) {
+  lighting::AlaIntegrator a, b;
+  lighting::RenderResult one = a.render(cornell(), options(64, 2, 8000, 1));
+  lighting::RenderResult two = b.render(cornell(), options(64, 2, 8000, 2));
+  ASSERT_EQ(one.image.pixels.size(), two.image.pixels.size());
+  EXPECT_EQ(std::memcmp(one.image.pixels.data(), two.image.pixels.data(),
+                        one.image.pixels.size() * sizeof(lighting::Rgb)),
+            0);
+  EXPECT_EQ(one.stats["ala"], two.stats["ala"]);
+}
+
+TEST(AlaIntegrator, ReportsItsStructuresAndSkipsThePhotonMaps) {
+  lighting::AlaIntegrator ala;
+  lighting::RenderResult r = ala.render(cornell(), options(32, 1, 5000, 2));
+  const auto& s = r.stats;
+  for (const char* key : {"ala_agents_bytes", "ala_sensors_bytes", "ala_network_bytes", "caustic_map_bytes"})
+    EXPECT_GT(s["memory"][key].get<std::uint64_t>(), 0u) << key;
+  for (const char* key : {"cast_s", "network_s", "deploy_s"}) EXPECT_TRUE(s["time"].contains(key)) << key;
+  EXPECT_EQ(s["ala"]["agents_cast"], 5000);
+  EXPECT_GT(s["ala"]["network_edges"].get<std::uint64_t>(), s["ala"]["agents"].get<std::uint64_t>());
+  std::set<std::string> skipped;
+  for (const auto& e : s["skipped"]) skipped.insert(e["stage"].get<std::string>());
+  for (const char* stage : {"direct_map", "global_map", "shadow_photons", "irradiance_cache"})
+    EXPECT_TRUE(skipped.count(stage)) << stage;
+  EXPECT_FALSE(skipped.count("caustic_map"));  // the glass ball
+  // The memory figure of the agents is what the columns hold.
+  std::uint64_t agents = s["ala"]["agents"];
+  EXPECT_GE(s["memory"]["ala_agents_bytes"].get<std::uint64_t>(), agents * 60);
+}
+
+TEST(AlaIntegrator, SkipsTheCausticMapWithoutSpecularSurfaces) {
+  auto dir = testutil::tempDir("ala-integrator-diffuse");
+  auto scene = lighting::Scene::load(testutil::writeFile(dir / "floor.json", R"({
+    "camera": {"position": [0, 3, -4], "look_at": [0, 0, 0], "fov": 60},
+    "film": {"width": 16, "height": 16},
+    "materials": [{"name": "white", "type": "diffuse", "albedo": [0.5, 0.5, 0.5]}],
+    "lights": [{"name": "bulb", "type": "point", "position": [0, 2, 0], "intensity": [4, 4, 4]}],
+    "shapes": [{"name": "floor", "type": "quad", "corner": [-4, 0, -4], "edge_u": [8, 0, 0], "edge_v": [0, 0, 8], "material": "white"}]})"));
+  lighting::AlaIntegrator ala;
+  lighting::RenderResult r = ala.render(*scene, options(16, 1, 2000, 2));
+  bool caustic = false;
+  for (const auto& e : r.stats["skipped"]) caustic |= e["stage"] == "caustic_map";
+  EXPECT_TRUE(caustic);
+  EXPECT_FALSE(r.stats["memory"].contains("caustic_map_bytes"));
+  // A lone floor under a point light: the image is the direct light alone, positive and finite.
+  EXPECT_GT(testutil::meanLuminance(r.image), 0.0);
+  EXPECT_EQ(r.stats["nonfinite_samples"], 0);
+}
+
+}  // namespace
