@@ -17,7 +17,7 @@ namespace {
 struct RenderArgs {
   std::string scene, output, statsPath, integrator;
   std::optional<int> spp, width, height, maxDepth;
-  std::optional<std::int64_t> photons;
+  std::optional<std::int64_t> photons, agents;
   std::optional<std::uint64_t> seed;
   int threads = 0;
   bool quiet = false;
@@ -47,6 +47,7 @@ int runRender(const RenderArgs& a) {
   o.seed = a.seed.value_or(scene->defaults.seed);
   o.maxDepth = a.maxDepth.value_or(scene->defaults.maxDepth);
   o.photons = a.photons.value_or(scene->defaults.photons);
+  o.agents = a.agents.value_or(scene->defaults.agents);
   o.threads = a.threads;
   o.progress = !a.quiet;
   auto integrator = lighting::makeIntegrator(a.integrator.empty() ? scene->defaults.integrator : a.integrator, *scene);
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
   render->add_option("--seed", ra.seed, "Random seed (default: the scene's)");
   render->add_option("--max-depth", ra.maxDepth, "Maximum path length in segments")->check(CLI::Range(1, 1024));
   render->add_option("--photons", ra.photons, "Photons to trace (photon mapper)")->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  render->add_option("--agents", ra.agents, "Agent rays cast from the lights (ALA integrator)")->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
   render->add_option("-o,--output", ra.output, "Output image, ending in .exr")->required();
   render->add_option("--stats", ra.statsPath, "Write statistics (times, memory, rays, skipped stages) as JSON");
   render->add_flag("-q,--quiet", ra.quiet, "No progress bar or summary");

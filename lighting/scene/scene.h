@@ -57,6 +57,7 @@ struct RenderDefaults {
   std::uint64_t seed = 0;
   int maxDepth = 32;
   std::int64_t photons = 200000;
+  std::int64_t agents = 50000;  // ALA: agent rays cast from the lights (the paper's 50,000)
   // Per-integrator settings objects ("render.pm": {...}), validated when the scene loads and
   // parsed again by makeIntegrator(name, scene).
   std::map<std::string, nlohmann::json> integratorSettings;

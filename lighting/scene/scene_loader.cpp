@@ -281,6 +281,7 @@ void readRender(Scene& scene, const Node& r) {
   if (auto n = r.find("seed")) d.seed = static_cast<std::uint64_t>(n->integerInRange(0, INT64_MAX));
   if (auto n = r.find("max_depth")) d.maxDepth = static_cast<int>(n->integerInRange(1, 1024));
   if (auto n = r.find("photons")) d.photons = n->integerInRange(1, kMaxPhotons);
+  if (auto n = r.find("agents")) d.agents = n->integerInRange(1, kMaxPhotons);
 }
 
 }  // namespace

@@ -98,6 +98,9 @@ TEST(Cli, BadArgumentsAreRejected) {
   CommandResult huge = run("render " + cornell() + " --width 100000 -o " + exr);
   EXPECT_NE(huge.status, 0);
   EXPECT_NE(huge.output.find("--width"), std::string::npos) << huge.output;
+  CommandResult noAgents = run("render " + cornell() + " --integrator ala --agents 0 -o " + exr);
+  EXPECT_NE(noAgents.status, 0);
+  EXPECT_NE(noAgents.output.find("--agents"), std::string::npos) << noAgents.output;
   CommandResult unknown = run("render " + cornell() + " --integrator nonsense -q -o " + exr);
   EXPECT_EQ(unknown.status, 1);
   EXPECT_NE(unknown.output.find("unknown integrator 'nonsense'"), std::string::npos) << unknown.output;
