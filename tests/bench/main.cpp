@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   bench::registerRays(app);
   bench::registerFramework(app);
   bench::registerPm(app);
+  bench::registerAla(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,138 @@
+// ala-bench ala SCENE: ALA against the photon mapper and the path tracer, each against a
+// converged path-traced reference, measured in one run.
+//
+// ALA runs first; its total time (casting + networks + deployment + caustic map + pixels) is
+// the budget. The path tracer gets exactly that budget (progressive passes, equal_time.h).
+// The photon mapper's time is set by its photon count, not by a budget: it runs once with the
+// given count, then once more with the count scaled by (budget / its time), clamped to
+// [1/20, 4], so that it lands near the budget; both runs are reported.
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+#include "lighting/film/image.h"
+#include "lighting/render/integrator.h"
+#include "lighting/scene/scene.h"
+#include "tests/bench/bench.h"
+#include "tests/bench/equal_time.h"
+#include "tests/bench/reference.h"
+
+namespace bench {
+
+namespace {
+struct AlaArgs {
+  std::string scene;
+  int threads = 2, width = 256, height = 256, spp = 4, referenceSpp = 4096;
+  std::int64_t agents = 50000;
+  std::int64_t photons = 0;  // pm's first run and ALA's caustic photons; 0: the scene's render.photons
+};
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json pmSummary(const lighting::RenderResult& r, double seconds, const lighting::ImageError& e,
+                         std::int64_t photons) {
+  nlohmann::json maps = nlohmann::json::object();
+  for (const auto& [name, map] : r.stats["photon_maps"].items()) maps[name + "_bytes"] = map["bytes"];
+  maps["irradiance_cache_bytes"] = r.stats["memory"].value("irradiance_cache_bytes", 0);
+  return {{"photons", photons},
+          {"seconds", seconds},
+          {"relmse", e.relmse},
+          {"rmse", e.rmse},
+          {"cast_s", r.stats["time"]["cast_s"]},
+          {"memory", maps},
+          {"memory_total_bytes", r.stats["memory"]["total_bytes"]},
+          {"shadow_skipped_share", r.stats["shadow_rays"]["skipped_share"]}};
+}
+}  // namespace
+
+void registerAla(CLI::App& app) {
+  auto args = std::make_shared<AlaArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("ala", "ALA against the photon mapper and the path tracer, all against a reference");
+  cmd->add_option("scene", args->scene, "Scene file")->required();
+  cmd->add_option("--threads", args->threads, "Threads for every render")->check(CLI::Range(1, 4096));
+  cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1, 16384));
+  cmd->add_option("--agents", args->agents, "Agents cast (rays from the lights)")
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
+  cmd->add_option("--photons", args->photons,
+                  "Photons of pm's first run and of ALA's caustic map (default: the scene's)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  cmd->add_option("--spp", args->spp, "Samples per pixel of ala and pm")->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--reference-spp", args->referenceSpp, "Samples per pixel of the cached reference")
+      ->check(CLI::Range(1, 1 << 20));
+  cmd->callback([args] {
+    ReferenceInfo refInfo;
+    lighting::Image reference =
+        referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
+    auto scene = lighting::Scene::load(args->scene);
+    lighting::RenderOptions o;
+    o.width = args->width;
+    o.height = args->height;
+    o.spp = args->spp;
+    o.threads = args->threads;
+    o.seed = 1;
+    o.maxDepth = scene->defaults.maxDepth;
+    o.photons = args->photons > 0 ? args->photons : scene->defaults.photons;
+    o.agents = args->agents;
+
+    auto t0 = std::chrono::steady_clock::now();
+    lighting::RenderResult ala = lighting::makeIntegrator("ala", *scene)->render(*scene, o);
+    const double budget = secondsSince(t0);
+
+    auto t1 = std::chrono::steady_clock::now();
+    lighting::RenderResult pm1 = lighting::makeIntegrator("pm", *scene)->render(*scene, o);
+    const double pm1Seconds = secondsSince(t1);
+    lighting::RenderOptions o2 = o;
+    o2.photons = std::max<std::int64_t>(
+        1000, static_cast<std::int64_t>(o.photons * std::clamp(budget / pm1Seconds, 0.05, 4.0)));
+    auto t2 = std::chrono::steady_clock::now();
+    lighting::RenderResult pm2 = lighting::makeIntegrator("pm", *scene)->render(*scene, o2);
+    const double pm2Seconds = secondsSince(t2);
+
+    PathRun path = pathAtEqualTime(*scene, o, budget);
+
+    lighting::ImageError alaError = lighting::compareImages(ala.image, reference);
+    lighting::ImageError pm1Error = lighting::compareImages(pm1.image, reference);
+    lighting::ImageError pm2Error = lighting::compareImages(pm2.image, reference);
+    lighting::ImageError pathError = lighting::compareImages(path.image, reference);
+    const auto& m = ala.stats["memory"];
+    nlohmann::json out = {
+        {"scene", args->scene},
+        {"width", args->width},
+        {"height", args->height},
+        {"threads", args->threads},
+        {"spp", args->spp},
+        {"agents", args->agents},
+        {"seconds", budget},
+        {"ala_relmse", alaError.relmse},
+        {"pm_relmse", pm2Error.relmse},
+        {"path_relmse", pathError.relmse},
+        {"cast_s", ala.stats["time"]["cast_s"]},
+        {"ala",
+         {{"seconds", budget},
+          {"rmse", alaError.rmse},
+          {"nonfinite_pixels", alaError.nonfinitePixels},
+          {"time", ala.stats["time"]},
+          {"memory",
+           {{"ala_agents_bytes", m["ala_agents_bytes"]},
+            {"ala_sensors_bytes", m["ala_sensors_bytes"]},
+            {"ala_network_bytes", m["ala_network_bytes"]},
+            {"caustic_map_bytes", m.value("caustic_map_bytes", 0)}}},
+          {"memory_total_bytes", m["total_bytes"]},
+          {"structures", ala.stats["ala"]},
+          {"oracle", ala.stats["oracle"]},
+          {"skipped", ala.stats["skipped"]}}},
+        {"pm_at_given_photons", pmSummary(pm1, pm1Seconds, pm1Error, o.photons)},
+        {"pm_near_equal_time", pmSummary(pm2, pm2Seconds, pm2Error, o2.photons)},
+        {"path",
+         {{"seconds", path.seconds}, {"spp", path.spp}, {"passes", path.passes}, {"rmse", pathError.rmse}}},
+        {"reference", {{"path", refInfo.path}, {"spp", args->referenceSpp}, {"cached", refInfo.cached}}}};
+    std::cout << out.dump(2) << "\n";
+  });
+}
+
+}  // namespace bench
