@@ -11,7 +11,11 @@
 #include <chrono>
 #include <iostream>
 
+#include "lighting/ala/ala_integrator.h"
+#include "lighting/ala/ludd.h"
+#include "lighting/ala/vec_bridge.h"
 #include "lighting/film/image.h"
+#include "lighting/integrators/pm/photon_mapper.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
 #include "tests/bench/bench.h"
@@ -48,6 +52,73 @@ nlohmann::json pmSummary(const lighting::RenderResult& r, double seconds, const 
 }
 }  // namespace
 
+// Paper Fig. 3: LUDD of the irradiance criterion, averaged over spheres of radius 0.05 scene
+// radii centred on `centres`: on the photon mapper's radiance photons (their precomputed
+// irradiance, luminance) and on the ALA irradiance sensors (their values). Spheres holding
+// fewer than two samples are left out; `used` counts the others.
+struct LuddFigure {
+  double mean = 0;
+  std::size_t used = 0;
+  double meanSamples = 0;
+};
+
+LuddFigure meanLudd(const std::vector<framework::Vec3>& points, const std::vector<double>& values,
+                    const std::vector<lighting::Vec3>& centres, float radius) {
+  std::vector<framework::AgentId> ids;
+  for (std::size_t i = 0; i < points.size(); ++i) ids.push_back(framework::AgentId(i));
+  framework::SpatialIndex index;
+  index.build(points, ids);
+  LuddFigure f;
+  double samples = 0;
+  for (const lighting::Vec3& c : centres) {
+    std::size_t n = 0;
+    double d = lighting::luddInSphere(
+        index, c, radius, 1, [&](std::uint32_t i, std::size_t) { return values[i]; }, &n);
+    if (n < 2) continue;
+    f.mean += d;
+    samples += static_cast<double>(n);
+    ++f.used;
+  }
+  if (f.used > 0) {
+    f.mean /= static_cast<double>(f.used);
+    f.meanSamples = samples / static_cast<double>(f.used);
+  }
+  return f;
+}
+
+nlohmann::json luddFigures(const lighting::Scene& scene, const lighting::AlaIntegrator& ala,
+                           const lighting::PhotonMapper& pm) {
+  const auto& agents = ala.swarm().agents();
+  const auto& sensors = agents.sensors();
+  const int kind = agents.description().sensorKindIndex("irradiance");
+  std::vector<framework::Vec3> alaPoints;
+  std::vector<double> alaValues;
+  for (std::size_t s = 0; s < sensors.size(); ++s)
+    if (sensors.kinds()[s] == kind) {
+      alaPoints.push_back(sensors.positions()[s]);
+      alaValues.push_back(sensors.values()[s]);
+    }
+  std::vector<framework::Vec3> pmPoints;
+  std::vector<double> pmValues;
+  for (const lighting::RadiancePhoton& r : pm.maps().radiance().records()) {
+    pmPoints.push_back(lighting::toFramework(r.position));
+    pmValues.push_back(lighting::luminance(r.irradiance));
+  }
+  // Centres: every 50th agent (positions on the surfaces, the same for both sets).
+  auto position = agents.column<framework::Vec3>("position");
+  std::vector<lighting::Vec3> centres;
+  for (std::size_t i = 0; i < agents.size(); i += 50) centres.push_back(lighting::fromFramework(position[i]));
+  const float radius = 0.05f * scene.radius();
+  LuddFigure a = meanLudd(alaPoints, alaValues, centres, radius),
+             p = meanLudd(pmPoints, pmValues, centres, radius);
+  return {{"criterion", "irradiance"},
+          {"sphere_radius", radius},
+          {"spheres", centres.size()},
+          {"ala", {{"mean_ludd", a.mean}, {"spheres_used", a.used}, {"mean_samples", a.meanSamples}}},
+          {"pm_radiance_photons",
+           {{"mean_ludd", p.mean}, {"spheres_used", p.used}, {"mean_samples", p.meanSamples}}}};
+}
+
 void registerAla(CLI::App& app) {
   auto args = std::make_shared<AlaArgs>();
   CLI::App* cmd =
@@ -80,12 +151,16 @@ void registerAla(CLI::App& app) {
     o.agents = args->agents;
 
     auto t0 = std::chrono::steady_clock::now();
-    lighting::RenderResult ala = lighting::makeIntegrator("ala", *scene)->render(*scene, o);
+    auto alaIntegrator = lighting::makeIntegrator("ala", *scene);
+    lighting::RenderResult ala = alaIntegrator->render(*scene, o);
     const double budget = secondsSince(t0);
 
     auto t1 = std::chrono::steady_clock::now();
-    lighting::RenderResult pm1 = lighting::makeIntegrator("pm", *scene)->render(*scene, o);
+    auto pmIntegrator = lighting::makeIntegrator("pm", *scene);
+    lighting::RenderResult pm1 = pmIntegrator->render(*scene, o);
     const double pm1Seconds = secondsSince(t1);
+    nlohmann::json ludd = luddFigures(*scene, dynamic_cast<const lighting::AlaIntegrator&>(*alaIntegrator),
+                                      dynamic_cast<const lighting::PhotonMapper&>(*pmIntegrator));
     lighting::RenderOptions o2 = o;
     o2.photons = std::max<std::int64_t>(
         1000, static_cast<std::int64_t>(o.photons * std::clamp(budget / pm1Seconds, 0.05, 4.0)));
@@ -128,6 +203,7 @@ void registerAla(CLI::App& app) {
           {"skipped", ala.stats["skipped"]}}},
         {"pm_at_given_photons", pmSummary(pm1, pm1Seconds, pm1Error, o.photons)},
         {"pm_near_equal_time", pmSummary(pm2, pm2Seconds, pm2Error, o2.photons)},
+        {"ludd", ludd},
         {"path",
          {{"seconds", path.seconds}, {"spp", path.spp}, {"passes", path.passes}, {"rmse", pathError.rmse}}},
         {"reference", {{"path", refInfo.path}, {"spp", args->referenceSpp}, {"cached", refInfo.cached}}}};
