@@ -68,6 +68,13 @@ void SpatialIndex::build(std::span<const Vec3> points, std::span<const AgentId> 
   impl_->tree->buildIndex();
 }
 
+std::size_t SpatialIndex::bytes() const {
+  std::size_t b = points_.size() * sizeof(Vec3) + ids_.size() * sizeof(AgentId);
+  if (impl_->tree)
+    b += static_cast<std::size_t>(impl_->tree->usedMemory()) + points_.size() * 3 * sizeof(float);
+  return b;
+}
+
 void SpatialIndex::order(std::vector<Neighbour>& result) const {
   std::sort(result.begin(), result.end(), [&](const Neighbour& a, const Neighbour& b) {
     return a.distance2 != b.distance2 ? a.distance2 < b.distance2 : ids_[a.index] < ids_[b.index];

@@ -29,6 +29,9 @@ class SpatialIndex {
   // Copies the points; ids[i] is the id of point i (for tie-breaking), ids.size() == points.size().
   void build(std::span<const Vec3> points, std::span<const AgentId> ids);
   std::size_t size() const { return points_.size(); }
+  // Memory held: the copied points and ids, FLANN's node pool and index permutation
+  // (usedMemory) and the leaf-ordered copy of the points the tree keeps.
+  std::size_t bytes() const;
   const std::vector<Vec3>& points() const { return points_; }
 
   // The min(k, size()) points nearest to q (q itself included when it is a point).

@@ -133,9 +133,8 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
   const std::size_t sideBytes = swarm_->world().irradianceIndirect.size() * sizeof(Rgb) +
                                 swarm_->world().irradianceNormal.size() * sizeof(Vec3) +
                                 swarm_->world().penumbraBlocked.size();
-  stats["memory"]["ala_agents_bytes"] =
-      pop.size() * (agentRowBytes(pop.description()) + sizeof(framework::Vec3)) +
-      (shadow_ ? shadow_->bytes() : 0);
+  stats["memory"]["ala_agents_bytes"] = pop.size() * agentRowBytes(pop.description()) +
+                                        swarm_->world().agents->bytes() + (shadow_ ? shadow_->bytes() : 0);
   stats["memory"]["ala_sensors_bytes"] =
       sensors.size() *
           (sizeof(std::uint16_t) + sizeof(std::uint32_t) + sizeof(framework::Vec3) + sizeof(float)) +

@@ -265,7 +265,7 @@ OracleAnswers AlaIrradianceOracle::answers() const {
 }
 
 std::size_t AlaIrradianceOracle::bytes() const {
-  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + index_.size() * sizeof(Vec3);
+  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + index_.bytes();
 }
 
 }  // namespace lighting

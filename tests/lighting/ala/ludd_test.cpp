@@ -70,6 +70,8 @@ TEST(Ludd, InASphereOfAPointSet) {
   double d = lighting::luddInSphere(
       index, {5, 0, 0}, 1.5f, 1, [&](std::uint32_t i, std::size_t) { return points[i].x; }, &n);
   EXPECT_EQ(n, 3u);
+  // The index's memory figure holds at least its points, ids and the tree's copy of the points.
+  EXPECT_GE(index.bytes(), 10 * (12 + 8 + 12u));
   EXPECT_NEAR(d, 0.2 / 3.0, 1e-12);
 }
 
