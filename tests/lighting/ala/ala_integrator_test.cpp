@@ -44,6 +44,23 @@ TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
   EXPECT_GT(r.stats["shadow_rays"]["skipped_share"].get<double>(), 0.5);
 }
 
+// Where the shadow oracle answers it must agree with the shadow ray: the image with the oracle
+// differs from the image tracing every shadow ray by far less than the noise (measured: 0, with
+// 51.6% of the shadow rays skipped; the pixel samples are the same, only skipped rays can differ).
+TEST(AlaIntegrator, ShadowOracleDoesNotChangeTheImage) {
+  lighting::AlaSettings off;
+  off.shadowOracle = false;
+  lighting::AlaIntegrator with, without(off);
+  lighting::RenderResult a = with.render(cornell(), options(64, 2, 20000, 2));
+  lighting::RenderResult b = without.render(cornell(), options(64, 2, 20000, 2));
+  double diff = lighting::compareImages(a.image, b.image).relmse;
+  std::cout << "relMSE oracle vs traced " << diff << ", skipped " << a.stats["shadow_rays"]["skipped_share"]
+            << "\n";
+  EXPECT_LT(diff, 1e-5);
+  EXPECT_GT(a.stats["shadow_rays"]["skipped_share"].get<double>(), 0.4);
+  EXPECT_EQ(b.stats["shadow_rays"]["skipped"], 0);
+}
+
 TEST(AlaIntegrator, OneAndTwoThreadsGiveByteIdenticalImages) {
   lighting::AlaIntegrator a, b;
   lighting::RenderResult one = a.render(cornell(), options(64, 2, 8000, 1));
