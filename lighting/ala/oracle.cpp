@@ -226,17 +226,17 @@ Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, framewor
     Vec2 u{rng.nextFloat(), rng.nextFloat()};
     Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
     SurfaceHit hit;
-    if (rayCount) ++*rayCount;
-    if (!scene_.intersect(scene_.spawnRay(from, dir), hit) || hit.light >= 0)
-      continue;  // emitters: direct term
+    Vec3 nh;
+    Rgb weight;
+    if (!traceToDiffuse(scene_, scene_.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, nh, weight,
+                        rayCount))
+      continue;
     const Material& m = scene_.materials[static_cast<std::size_t>(hit.material)];
-    if (!m.isDiffuse()) continue;  // through mirrors and glass: the caustic term
-    Vec3 nh = dot(hit.ng, dir) < 0 ? hit.ns : -hit.ns;
     Rgb E = directIrradiance(scene_, {hit.p, nh}, 1, rng, rayCount);
     Rgb indirect(0.0f);
     float ignored = 0;
     if (interpolate(hit.p, nh, indirect, ignored)) E += indirect;
-    sum += m.albedo * kInvPi * E;
+    sum += weight * m.albedo * kInvPi * E;
   }
   return sum * (kPi / static_cast<float>(rays));
 }

@@ -5,6 +5,7 @@
 
 #include "lighting/ala/vec_bridge.h"
 #include "lighting/core/sampling.h"
+#include "lighting/render/bsdf.h"
 
 namespace lighting {
 
@@ -123,6 +124,28 @@ Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, 
   return E / static_cast<float>(lightSamples);
 }
 
+bool traceToDiffuse(const Scene& scene, Ray ray, framework::CounterRng& rng, int maxSpecular, SurfaceHit& hit,
+                    Vec3& n, Rgb& weight, std::uint64_t* rays) {
+  weight = Rgb(1.0f);
+  for (int depth = 0; depth <= maxSpecular; ++depth) {
+    if (rays) ++*rays;
+    if (!scene.intersect(ray, hit) || hit.light >= 0) return false;
+    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    const Vec3 wo = -ray.direction;
+    if (m.isDiffuse()) {
+      n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
+      return true;
+    }
+    BsdfSample bs;
+    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    if (!bsdfSample(m, hit, wo, u, rng.nextFloat(), TransportMode::Radiance, bs)) return false;
+    weight *= bs.weight;
+    if (isBlack(weight)) return false;
+    ray = scene.spawnRay(hit, bs.wi);
+  }
+  return false;
+}
+
 Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, framework::CounterRng& rng,
                       std::uint64_t* rays) {
   Rgb sum(0.0f);
@@ -133,13 +156,12 @@ Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, f
     Vec2 u{rng.nextFloat(), rng.nextFloat()};
     Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
     SurfaceHit hit;
-    if (rays) ++*rays;
-    if (!scene.intersect(scene.spawnRay(from, dir), hit) || hit.light >= 0)
-      continue;  // emitters: direct term
+    Vec3 n;
+    Rgb weight;
+    if (!traceToDiffuse(scene, scene.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight, rays))
+      continue;
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
-    if (!m.isDiffuse()) continue;  // through mirrors and glass: the caustic term
-    Vec3 n = dot(hit.ng, dir) < 0 ? hit.ns : -hit.ns;
-    sum += m.albedo * kInvPi * directIrradiance(scene, {hit.p, n}, 1, rng, rays);
+    sum += weight * m.albedo * kInvPi * directIrradiance(scene, {hit.p, n}, 1, rng, rays);
   }
   // Cosine-distributed rays: E = pi / N sum L.
   return sum * (kPi / static_cast<float>(gatherRays));

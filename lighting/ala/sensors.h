@@ -5,8 +5,9 @@
 // same thing at any scene scale; every division is guarded.
 //
 //   irradiance  E = direct (light sampling with shadow rays) + one-bounce indirect (a small
-//               cosine-sampled gather whose diffuse hits return albedo / pi times their own
-//               direct irradiance, one light sample each). Value: luminance of E.
+//               cosine-sampled gather, through mirrors and glass, whose diffuse hits return
+//               albedo / pi times their own direct irradiance, one light sample each).
+//               Value: luminance of E.
 //   penumbra    for `samples` points on the light (sampleLi, stratified), the surfaces
 //               crossed between the sensor and that point, averaged, divided by the mean
 //               distance to those points (in scene radii, at least 1e-3). A sensor whose own
@@ -51,10 +52,19 @@ struct IrradianceReading {
   Rgb direct, indirect;
   float value = 0;  // luminance of direct + indirect
 };
+// Follows `ray` through mirrors and glass (sampled lobes, at most `maxSpecular` bounces) to
+// the first diffuse surface: its hit, the unit normal on the arriving side and the specular
+// chain's weight. False when the ray leaves, meets an emitter (direct or caustic light,
+// estimated elsewhere) or the chain ends.
+bool traceToDiffuse(const Scene& scene, Ray ray, framework::CounterRng& rng, int maxSpecular, SurfaceHit& hit,
+                    Vec3& n, Rgb& weight, std::uint64_t* rays = nullptr);
+constexpr int kGatherSpecularDepth = 6;  // as the photon mapper's gather rays
+
 // Direct irradiance by light sampling (`lightSamples` shadow rays).
 Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, framework::CounterRng& rng,
                      std::uint64_t* rays = nullptr);
-// One-bounce indirect irradiance from `gatherRays` cosine-distributed rays.
+// One-bounce indirect irradiance from `gatherRays` cosine-distributed rays (through mirrors
+// and glass to the first diffuse surface).
 Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, framework::CounterRng& rng,
                       std::uint64_t* rays = nullptr);
 IrradianceReading measureIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, int gatherRays,
