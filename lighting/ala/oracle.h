@@ -39,10 +39,10 @@ struct AlaOracleSettings {
   float shadowRadius = 0.03f;  // scene radii
   int shadowMinAgents = 4;
   float penumbraMedian = 1.0f;  // Table 1
-  int irradianceLookup = 6;
+  int irradianceLookup = 12;
   float irradianceNormalCos = 0.9f;
   int irradianceMinSensors = 3;
-  float irradianceMedianFactor = 1.5f;
+  float irradianceMedianFactor = 2.0f;
   int recomputeRays = 32;
   // After deployment, the irradiance sensors' indirect values are refined this many times:
   // each pass re-gathers at every sensor, and a gather hit adds the interpolated indirect of

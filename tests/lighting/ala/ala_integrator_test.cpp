@@ -30,7 +30,7 @@ lighting::RenderOptions options(int size, int spp, std::int64_t agents, int thre
   return o;
 }
 
-// Measured 0.0289 at 128x128, 4 spp, 50,000 agents (docs/ala.md).
+// Measured 0.0251 at 128x128, 4 spp, 50,000 agents (docs/ala.md).
 TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
   lighting::AlaIntegrator ala;
   lighting::RenderResult r = ala.render(cornell(), options(128, 4, 50000, 2));
@@ -39,7 +39,7 @@ TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
   std::cout << "ala relMSE " << relmse << ", shadow answered "
             << r.stats["oracle"]["shadow"]["answered_share"] << ", irradiance "
             << r.stats["oracle"]["irradiance"] << "\n";
-  EXPECT_LT(relmse, 0.035);
+  EXPECT_LT(relmse, 0.03);
   EXPECT_EQ(r.stats["nonfinite_samples"], 0);
   EXPECT_GT(r.stats["shadow_rays"]["skipped_share"].get<double>(), 0.5);
 }
