@@ -29,8 +29,8 @@ void ensureParentDirectory(const std::string& path, const char* what) {
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (ec || !std::filesystem::is_directory(parent))
-    throw std::runtime_error(std::string(what) + " '" + path + "': cannot create directory '" + parent.string() +
-                             "'" + (ec ? ": " + ec.message() : ""));
+    throw std::runtime_error(std::string(what) + " '" + path + "': cannot create directory '" +
+                             parent.string() + "'" + (ec ? ": " + ec.message() : ""));
 }
 
 int runRender(const RenderArgs& a) {
@@ -50,7 +50,8 @@ int runRender(const RenderArgs& a) {
   o.agents = a.agents.value_or(scene->defaults.agents);
   o.threads = a.threads;
   o.progress = !a.quiet;
-  auto integrator = lighting::makeIntegrator(a.integrator.empty() ? scene->defaults.integrator : a.integrator, *scene);
+  auto integrator =
+      lighting::makeIntegrator(a.integrator.empty() ? scene->defaults.integrator : a.integrator, *scene);
 
   lighting::RenderResult r = integrator->render(*scene, o);
   r.stats["scene"] = a.scene;
@@ -60,9 +61,10 @@ int runRender(const RenderArgs& a) {
   lighting::writePngSrgb(png, r.image);
   if (!a.statsPath.empty()) lighting::writeTextFile(a.statsPath, r.stats.dump(2) + "\n");
   if (!a.quiet)
-    std::cerr << "ala: " << r.stats["integrator"].get<std::string>() << ", " << o.width << "x" << o.height << ", "
-              << o.spp << " spp, " << r.stats["threads"] << " threads: " << r.stats["time"]["total_s"].get<double>()
-              << " s\nala: wrote " << a.output << " (linear EXR) and " << png << " (sRGB PNG)"
+    std::cerr << "ala: " << r.stats["integrator"].get<std::string>() << ", " << o.width << "x" << o.height
+              << ", " << o.spp << " spp, " << r.stats["threads"]
+              << " threads: " << r.stats["time"]["total_s"].get<double>() << " s\nala: wrote " << a.output
+              << " (linear EXR) and " << png << " (sRGB PNG)"
               << (a.statsPath.empty() ? "" : " and " + a.statsPath) << "\n";
   return 0;
 }
@@ -108,30 +110,41 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RenderArgs ra;
-  CLI::App* render = app.add_subcommand("render", "Render a JSON scene to a linear EXR (and an sRGB PNG beside it)");
+  CLI::App* render =
+      app.add_subcommand("render", "Render a JSON scene to a linear EXR (and an sRGB PNG beside it)");
   render->add_option("scene", ra.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
-  render->add_option("--integrator", ra.integrator, "Integrator: " + lighting::knownIntegrators() + " (default: the scene's)");
-  render->add_option("--spp", ra.spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
-  render->add_option("--width", ra.width, "Image width in pixels (default: the scene's)")->check(CLI::Range(1, 16384));
-  render->add_option("--height", ra.height, "Image height in pixels (default: the scene's)")->check(CLI::Range(1, 16384));
+  render->add_option("--integrator", ra.integrator,
+                     "Integrator: " + lighting::knownIntegrators() + " (default: the scene's)");
+  render->add_option("--spp", ra.spp, "Samples per pixel (default: the scene's)")
+      ->check(CLI::Range(1, 1 << 20));
+  render->add_option("--width", ra.width, "Image width in pixels (default: the scene's)")
+      ->check(CLI::Range(1, 16384));
+  render->add_option("--height", ra.height, "Image height in pixels (default: the scene's)")
+      ->check(CLI::Range(1, 16384));
   render->add_option("--threads", ra.threads, "Worker threads, 0 for all cores")->check(CLI::Range(0, 4096));
   render->add_option("--seed", ra.seed, "Random seed (default: the scene's)");
-  render->add_option("--max-depth", ra.maxDepth, "Maximum path length in segments")->check(CLI::Range(1, 1024));
-  render->add_option("--photons", ra.photons, "Photons to trace (photon mapper)")->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
-  render->add_option("--agents", ra.agents, "Agent rays cast from the lights (ALA integrator)")->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  render->add_option("--max-depth", ra.maxDepth, "Maximum path length in segments")
+      ->check(CLI::Range(1, 1024));
+  render->add_option("--photons", ra.photons, "Photons to trace (photon mapper)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  render->add_option("--agents", ra.agents, "Agent rays cast from the lights (ALA integrator)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
   render->add_option("-o,--output", ra.output, "Output image, ending in .exr")->required();
-  render->add_option("--stats", ra.statsPath, "Write statistics (times, memory, rays, skipped stages) as JSON");
+  render->add_option("--stats", ra.statsPath,
+                     "Write statistics (times, memory, rays, skipped stages) as JSON");
   render->add_flag("-q,--quiet", ra.quiet, "No progress bar or summary");
 
   std::string ca, cb;
   std::optional<double> maxRelmse;
-  CLI::App* compare = app.add_subcommand("compare", "Compare two images: prints {rmse, relmse, nonfinite_pixels} as JSON");
+  CLI::App* compare =
+      app.add_subcommand("compare", "Compare two images: prints {rmse, relmse, nonfinite_pixels} as JSON");
   compare->add_option("test", ca, "Image to judge")->required();
   compare->add_option("reference", cb, "Reference image")->required();
   compare->add_option("--max-relmse", maxRelmse, "Exit with status 1 if relMSE exceeds this");
 
   std::string infoScene;
-  CLI::App* info = app.add_subcommand("info", "Validate a scene and print a summary (with its content fingerprint) as JSON");
+  CLI::App* info = app.add_subcommand(
+      "info", "Validate a scene and print a summary (with its content fingerprint) as JSON");
   info->add_option("scene", infoScene, "Scene file")->required();
 
   try {

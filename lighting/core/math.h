@@ -21,10 +21,30 @@ struct Vec3 {
   constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
   constexpr float& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
   constexpr Vec3 operator-() const { return {-x, -y, -z}; }
-  constexpr Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
-  constexpr Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
-  constexpr Vec3& operator*=(const Vec3& o) { x *= o.x; y *= o.y; z *= o.z; return *this; }
-  constexpr Vec3& operator*=(float s) { x *= s; y *= s; z *= s; return *this; }
+  constexpr Vec3& operator+=(const Vec3& o) {
+    x += o.x;
+    y += o.y;
+    z += o.z;
+    return *this;
+  }
+  constexpr Vec3& operator-=(const Vec3& o) {
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
+    return *this;
+  }
+  constexpr Vec3& operator*=(const Vec3& o) {
+    x *= o.x;
+    y *= o.y;
+    z *= o.z;
+    return *this;
+  }
+  constexpr Vec3& operator*=(float s) {
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
   constexpr Vec3& operator/=(float s) { return *this *= (1.0f / s); }
 };
 
@@ -44,8 +64,12 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 inline float length(const Vec3& a) { return std::sqrt(dot(a, a)); }
 constexpr float lengthSquared(const Vec3& a) { return dot(a, a); }
 inline Vec3 normalize(const Vec3& a) { return a / length(a); }
-inline Vec3 vmin(const Vec3& a, const Vec3& b) { return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; }
-inline Vec3 vmax(const Vec3& a, const Vec3& b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}; }
+inline Vec3 vmin(const Vec3& a, const Vec3& b) {
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+}
+inline Vec3 vmax(const Vec3& a, const Vec3& b) {
+  return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+}
 inline float maxComponent(const Vec3& a) { return std::max(a.x, std::max(a.y, a.z)); }
 inline float maxAbsComponent(const Vec3& a) {
   return std::max(std::fabs(a.x), std::max(std::fabs(a.y), std::fabs(a.z)));
@@ -85,8 +109,14 @@ struct Ray {
 struct Bounds3 {
   Vec3 lo{kInfinity, kInfinity, kInfinity};
   Vec3 hi{-kInfinity, -kInfinity, -kInfinity};
-  void extend(const Vec3& p) { lo = vmin(lo, p); hi = vmax(hi, p); }
-  void extend(const Bounds3& b) { lo = vmin(lo, b.lo); hi = vmax(hi, b.hi); }
+  void extend(const Vec3& p) {
+    lo = vmin(lo, p);
+    hi = vmax(hi, p);
+  }
+  void extend(const Bounds3& b) {
+    lo = vmin(lo, b.lo);
+    hi = vmax(hi, b.hi);
+  }
   bool empty() const { return !(lo.x <= hi.x); }
   Vec3 diagonal() const { return hi - lo; }
   Vec3 center() const { return (lo + hi) * 0.5f; }

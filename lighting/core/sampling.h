@@ -43,9 +43,7 @@ inline Vec3 sampleUniformCone(Vec2 u, float cosThetaMax) {
   float phi = 2.0f * kPi * u.y;
   return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
 }
-inline float uniformConePdf(float cosThetaMax) {
-  return 1.0f / (2.0f * kPi * (1.0f - cosThetaMax));
-}
+inline float uniformConePdf(float cosThetaMax) { return 1.0f / (2.0f * kPi * (1.0f - cosThetaMax)); }
 
 // Veach's power heuristic with beta = 2, written to survive infinite pdfs.
 inline float powerHeuristic(float pdfA, float pdfB) {

@@ -2,11 +2,11 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace lighting {
 
@@ -14,7 +14,8 @@ namespace {
 std::string temporaryPath(const std::string& path) {
   std::filesystem::path p(path);
   std::string stem = p.stem().string();
-  return (p.parent_path() / ("." + stem + ".tmp" + std::to_string(::getpid()) + p.extension().string())).string();
+  return (p.parent_path() / ("." + stem + ".tmp" + std::to_string(::getpid()) + p.extension().string()))
+      .string();
 }
 
 void commitTemporary(const std::string& tmp, const std::string& path) {
@@ -63,7 +64,8 @@ void writePngSrgb(const std::string& path, const Image& image) {
   for (std::size_t i = 0; i < image.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {
       float v = image.pixels[i][c];
-      bytes[3 * i + c] = static_cast<std::uint8_t>(std::lround(255.0f * srgbEncode(std::isfinite(v) ? v : 0.0f)));
+      bytes[3 * i + c] =
+          static_cast<std::uint8_t>(std::lround(255.0f * srgbEncode(std::isfinite(v) ? v : 0.0f)));
     }
   writeWithOiio(path, image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data());
 }
@@ -78,8 +80,7 @@ Image readImage(const std::string& path) {
     throw std::runtime_error("cannot read image '" + path + "': " + in->geterror());
   Image img(spec.width, spec.height);
   for (std::size_t i = 0; i < img.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c)
-      img.pixels[i][c] = data[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
+    for (int c = 0; c < 3; ++c) img.pixels[i][c] = data[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
   in->close();
   return img;
 }

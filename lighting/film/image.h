@@ -37,7 +37,7 @@ void writeTextFile(const std::string& path, const std::string& text);
 
 struct ImageError {
   double rmse = 0;
-  double relmse = 0;          // mean of (x - r)^2 / (r^2 + 1e-2) over pixels and channels
+  double relmse = 0;                 // mean of (x - r)^2 / (r^2 + 1e-2) over pixels and channels
   std::int64_t nonfinitePixels = 0;  // pixels with a NaN or Inf channel in either image
 };
 // Throws std::invalid_argument if the sizes differ. Non-finite pixels are left out of the

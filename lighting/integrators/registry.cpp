@@ -24,14 +24,21 @@ const std::vector<Entry>& registry() {
        [](const Node* settings) -> std::unique_ptr<Integrator> {
          // The path tracer's only parameters (spp, max_depth, seed) live in "render" itself.
          if (settings && !settings->keys().empty())
-           settings->at(settings->keys().front()).fail("unknown key (the path tracer has no settings of its own)");
+           settings->at(settings->keys().front())
+               .fail("unknown key (the path tracer has no settings of its own)");
          return std::make_unique<PathTracer>();
        }},
       {"pm",
        [](const Node* settings) -> std::unique_ptr<Integrator> {
          return std::make_unique<PhotonMapper>(settings ? PmSettings::fromJson(*settings) : PmSettings{});
        }},
-      {"ala", [](const Node* settings) -> std::unique_ptr<Integrator> { if (settings && !settings->keys().empty()) settings->at(settings->keys().front()).fail("unknown key (the ALA model is tuned in lighting/ala/ala_model.json)"); return std::make_unique<AlaIntegrator>(); }},
+      {"ala",
+       [](const Node* settings) -> std::unique_ptr<Integrator> {
+         if (settings && !settings->keys().empty())
+           settings->at(settings->keys().front())
+               .fail("unknown key (the ALA model is tuned in lighting/ala/ala_model.json)");
+         return std::make_unique<AlaIntegrator>();
+       }},
   };
   return entries;
 }

@@ -12,9 +12,9 @@ namespace lighting {
 // `position` comes first: the kd-tree reads positions in place through a stride.
 struct Photon {
   Vec3 position;
-  Vec3 wi;      // unit direction towards where the photon came from
-  Vec3 normal;  // surface normal on the side the photon arrived on
-  Rgb power;    // flux carried (W), already divided by the number of emitted photons
+  Vec3 wi;                  // unit direction towards where the photon came from
+  Vec3 normal;              // surface normal on the side the photon arrived on
+  Rgb power;                // flux carried (W), already divided by the number of emitted photons
   std::int32_t light = -1;  // the light that emitted it (the shadow oracle is per light)
 };
 

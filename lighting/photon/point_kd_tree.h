@@ -32,7 +32,8 @@ class PointKdTree {
     index_.reset();
     if (records_.empty()) return;
     static_assert(offsetof(Record, position) == 0, "position must be the first member");
-    flann::Matrix<float> points(reinterpret_cast<float*>(records_.data()), records_.size(), 3, sizeof(Record));
+    flann::Matrix<float> points(reinterpret_cast<float*>(records_.data()), records_.size(), 3,
+                                sizeof(Record));
     index_ = std::make_unique<Index>(points, flann::KDTreeSingleIndexParams(kLeafSize, true));
     index_->buildIndex();
   }

@@ -4,9 +4,7 @@ namespace lighting {
 
 namespace {
 // The shading normal turned towards wo; a diffuse surface reflects on both of its sides.
-Vec3 facingNormal(const SurfaceHit& hit, const Vec3& wo) {
-  return dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
-}
+Vec3 facingNormal(const SurfaceHit& hit, const Vec3& wo) { return dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns; }
 // Reflection only: wo and wi on the same side of the *geometric* surface, or light leaks
 // through it when shading normals bend.
 bool sameGeometricSide(const SurfaceHit& hit, const Vec3& wo, const Vec3& wi) {

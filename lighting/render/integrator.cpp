@@ -32,8 +32,8 @@ class ProgressBar {
     if (percent == shown_) return;
     shown_ = percent;
     int bars = percent / 2;
-    std::fprintf(stderr, "\rrendering [%.*s%*s] %3d%%", bars, "##################################################",
-                 50 - bars, "", percent);
+    std::fprintf(stderr, "\rrendering [%.*s%*s] %3d%%", bars,
+                 "##################################################", 50 - bars, "", percent);
     if (done == total_) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
@@ -49,7 +49,8 @@ class ProgressBar {
 
 RenderResult Integrator::render(const Scene& scene, const RenderOptions& options) {
   requireMemory(static_cast<double>(options.width) * options.height * sizeof(Rgb),
-                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) + ": the film");
+                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
+                    ": the film");
   RenderResult result;
   result.image = Image(options.width, options.height);
   nlohmann::json& stats = result.stats;
@@ -90,7 +91,8 @@ RenderResult Integrator::render(const Scene& scene, const RenderOptions& options
                 for (int s = 0; s < options.spp; ++s) {
                   Sampler sampler(options.seed, RandomDomain::Camera, pixel, static_cast<std::uint64_t>(s));
                   Vec2 jitter = sampler.next2D();
-                  Ray ray = scene.camera.generateRay(x + jitter.x, y + jitter.y, options.width, options.height);
+                  Ray ray =
+                      scene.camera.generateRay(x + jitter.x, y + jitter.y, options.width, options.height);
                   ++local.camera;
                   Rgb L = Li(scene, ray, sampler, local);
                   if (!isFinite(L)) {  // counted and reported, never averaged into the image
@@ -99,7 +101,8 @@ RenderResult Integrator::render(const Scene& scene, const RenderOptions& options
                   }
                   for (int c = 0; c < 3; ++c) sum[c] += L[c];
                 }
-                for (int c = 0; c < 3; ++c) result.image.at(x, y)[c] = static_cast<float>(sum[c] / options.spp);
+                for (int c = 0; c < 3; ++c)
+                  result.image.at(x, y)[c] = static_cast<float>(sum[c] / options.spp);
               }
             progress.tick();
           }

@@ -25,7 +25,7 @@ struct RenderOptions {
   int maxDepth = 32;
   std::int64_t photons = 200000;
   std::int64_t agents = 50000;  // ALA: rays cast from the lights (the paper's 50,000)
-  bool progress = false;  // progress bar on stderr
+  bool progress = false;        // progress bar on stderr
 };
 
 // Per-thread counters, summed after the pixel loop.

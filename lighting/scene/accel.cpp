@@ -22,8 +22,8 @@ void Accel::onError(void* self, RTCError code, const char* message) {
   auto* accel = static_cast<Accel*>(self);
   std::lock_guard<std::mutex> lock(accel->errorMutex_);
   if (accel->error_.empty())
-    accel->error_ = "error " + std::to_string(static_cast<int>(code)) + ": " +
-                    (message ? message : "(no message)");
+    accel->error_ =
+        "error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "(no message)");
 }
 
 bool Accel::onMemory(void* self, ssize_t bytes, bool /*post*/) {
@@ -53,8 +53,8 @@ void Accel::build(const std::vector<Shape>& shapes) {
     RTCGeometry g = nullptr;
     if (s.kind == ShapeKind::Sphere) {
       g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                            RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
       if (v) {
         v[0] = s.center.x;
         v[1] = s.center.y;
@@ -65,8 +65,8 @@ void Accel::build(const std::vector<Shape>& shapes) {
       const bool quad = s.kind == ShapeKind::Quad;
       const unsigned perFace = quad ? 4 : 3;
       g = rtcNewGeometry(device_, quad ? RTC_GEOMETRY_TYPE_QUAD : RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-          g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.positions.size()));
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                            3 * sizeof(float), s.positions.size()));
       auto* idx = static_cast<unsigned*>(
           rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, quad ? RTC_FORMAT_UINT4 : RTC_FORMAT_UINT3,
                                   perFace * sizeof(unsigned), s.indices.size() / perFace));

@@ -23,7 +23,9 @@ class Accel {
   void build(const std::vector<Shape>& shapes);
   RTCScene scene() const { return scene_; }
   RTCDevice device() const { return device_; }
-  std::size_t allocatedBytes() const { return static_cast<std::size_t>(std::max<long long>(0, bytes_.load())); }
+  std::size_t allocatedBytes() const {
+    return static_cast<std::size_t>(std::max<long long>(0, bytes_.load()));
+  }
 
   // Throws std::runtime_error if Embree reported an error since the last check.
   void check(const char* during);

@@ -13,11 +13,11 @@ namespace lighting {
 enum class LightType { Sphere, Quad, Point };
 
 struct LightSample {
-  Vec3 wi;               // unit direction from the receiver towards the light
-  float distance = 0;    // receiver to the sampled point
-  Rgb radiance;          // arriving radiance (area lights) or intensity / d^2 (point light)
-  float pdf = 0;         // solid-angle density of wi; 1 for a point light (delta)
-  Vec3 point, normal;    // sampled point on the light and its outward normal
+  Vec3 wi;             // unit direction from the receiver towards the light
+  float distance = 0;  // receiver to the sampled point
+  Rgb radiance;        // arriving radiance (area lights) or intensity / d^2 (point light)
+  float pdf = 0;       // solid-angle density of wi; 1 for a point light (delta)
+  Vec3 point, normal;  // sampled point on the light and its outward normal
   bool delta = false;
 };
 

@@ -41,9 +41,9 @@ struct Shape {
 
 struct SurfaceHit {
   float t = kInfinity;
-  Vec3 p;                 // hit position (reprojected onto spheres)
-  Vec3 ng;                // unit geometric normal (outward for spheres, right-handed for faces)
-  Vec3 ns;                // unit shading normal, on the same side as ng
+  Vec3 p;   // hit position (reprojected onto spheres)
+  Vec3 ng;  // unit geometric normal (outward for spheres, right-handed for faces)
+  Vec3 ns;  // unit shading normal, on the same side as ng
   int shape = -1;
   int material = -1;
   int light = -1;

@@ -37,8 +37,8 @@ Rgb readColor(const Node& n, float maxValue) {
   Vec3 c = readVec3(n);
   for (int i = 0; i < 3; ++i)
     if (!(c[i] >= 0 && c[i] <= maxValue))
-      n.at(static_cast<std::size_t>(i)).fail("expected a colour component in [0, " +
-                                               std::to_string(static_cast<int>(maxValue)) + "]");
+      n.at(static_cast<std::size_t>(i))
+          .fail("expected a colour component in [0, " + std::to_string(static_cast<int>(maxValue)) + "]");
   return c;
 }
 
@@ -236,7 +236,8 @@ void readLight(ParsedScene& ps, const Node& l) {
   std::string type = l.at("type").oneOf({"sphere", "quad", "point"});
   int lightIndex = static_cast<int>(ps.scene.lights.size());
   if (type == "point") {
-    ps.scene.lights.push_back(Light::point(name, readVec3(l.at("position")), readRadiance(l.at("intensity"))));
+    ps.scene.lights.push_back(
+        Light::point(name, readVec3(l.at("position")), readRadiance(l.at("intensity"))));
     return;
   }
   Node matNode = l.at("material");

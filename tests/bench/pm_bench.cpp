@@ -32,7 +32,8 @@ struct PmArgs {
 
 void registerPm(CLI::App& app) {
   auto args = std::make_shared<PmArgs>();
-  CLI::App* cmd = app.add_subcommand("pm", "Photon mapper against the path tracer at equal time, both against a reference");
+  CLI::App* cmd = app.add_subcommand(
+      "pm", "Photon mapper against the path tracer at equal time, both against a reference");
   cmd->add_option("scene", args->scene, "Scene file")->required();
   cmd->add_option("--threads", args->threads, "Threads for every render")->check(CLI::Range(1, 4096));
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
@@ -40,7 +41,8 @@ void registerPm(CLI::App& app) {
   cmd->add_option("--photons", args->photons, "Photons (default: the scene's render.photons)")
       ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
   cmd->add_option("--spp", args->spp, "Photon mapper samples per pixel")->check(CLI::Range(1, 1 << 16));
-  cmd->add_option("--seconds", args->seconds, "Path tracer budget in seconds (default: the photon mapper's time)")
+  cmd->add_option("--seconds", args->seconds,
+                  "Path tracer budget in seconds (default: the photon mapper's time)")
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--reference-spp", args->referenceSpp, "Samples per pixel of the cached reference")
       ->check(CLI::Range(1, 1 << 20));

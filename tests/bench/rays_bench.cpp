@@ -36,39 +36,41 @@ double embreeRaysPerSecond(const lighting::Scene& scene, std::int64_t count, int
     tbb::parallel_for(std::int64_t{0}, count, [&](std::int64_t i) {
       lighting::Sampler s(7, lighting::RandomDomain::Bench, static_cast<std::uint64_t>(i));
       lighting::Vec3 o = b.lo + b.diagonal() * lighting::Vec3(s.next1D(), s.next1D(), s.next1D());
-      rays[static_cast<std::size_t>(i)] = {o, lighting::sampleUniformSphere(s.next2D()), 0.0f, lighting::kInfinity};
+      rays[static_cast<std::size_t>(i)] = {o, lighting::sampleUniformSphere(s.next2D()), 0.0f,
+                                           lighting::kInfinity};
     });
   });
   RTCScene embree = scene.accel().scene();
   std::atomic<std::int64_t> hits{0};
   auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count, 4096), [&](const tbb::blocked_range<std::int64_t>& r) {
-      std::int64_t localHits = 0;
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      for (std::int64_t i = r.begin(); i != r.end(); ++i) {
-        const lighting::Ray& ray = rays[static_cast<std::size_t>(i)];
-        RTCRayHit rh;
-        rh.ray.org_x = ray.origin.x;
-        rh.ray.org_y = ray.origin.y;
-        rh.ray.org_z = ray.origin.z;
-        rh.ray.dir_x = ray.direction.x;
-        rh.ray.dir_y = ray.direction.y;
-        rh.ray.dir_z = ray.direction.z;
-        rh.ray.tnear = ray.tMin;
-        rh.ray.tfar = ray.tMax;
-        rh.ray.time = 0;
-        rh.ray.mask = 0xFFFFFFFFu;
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(embree, &context, &rh);
-        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) ++localHits;
-      }
-      hits += localHits;
-    });
+    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count, 4096),
+                      [&](const tbb::blocked_range<std::int64_t>& r) {
+                        std::int64_t localHits = 0;
+                        RTCIntersectContext context;
+                        rtcInitIntersectContext(&context);
+                        for (std::int64_t i = r.begin(); i != r.end(); ++i) {
+                          const lighting::Ray& ray = rays[static_cast<std::size_t>(i)];
+                          RTCRayHit rh;
+                          rh.ray.org_x = ray.origin.x;
+                          rh.ray.org_y = ray.origin.y;
+                          rh.ray.org_z = ray.origin.z;
+                          rh.ray.dir_x = ray.direction.x;
+                          rh.ray.dir_y = ray.direction.y;
+                          rh.ray.dir_z = ray.direction.z;
+                          rh.ray.tnear = ray.tMin;
+                          rh.ray.tfar = ray.tMax;
+                          rh.ray.time = 0;
+                          rh.ray.mask = 0xFFFFFFFFu;
+                          rh.ray.id = 0;
+                          rh.ray.flags = 0;
+                          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                          rtcIntersect1(embree, &context, &rh);
+                          if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) ++localHits;
+                        }
+                        hits += localHits;
+                      });
   });
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (hits.load() == 0) throw std::runtime_error("no random ray hit the scene");

@@ -28,10 +28,10 @@ lighting::Image referenceImage(const std::string& scenePath, int width, int heig
   const fs::path dir = referenceCacheDir();
   // The fingerprint leaves out the "render" object, but its max_depth changes the image.
   auto scene = lighting::Scene::load(scenePath);
-  const fs::path file = dir / (stem + "-" + lighting::sceneFingerprint(scenePath) + "-" + std::to_string(width) + "x" +
-                               std::to_string(height) + "-" + std::to_string(spp) + "spp-depth" +
-                               std::to_string(scene->defaults.maxDepth) + "-seed" + std::to_string(kReferenceSeed) +
-                               ".exr");
+  const fs::path file =
+      dir / (stem + "-" + lighting::sceneFingerprint(scenePath) + "-" + std::to_string(width) + "x" +
+             std::to_string(height) + "-" + std::to_string(spp) + "spp-depth" +
+             std::to_string(scene->defaults.maxDepth) + "-seed" + std::to_string(kReferenceSeed) + ".exr");
   ReferenceInfo local;
   ReferenceInfo& out = info ? *info : local;
   out.path = file.string();

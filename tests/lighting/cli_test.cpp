@@ -33,8 +33,9 @@ std::string cornell() { return testutil::sourcePath("scenes/cornell-box.json"); 
 TEST(Cli, RenderWritesExrPngAndStats) {
   auto dir = testutil::tempDir("cli-render");
   std::string exr = (dir / "sub" / "cb.exr").string(), stats = (dir / "cb.json").string();
-  CommandResult r = run("render " + cornell() + " --integrator path --spp 2 --width 40 --height 30 --threads 2 --seed 9 -o " +
-              exr + " --stats " + stats);
+  CommandResult r = run("render " + cornell() +
+                        " --integrator path --spp 2 --width 40 --height 30 --threads 2 --seed 9 -o " + exr +
+                        " --stats " + stats);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::is_regular_file(exr));
   EXPECT_TRUE(std::filesystem::is_regular_file((dir / "sub" / "cb.png")));
@@ -83,7 +84,8 @@ TEST(Cli, BadSceneFailsWithPathAndWritesNothing) {
   std::string exr = (dir / "never.exr").string();
   CommandResult r = run("render " + scene + " -q -o " + exr);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("ala: error: " + scene + ": camera: missing required key 'look_at'"), std::string::npos)
+  EXPECT_NE(r.output.find("ala: error: " + scene + ": camera: missing required key 'look_at'"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(exr));
   EXPECT_FALSE(std::filesystem::exists(dir / "never.png"));

@@ -9,7 +9,8 @@ TEST(PathFurnace, PointLightInsideDiffuseSphereGivesRadianceOne) {
   // a = 0.5, I = pi, R = 1: L = a I / (pi R^2 (1 - a)) = 1 (pbrt-v4's analytic case).
   auto scene = lighting::Scene::load(testutil::sourcePath("tests/lighting/data/furnace-point.json"));
   auto r = testutil::render(*scene, "path", 48, 48, 32, 3);
-  std::cout << "point-light furnace: mean radiance " << testutil::meanChannel(r.image, 0) << " (analytic 1)\n";
+  std::cout << "point-light furnace: mean radiance " << testutil::meanChannel(r.image, 0)
+            << " (analytic 1)\n";
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(testutil::meanChannel(r.image, c), 1.0, 0.01) << "channel " << c;
   EXPECT_EQ(r.rays.nonfiniteSamples, 0u);
 }

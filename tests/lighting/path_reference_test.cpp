@@ -24,9 +24,12 @@ const Reference& cornellReference() {
 
 TEST(PathReference, ReferenceMatchesTheCurrentScene) {
   const Reference& ref = cornellReference();
-  EXPECT_EQ(lighting::sceneFingerprint(testutil::sourcePath(ref.meta["scene"])), ref.meta["fingerprint"].get<std::string>())
-      << "scenes/cornell-box.json (or its mesh) changed since the reference was rendered; regenerate it with:\n  "
-      << ref.meta["command"].get<std::string>() << "\nand update the fingerprint in tests/data/cornell-box-128-path-ref.json"
+  EXPECT_EQ(lighting::sceneFingerprint(testutil::sourcePath(ref.meta["scene"])),
+            ref.meta["fingerprint"].get<std::string>())
+      << "scenes/cornell-box.json (or its mesh) changed since the reference was rendered; regenerate it "
+         "with:\n  "
+      << ref.meta["command"].get<std::string>()
+      << "\nand update the fingerprint in tests/data/cornell-box-128-path-ref.json"
       << " (ala info prints it)";
   EXPECT_EQ(ref.image.width, 128);
   EXPECT_EQ(ref.image.height, 128);

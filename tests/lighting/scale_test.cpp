@@ -55,13 +55,14 @@ TEST(Scale, CornellBoxScaledByThousandAndThousandthMatchesWithinNoise) {
     auto scene = loadScaled(s, std::to_string(s));
     auto r = testutil::render(*scene, "path", w, h, spp, 11);
     auto e = lighting::compareImages(r.image, ref.image);
-    std::cout << "scale " << s << ": relMSE " << e.relmse << " against the unit scene, independent-seed noise "
-              << noise << "\n";
+    std::cout << "scale " << s << ": relMSE " << e.relmse
+              << " against the unit scene, independent-seed noise " << noise << "\n";
     EXPECT_EQ(e.nonfinitePixels, 0) << "scale " << s;
     EXPECT_EQ(r.rays.nonfiniteSamples, 0u) << "scale " << s;
     // Same seed, same paths up to rounding: the difference must stay far below the noise of
     // an independent render (measured: ~1e-9 and ~4e-7 against 0.8), the mean within 1%.
-    EXPECT_LT(e.relmse, 0.05 * noise) << "scale " << s << ": relMSE " << e.relmse << " against noise " << noise;
+    EXPECT_LT(e.relmse, 0.05 * noise)
+        << "scale " << s << ": relMSE " << e.relmse << " against noise " << noise;
     EXPECT_NEAR(testutil::meanLuminance(r.image), meanRef, 0.01 * meanRef) << "scale " << s;
   }
 }
@@ -69,20 +70,29 @@ TEST(Scale, CornellBoxScaledByThousandAndThousandthMatchesWithinNoise) {
 // A closed box with the light outside it: any radiance inside is a leak.
 json closedBox(double s) {
   json scene = {
-      {"camera", {{"position", {0.5 * s, 0.5 * s, 0.1 * s}}, {"look_at", {0.5 * s, 0.5 * s, 1.0 * s}}, {"fov", 100}}},
+      {"camera",
+       {{"position", {0.5 * s, 0.5 * s, 0.1 * s}}, {"look_at", {0.5 * s, 0.5 * s, 1.0 * s}}, {"fov", 100}}},
       {"film", {{"width", 32}, {"height", 32}}},
       {"render", {{"spp", 8}}},
       {"materials", json::array({{{"name", "white"}, {"type", "diffuse"}, {"albedo", {0.9, 0.9, 0.9}}},
                                  {{"name", "lamp"}, {"type", "emission"}, {"radiance", {1e4, 1e4, 1e4}}}})},
-      {"lights", json::array({{{"name", "sun"}, {"type", "sphere"}, {"center", {0.5 * s, 1.2 * s, 0.5 * s}},
-                               {"radius", 0.15 * s}, {"material", "lamp"}}})},
+      {"lights", json::array({{{"name", "sun"},
+                               {"type", "sphere"},
+                               {"center", {0.5 * s, 1.2 * s, 0.5 * s}},
+                               {"radius", 0.15 * s},
+                               {"material", "lamp"}}})},
       {"shapes", json::array()}};
   // Six faces of the unit cube (times s); the ceiling at y = s is right under the lamp.
   auto quad = [&](const std::string& name, json c, json u, json v) {
     scaleVec(c, s);
     scaleVec(u, s);
     scaleVec(v, s);
-    scene["shapes"].push_back({{"name", name}, {"type", "quad"}, {"corner", c}, {"edge_u", u}, {"edge_v", v}, {"material", "white"}});
+    scene["shapes"].push_back({{"name", name},
+                               {"type", "quad"},
+                               {"corner", c},
+                               {"edge_u", u},
+                               {"edge_v", v},
+                               {"material", "white"}});
   };
   quad("floor", {0, 0, 0}, {1, 0, 0}, {0, 0, 1});
   quad("ceiling", {0, 1, 0}, {1, 0, 0}, {0, 0, 1});

@@ -32,7 +32,8 @@ std::string loadError(const json& scene, const std::string& name) {
   try {
     lighting::Scene::load(path);
   } catch (const framework::json::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << "message does not name the file: " << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos)
+        << "message does not name the file: " << e.what();
     return e.what();
   }
   return "";
@@ -99,13 +100,15 @@ TEST(SceneErrors, DuplicateNameIsRejected) {
 TEST(SceneErrors, UnknownEnumValueListsTheChoices) {
   json s = validScene();
   s["materials"][0]["type"] = "velvet";
-  expectError(s, "enum", "materials[0].type: expected one of 'diffuse', 'mirror', 'glass', 'emission', got 'velvet'");
+  expectError(s, "enum",
+              "materials[0].type: expected one of 'diffuse', 'mirror', 'glass', 'emission', got 'velvet'");
 }
 
 TEST(SceneErrors, EmissionOnAShapeAndNonEmissiveLight) {
   json s = validScene();
   s["shapes"][0]["material"] = "lamp";
-  expectError(s, "emissive-shape", "shapes[0].material: emission material 'lamp' can only be used by a light");
+  expectError(s, "emissive-shape",
+              "shapes[0].material: emission material 'lamp' can only be used by a light");
   s = validScene();
   s["lights"][0]["material"] = "white";
   expectError(s, "dull-light", "lights[0].material: a light needs an emission material, 'white' is not one");
@@ -113,14 +116,17 @@ TEST(SceneErrors, EmissionOnAShapeAndNonEmissiveLight) {
 
 TEST(SceneErrors, UnreadableMeshIsRejected) {
   json s = validScene();
-  s["shapes"].push_back({{"name", "teapot"}, {"type", "mesh"}, {"file", "no/such/teapot.obj"}, {"material", "white"}});
+  s["shapes"].push_back(
+      {{"name", "teapot"}, {"type", "mesh"}, {"file", "no/such/teapot.obj"}, {"material", "white"}});
   expectError(s, "mesh", "shapes[2].file: cannot read mesh");
   // A mesh file that exists but has no triangles.
   auto dir = testutil::tempDir("scene-errors-mesh");
   testutil::writeFile(dir / "empty.obj", "# nothing here\nv 0 0 0\n");
   s = validScene();
-  s["shapes"].push_back({{"name", "empty"}, {"type", "mesh"}, {"file", (dir / "empty.obj").string()}, {"material", "white"}});
-  expectError(s, "empty-mesh", "shapes[2].file: mesh '" + (dir / "empty.obj").string() + "' has no triangles");
+  s["shapes"].push_back(
+      {{"name", "empty"}, {"type", "mesh"}, {"file", (dir / "empty.obj").string()}, {"material", "white"}});
+  expectError(s, "empty-mesh",
+              "shapes[2].file: mesh '" + (dir / "empty.obj").string() + "' has no triangles");
 }
 
 TEST(SceneErrors, DegenerateGeometryIsRejected) {
@@ -137,12 +143,14 @@ TEST(SceneErrors, DegenerateGeometryIsRejected) {
 
 TEST(SceneErrors, MalformedJsonNamesLineAndColumn) {
   auto dir = testutil::tempDir("scene-errors-malformed");
-  std::string path = testutil::writeFile(dir / "broken.json", "{\n  \"camera\": {\n    \"fov\": 45,,\n  }\n}\n");
+  std::string path =
+      testutil::writeFile(dir / "broken.json", "{\n  \"camera\": {\n    \"fov\": 45,,\n  }\n}\n");
   try {
     lighting::Scene::load(path);
     FAIL() << "malformed JSON was accepted";
   } catch (const framework::json::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": <root>: malformed JSON at line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ": <root>: malformed JSON at line 3"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -176,10 +184,12 @@ TEST(SceneErrors, IntegratorSettingsAreReadStrictly) {
   expectError(s, "pm-range", "render.pm.gather_theta: expected an integer in [2, 1024], got 1");
   s = validScene();
   s["render"] = {{"pm", {{"shadow_lookup", 4}, {"shadow_min_photons", 8}}}};
-  expectError(s, "pm-cross", "render.pm: pm settings: shadow_min_photons: expected an integer in [1, shadow_lookup]");
+  expectError(s, "pm-cross",
+              "render.pm: pm settings: shadow_min_photons: expected an integer in [1, shadow_lookup]");
   s = validScene();
   s["render"] = {{"path", {{"spp", 4}}}};
-  expectError(s, "path-settings", "render.path.spp: unknown key (the path tracer has no settings of its own)");
+  expectError(s, "path-settings",
+              "render.path.spp: unknown key (the path tracer has no settings of its own)");
   s = validScene();
   s["render"] = {{"integrator", "radiosity"}};
   expectError(s, "integrator", "render.integrator: expected one of 'path', 'pm'");

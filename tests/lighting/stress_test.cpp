@@ -50,8 +50,12 @@ TEST(Stress, DegenerateTrianglesInAMesh) {
                       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 1e-7 1 0\nv 0 1e-12 0\n"
                       "f 1 1 2\nf 1 2 4\nf 1 5 6\nf 1 2 3\n");
   json s = baseScene();
-  s["shapes"].push_back({{"name", "junk"}, {"type", "mesh"}, {"file", (dir / "bad.obj").string()}, {"material", "white"},
-                         {"smooth_normals", true}, {"transform", {{"translate", {-1, 0.2, -1}}}}});
+  s["shapes"].push_back({{"name", "junk"},
+                         {"type", "mesh"},
+                         {"file", (dir / "bad.obj").string()},
+                         {"material", "white"},
+                         {"smooth_normals", true},
+                         {"transform", {{"translate", {-1, 0.2, -1}}}}});
   expectFinite(s, "degenerate");
 }
 
@@ -75,10 +79,18 @@ TEST(Stress, CameraInsideGlassAndGrazingViews) {
 TEST(Stress, BlackSurfacesAndMirrorsFacingEachOther) {
   json s = baseScene();
   s["shapes"][0]["material"] = "black";
-  s["shapes"].push_back({{"name", "m1"}, {"type", "quad"}, {"corner", {-1, 0, 1}}, {"edge_u", {2, 0, 0}},
-                         {"edge_v", {0, 2, 0}}, {"material", "mirror"}});
-  s["shapes"].push_back({{"name", "m2"}, {"type", "quad"}, {"corner", {-1, 0, -1}}, {"edge_u", {2, 0, 0}},
-                         {"edge_v", {0, 2, 0}}, {"material", "mirror"}});
+  s["shapes"].push_back({{"name", "m1"},
+                         {"type", "quad"},
+                         {"corner", {-1, 0, 1}},
+                         {"edge_u", {2, 0, 0}},
+                         {"edge_v", {0, 2, 0}},
+                         {"material", "mirror"}});
+  s["shapes"].push_back({{"name", "m2"},
+                         {"type", "quad"},
+                         {"corner", {-1, 0, -1}},
+                         {"edge_u", {2, 0, 0}},
+                         {"edge_v", {0, 2, 0}},
+                         {"material", "mirror"}});
   expectFinite(s, "mirrors", false);
 }
 
@@ -93,7 +105,8 @@ TEST(Stress, AbsurdPhotonCountIsRefusedBeforeAllocating) {
     lighting::makeIntegrator("pm")->render(*s, o);
     FAIL() << "2e9 photons were accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--photons 2000000000: the photon maps: needs at least"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("--photons 2000000000: the photon maps: needs at least"),
+              std::string::npos)
         << e.what();
   }
 }

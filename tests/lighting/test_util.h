@@ -14,7 +14,9 @@
 
 namespace testutil {
 
-inline std::string sourcePath(const std::string& relative) { return std::string(ALA_SOURCE_DIR) + "/" + relative; }
+inline std::string sourcePath(const std::string& relative) {
+  return std::string(ALA_SOURCE_DIR) + "/" + relative;
+}
 
 // A fresh directory under the build tree, private to the running test (ctest runs tests in
 // parallel processes, so two tests must never share one).

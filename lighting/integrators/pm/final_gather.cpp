@@ -61,7 +61,8 @@ Rgb FinalGather::traceGatherRay(Ray ray, Sampler& sampler, RayCounts& counts, fl
   return Rgb(0.0f);
 }
 
-GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
+GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& sampler,
+                                 RayCounts& counts) const {
   const int M = settings_.gatherTheta, N = settings_.gatherPhi;
   const std::size_t cells = static_cast<std::size_t>(M * N);
   const Frame frame(n);
@@ -108,14 +109,16 @@ GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& 
   };
   for (int c = 0; c < 3; ++c) r.rotationGradient[c] = r.translationGradient[c] = Vec3(0.0f);
   for (int j = 0; j < M; ++j) {
-    const float sinMinus = std::sqrt(static_cast<float>(j) / M), cosMinus = std::sqrt(1.0f - static_cast<float>(j) / M);
+    const float sinMinus = std::sqrt(static_cast<float>(j) / M),
+                cosMinus = std::sqrt(1.0f - static_cast<float>(j) / M);
     const float cosPlus = std::sqrt(std::max(0.0f, 1.0f - static_cast<float>(j + 1) / M));
     const float sinMid = std::sqrt((j + 0.5f) / M), cosMid = std::sqrt(1.0f - (j + 0.5f) / M);
     const float tanMid = sinMid / cosMid;
     for (int k = 0; k < N; ++k) {
       const std::size_t c = static_cast<std::size_t>(j * N + k);
       const float phiMid = 2.0f * kPi * (k + 0.5f) / N, phiMinus = 2.0f * kPi * k / N;
-      const Vec3 vk = planar(phiMid + 0.5f * kPi), uk = planar(phiMid), vkMinus = planar(phiMinus + 0.5f * kPi);
+      const Vec3 vk = planar(phiMid + 0.5f * kPi), uk = planar(phiMid),
+                 vkMinus = planar(phiMinus + 0.5f * kPi);
       r.irradiance += radiance[c] * cellWeight;
       for (int ch = 0; ch < 3; ++ch) r.rotationGradient[ch] += vk * (-tanMid * radiance[c][ch] * cellWeight);
       if (j > 0) {  // across the theta boundary between strata j-1 and j

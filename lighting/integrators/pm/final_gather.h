@@ -18,8 +18,8 @@ namespace lighting {
 
 struct GatherResult {
   Rgb irradiance;
-  Vec3 rotationGradient[3];     // per colour channel: dE/d(rotation), Ward and Heckbert 1992
-  Vec3 translationGradient[3];  // per colour channel: dE/dx
+  Vec3 rotationGradient[3];            // per colour channel: dE/d(rotation), Ward and Heckbert 1992
+  Vec3 translationGradient[3];         // per colour channel: dE/dx
   float harmonicDistance = kInfinity;  // Ward's R_i: harmonic mean distance of the gather hits
   int rays = 0;
 };

@@ -24,8 +24,8 @@ struct Candidate {
 };
 }  // namespace
 
-bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit,
-                     Vec3& wo, Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted) {
+bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit, Vec3& wo,
+                     Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted) {
   throughput = Rgb(1.0f);
   distance = 0;
   for (int depth = 0; depth + 1 <= maxDepth; ++depth) {
@@ -34,7 +34,8 @@ bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth
     distance += hit.t;
     wo = -ray.direction;
     if (hit.light >= 0) {  // seen directly or through mirrors and glass: L S* E
-      if (emitted) *emitted += throughput * scene.lights[static_cast<std::size_t>(hit.light)].emitted(hit.ng, wo);
+      if (emitted)
+        *emitted += throughput * scene.lights[static_cast<std::size_t>(hit.light)].emitted(hit.ng, wo);
       return false;
     }
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];

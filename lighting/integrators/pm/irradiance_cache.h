@@ -55,7 +55,7 @@ class IrradianceCache {
 // The first diffuse surface a camera ray reaches through mirrors and glass (lobes chosen by
 // `sampler`); `wo` points back along the last segment, `throughput` is the specular chain's
 // weight and `distance` the path length. Emission met on the way is added to `emitted`.
-bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit,
-                     Vec3& wo, Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted = nullptr);
+bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit, Vec3& wo,
+                     Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted = nullptr);
 
 }  // namespace lighting

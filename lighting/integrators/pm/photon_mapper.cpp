@@ -56,7 +56,8 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   }
   if (plan_.indirect && !reflects) {
     plan_.indirect = false;
-    plan_.skipped.emplace_back("indirect", "no diffuse surface with a non-zero albedo: nothing reflects light");
+    plan_.skipped.emplace_back("indirect",
+                               "no diffuse surface with a non-zero albedo: nothing reflects light");
   } else if (plan_.indirect && maxDepth_ < 3) {
     plan_.indirect = false;
     plan_.skipped.emplace_back("indirect", "max_depth < 3 leaves no segment for indirect light");
@@ -169,9 +170,10 @@ void PhotonMapper::report(nlohmann::json& stats) const {
   if (plan_.indirect && !cache_) addSkipped(stats, "irradiance_cache", "disabled by the settings");
   std::uint64_t traced = stats["rays"]["shadow"].get<std::uint64_t>();
   std::uint64_t skipped = stats["rays"]["shadow_skipped"].get<std::uint64_t>();
-  stats["shadow_rays"] = {{"traced", traced},
-                          {"skipped", skipped},
-                          {"skipped_share", traced + skipped > 0 ? static_cast<double>(skipped) / (traced + skipped) : 0.0}};
+  stats["shadow_rays"] = {
+      {"traced", traced},
+      {"skipped", skipped},
+      {"skipped_share", traced + skipped > 0 ? static_cast<double>(skipped) / (traced + skipped) : 0.0}};
 }
 
 }  // namespace lighting

@@ -51,11 +51,10 @@ void PhotonMaps::build(TracedPhotons traced, const PmSettings& s, float sceneRad
     });
   }
   // FLANN builds a tree on one thread; the five trees are independent.
-  tbb::parallel_invoke([&] { direct_.build(std::move(traced.direct)); },
-                       [&] { caustic_.build(std::move(traced.caustic)); },
-                       [&] { global_.build(std::move(traced.global)); },
-                       [&] { shadow_.build(std::move(traced.shadow)); },
-                       [&] { radiance_.build(std::move(radiance)); });
+  tbb::parallel_invoke(
+      [&] { direct_.build(std::move(traced.direct)); }, [&] { caustic_.build(std::move(traced.caustic)); },
+      [&] { global_.build(std::move(traced.global)); }, [&] { shadow_.build(std::move(traced.shadow)); },
+      [&] { radiance_.build(std::move(radiance)); });
 }
 
 Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const {

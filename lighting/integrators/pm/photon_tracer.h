@@ -21,14 +21,14 @@ struct TracedPhotons {
   std::vector<Photon> direct, caustic, global;
   std::vector<ShadowPhoton> shadow;
   std::uint64_t emitted = 0;
-  std::uint64_t rays = 0;        // photon rays traced (bounces and shadow-photon rays)
+  std::uint64_t rays = 0;          // photon rays traced (bounces and shadow-photon rays)
   std::uint64_t specularHits = 0;  // photon hits on mirror or glass surfaces
 };
 
 struct PhotonTraceOptions {
   std::int64_t photons = 0;  // photons emitted in all
   std::uint64_t seed = 0;
-  int maxDepth = 32;         // segments, as in RenderOptions
+  int maxDepth = 32;  // segments, as in RenderOptions
   bool storeDirect = true, storeCaustic = true, storeGlobal = true, storeShadow = true;
   int shadowPhotonDepth = 4;
 };

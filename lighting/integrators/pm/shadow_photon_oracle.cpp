@@ -30,12 +30,10 @@ Visibility ShadowPhotonOracle::visibility(const SurfaceHit& hit, int light) cons
     ++examined;
     if (takeLit) {
       const Photon& p = maps_.direct().records()[lit[a++].index];
-      if (p.light == light && dot(p.normal, side) > kSameSurfaceCos)
-        ++litCount;
+      if (p.light == light && dot(p.normal, side) > kSameSurfaceCos) ++litCount;
     } else {
       const ShadowPhoton& p = maps_.shadow().records()[shadowed[b++].index];
-      if (p.light == light && dot(p.normal, side) > kSameSurfaceCos)
-        ++shadowCount;
+      if (p.light == light && dot(p.normal, side) > kSameSurfaceCos) ++shadowCount;
     }
   }
   if (litCount + shadowCount < settings_.shadowMinPhotons) return Visibility::Unknown;

@@ -13,7 +13,8 @@
 
 namespace {
 
-lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons, int threads = 2, std::uint64_t seed = 1) {
+lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons, int threads = 2,
+                                std::uint64_t seed = 1) {
   lighting::RenderOptions o;
   o.width = w;
   o.height = h;
@@ -26,12 +27,14 @@ lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons, int
 }
 
 const lighting::Scene& cornell() {
-  static std::unique_ptr<lighting::Scene> scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  static std::unique_ptr<lighting::Scene> scene =
+      lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
   return *scene;
 }
 
 const lighting::Image& cornellReference128() {
-  static lighting::Image ref = lighting::readImage(testutil::sourcePath("tests/data/cornell-box-128-path-ref.exr"));
+  static lighting::Image ref =
+      lighting::readImage(testutil::sourcePath("tests/data/cornell-box-128-path-ref.exr"));
   return ref;
 }
 

@@ -125,8 +125,10 @@ TEST(PhotonTracer, MapsDoNotDependOnThreadCount) {
   ASSERT_EQ(one.global.size(), two.global.size());
   ASSERT_EQ(one.shadow.size(), two.shadow.size());
   ASSERT_EQ(one.direct.size(), two.direct.size());
-  EXPECT_EQ(0, std::memcmp(one.global.data(), two.global.data(), one.global.size() * sizeof(lighting::Photon)));
-  EXPECT_EQ(0, std::memcmp(one.direct.data(), two.direct.data(), one.direct.size() * sizeof(lighting::Photon)));
+  EXPECT_EQ(0,
+            std::memcmp(one.global.data(), two.global.data(), one.global.size() * sizeof(lighting::Photon)));
+  EXPECT_EQ(0,
+            std::memcmp(one.direct.data(), two.direct.data(), one.direct.size() * sizeof(lighting::Photon)));
   // Flux is conserved on emission: the direct photons carry what reached a diffuse wall first.
   double power = 0;
   for (const auto& p : one.direct) power += lighting::average(p.power);
