@@ -29,7 +29,8 @@ struct AlaArgs {
   std::string scene;
   int threads = 2, width = 256, height = 256, spp = 4, referenceSpp = 4096;
   std::int64_t agents = 50000;
-  std::int64_t photons = 0;  // pm's first run and ALA's caustic photons; 0: the scene's render.photons
+  std::int64_t photons = 0;         // pm's first run and ALA's caustic photons; 0: the scene's render.photons
+  std::vector<std::int64_t> curve;  // further agent counts: (seconds, relMSE) points of ALA alone
 };
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -133,6 +134,9 @@ void registerAla(CLI::App& app) {
                   "Photons of pm's first run and of ALA's caustic map (default: the scene's)")
       ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
   cmd->add_option("--spp", args->spp, "Samples per pixel of ala and pm")->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--curve", args->curve,
+                  "Further agent counts, each rendered alone: a time-error curve for ALA")
+      ->delimiter(',');
   cmd->add_option("--reference-spp", args->referenceSpp, "Samples per pixel of the cached reference")
       ->check(CLI::Range(1, 1 << 20));
   cmd->callback([args] {
@@ -170,6 +174,19 @@ void registerAla(CLI::App& app) {
 
     PathRun path = pathAtEqualTime(*scene, o, budget);
 
+    nlohmann::json curve = nlohmann::json::array();
+    for (std::int64_t agents : args->curve) {
+      lighting::RenderOptions oc = o;
+      oc.agents = agents;
+      auto tc = std::chrono::steady_clock::now();
+      lighting::RenderResult rc = lighting::makeIntegrator("ala", *scene)->render(*scene, oc);
+      double seconds = secondsSince(tc);
+      curve.push_back({{"agents", agents},
+                       {"seconds", seconds},
+                       {"relmse", lighting::compareImages(rc.image, reference).relmse},
+                       {"memory_total_bytes", rc.stats["memory"]["total_bytes"]}});
+    }
+
     lighting::ImageError alaError = lighting::compareImages(ala.image, reference);
     lighting::ImageError pm1Error = lighting::compareImages(pm1.image, reference);
     lighting::ImageError pm2Error = lighting::compareImages(pm2.image, reference);
@@ -204,6 +221,7 @@ void registerAla(CLI::App& app) {
         {"pm_at_given_photons", pmSummary(pm1, pm1Seconds, pm1Error, o.photons)},
         {"pm_near_equal_time", pmSummary(pm2, pm2Seconds, pm2Error, o2.photons)},
         {"ludd", ludd},
+        {"ala_curve", curve},
         {"path",
          {{"seconds", path.seconds}, {"spp", path.spp}, {"passes", path.passes}, {"rmse", pathError.rmse}}},
         {"reference", {{"path", refInfo.path}, {"spp", args->referenceSpp}, {"cached", refInfo.cached}}}};
