@@ -56,6 +56,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   auto tr = std::chrono::steady_clock::now();
   irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracle);
   refineSeconds_ = secondsSince(tr);
+  swarm_->releaseSideTables();  // the oracles hold what they need
 
   caustic_ = std::make_unique<PhotonMaps>();
   caustics_ = false;

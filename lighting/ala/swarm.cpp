@@ -81,4 +81,10 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   deploySeconds_ = secondsSince(t2);
 }
 
+void AlaSwarm::releaseSideTables() {
+  world_->irradianceIndirect = {};
+  world_->irradianceNormal = {};
+  world_->penumbraBlocked = {};
+}
+
 }  // namespace lighting

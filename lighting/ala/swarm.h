@@ -44,6 +44,10 @@ class AlaSwarm {
   const framework::AgentPopulation& agents() const { return sim_->population("Agent"); }
   const AlaWorld& world() const { return *world_; }
   const CastResult& cast() const { return cast_; }
+  // The side tables of the deployment (irradiance RGB and normals, blocked penumbra samples)
+  // are only read when the oracles are built; this frees them.
+  void releaseSideTables();
+
   double castSeconds() const { return castSeconds_; }
   double networkSeconds() const { return networkSeconds_; }
   double deploySeconds() const { return deploySeconds_; }
