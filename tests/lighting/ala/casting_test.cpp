@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/task_arena.h>
+
 #include <map>
 
 #include "lighting/ala/casting.h"
