@@ -12,7 +12,7 @@ json baseScene() {
   return json::parse(R"({
     "camera": { "position": [0, 1, -4], "look_at": [0, 0.5, 0], "fov": 50 },
     "film": { "width": 24, "height": 24 },
-    "render": { "photons": 20000 },
+    "render": { "photons": 20000, "agents": 2000 },
     "materials": [
       { "name": "white", "type": "diffuse", "albedo": [0.8, 0.8, 0.8] },
       { "name": "black", "type": "diffuse", "albedo": [0, 0, 0] },
@@ -31,7 +31,7 @@ json baseScene() {
 void expectFinite(const json& scene, const std::string& name, bool lit = true) {
   auto dir = testutil::tempDir("stress-" + name);
   auto s = lighting::Scene::load(testutil::writeFile(dir / "scene.json", scene.dump()));
-  for (const char* integrator : {"path", "pm"}) {
+  for (const char* integrator : {"path", "pm", "ala"}) {
     auto r = testutil::render(*s, integrator, 24, 24, 4, 5);
     std::int64_t bad = 0;
     for (const auto& p : r.image.pixels) bad += lighting::isFinite(p) ? 0 : 1;
@@ -106,6 +106,23 @@ TEST(Stress, AbsurdPhotonCountIsRefusedBeforeAllocating) {
     FAIL() << "2e9 photons were accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("--photons 2000000000: the photon maps: needs at least"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Stress, AbsurdAgentCountIsRefusedBeforeCasting) {
+  auto dir = testutil::tempDir("stress-agents");
+  auto s = lighting::Scene::load(testutil::writeFile(dir / "scene.json", baseScene().dump()));
+  lighting::RenderOptions o;
+  o.width = o.height = 8;
+  o.spp = 1;
+  o.agents = 2000000000;
+  try {
+    lighting::makeIntegrator("ala")->render(*s, o);
+    FAIL() << "2e9 agents were accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--agents 2000000000: the agents and their sensors: needs at least"),
               std::string::npos)
         << e.what();
   }
