@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "lighting/core/memory_budget.h"
+#include "lighting/integrators/pm/camera_path.h"
 #include "lighting/integrators/pm/irradiance_cache.h"
 #include "lighting/integrators/pm/photon_tracer.h"
 #include "lighting/render/direct_light.h"
@@ -96,12 +97,8 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
   const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
   const Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
 
-  Rgb direct(0.0f);
-  DirectOptions directOptions{false, shadow_.get()};
-  for (int i = 0; i < settings_.directSamples; ++i)
-    direct += estimateDirect(scene, hit, m, wo, sampler, counts, directOptions);
-  L += throughput * direct / static_cast<float>(settings_.directSamples);
-  if (caustics_) L += throughput * caustic_->causticRadiance(hit.p, n, m.albedo);
+  L += throughput * directAndCaustics(scene, hit, wo, n, sampler, counts, shadow_.get(),
+                                      settings_.directSamples, caustics_ ? caustic_.get() : nullptr);
   if (indirect_) L += throughput * m.albedo * kInvPi * irradiance_->indirect(hit.p, n, sampler, counts);
   return L;
 }

@@ -24,32 +24,6 @@ struct Candidate {
 };
 }  // namespace
 
-bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit, Vec3& wo,
-                     Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted) {
-  throughput = Rgb(1.0f);
-  distance = 0;
-  for (int depth = 0; depth + 1 <= maxDepth; ++depth) {
-    if (depth > 0) ++counts.indirect;
-    if (!scene.intersect(ray, hit)) return false;
-    distance += hit.t;
-    wo = -ray.direction;
-    if (hit.light >= 0) {  // seen directly or through mirrors and glass: L S* E
-      if (emitted)
-        *emitted += throughput * scene.lights[static_cast<std::size_t>(hit.light)].emitted(hit.ng, wo);
-      return false;
-    }
-    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
-    if (m.isDiffuse()) return true;
-    BsdfSample bs;
-    Vec2 u = sampler.next2D();
-    if (!bsdfSample(m, hit, wo, u, sampler.next1D(), TransportMode::Radiance, bs)) return false;
-    throughput *= bs.weight;
-    if (isBlack(throughput)) return false;
-    ray = scene.spawnRay(hit, bs.wi);
-  }
-  return false;
-}
-
 CacheRecord IrradianceCache::makeRecord(const SurfaceHit& hit, const Vec3& n, float footprint,
                                         const GatherResult& g) const {
   CacheRecord r;

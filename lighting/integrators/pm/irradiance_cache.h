@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lighting/integrators/pm/camera_path.h"
 #include "lighting/integrators/pm/final_gather.h"
 
 namespace lighting {
@@ -51,11 +52,5 @@ class IrradianceCache {
   float maxRadius_ = 0;
   CacheBuildStats stats_;
 };
-
-// The first diffuse surface a camera ray reaches through mirrors and glass (lobes chosen by
-// `sampler`); `wo` points back along the last segment, `throughput` is the specular chain's
-// weight and `distance` the path length. Emission met on the way is added to `emitted`.
-bool firstDiffuseHit(const Scene& scene, Ray ray, Sampler& sampler, int maxDepth, SurfaceHit& hit, Vec3& wo,
-                     Rgb& throughput, float& distance, RayCounts& counts, Rgb* emitted = nullptr);
 
 }  // namespace lighting

@@ -116,14 +116,8 @@ Rgb PhotonMapper::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCo
   const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
   const Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
 
-  // Direct light: light sampling only (no MIS: gather rays never count emission).
-  Rgb direct(0.0f);
-  DirectOptions directOptions{false, oracle_.get()};
-  for (int i = 0; i < settings_.directSamples; ++i)
-    direct += estimateDirect(scene, hit, m, wo, sampler, counts, directOptions);
-  L += throughput * direct / static_cast<float>(settings_.directSamples);
-
-  if (plan_.caustics) L += throughput * maps_.causticRadiance(hit.p, n, m.albedo);
+  L += throughput * directAndCaustics(scene, hit, wo, n, sampler, counts, oracle_.get(),
+                                      settings_.directSamples, plan_.caustics ? &maps_ : nullptr);
 
   if (plan_.indirect) {
     Rgb E(0.0f);
