@@ -1,4 +1,5 @@
 #include "lighting/ala/ala_integrator.h"
+#include "lighting/core/stopwatch.h"
 
 #include <chrono>
 
@@ -11,10 +12,6 @@
 namespace lighting {
 
 namespace {
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 std::size_t agentRowBytes(const framework::AgentDescription& d) {
   std::size_t row = sizeof(framework::AgentId);
   for (const auto& v : d.variables()) row += framework::storageSize(v.type);

@@ -1,4 +1,5 @@
 #include "lighting/ala/swarm.h"
+#include "lighting/core/stopwatch.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,12 +11,6 @@
 #include "lighting/ala/vec_bridge.h"
 
 namespace lighting {
-
-namespace {
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 std::string defaultAlaModelFile() {
   if (const char* env = std::getenv("ALA_MODEL_FILE")) return env;

@@ -1,4 +1,5 @@
 #include "lighting/render/integrator.h"
+#include "lighting/core/stopwatch.h"
 
 #include "lighting/core/memory_budget.h"
 
@@ -16,10 +17,6 @@ namespace lighting {
 
 namespace {
 constexpr int kTileSize = 16;
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 class ProgressBar {
  public:

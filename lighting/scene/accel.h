@@ -13,6 +13,31 @@
 
 namespace lighting {
 
+// An Embree ray (for rtcOccluded1) and ray-hit (for rtcIntersect1) from ours.
+inline RTCRay toEmbreeRay(const Ray& ray) {
+  RTCRay r;
+  r.org_x = ray.origin.x;
+  r.org_y = ray.origin.y;
+  r.org_z = ray.origin.z;
+  r.dir_x = ray.direction.x;
+  r.dir_y = ray.direction.y;
+  r.dir_z = ray.direction.z;
+  r.tnear = ray.tMin;
+  r.tfar = ray.tMax;
+  r.time = 0;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+inline RTCRayHit toEmbreeRayHit(const Ray& ray) {
+  RTCRayHit rh;
+  rh.ray = toEmbreeRay(ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 class Accel {
  public:
   Accel();

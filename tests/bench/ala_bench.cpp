@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include "lighting/core/stopwatch.h"
 
 #include "lighting/ala/ala_integrator.h"
 #include "lighting/ala/ludd.h"
@@ -24,6 +25,8 @@
 
 namespace bench {
 
+using lighting::secondsSince;
+
 namespace {
 struct AlaArgs {
   std::string scene;
@@ -32,10 +35,6 @@ struct AlaArgs {
   std::int64_t photons = 0;         // pm's first run and ALA's caustic photons; 0: the scene's render.photons
   std::vector<std::int64_t> curve;  // further agent counts: (seconds, relMSE) points of ALA alone
 };
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 nlohmann::json pmSummary(const lighting::RenderResult& r, double seconds, const lighting::ImageError& e,
                          std::int64_t photons) {
@@ -144,14 +143,8 @@ void registerAla(CLI::App& app) {
     lighting::Image reference =
         referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
     auto scene = lighting::Scene::load(args->scene);
-    lighting::RenderOptions o;
-    o.width = args->width;
-    o.height = args->height;
-    o.spp = args->spp;
-    o.threads = args->threads;
-    o.seed = 1;
-    o.maxDepth = scene->defaults.maxDepth;
-    o.photons = args->photons > 0 ? args->photons : scene->defaults.photons;
+    lighting::RenderOptions o =
+        benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
     o.agents = args->agents;
 
     auto t0 = std::chrono::steady_clock::now();

@@ -5,6 +5,20 @@
 
 namespace bench {
 
+lighting::RenderOptions benchOptions(const lighting::Scene& scene, int width, int height, int spp,
+                                     int threads, std::int64_t photons) {
+  lighting::RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.spp = spp;
+  o.threads = threads;
+  o.seed = 1;
+  o.maxDepth = scene.defaults.maxDepth;
+  o.photons = photons > 0 ? photons : scene.defaults.photons;
+  o.agents = scene.defaults.agents;
+  return o;
+}
+
 PathRun pathAtEqualTime(const lighting::Scene& scene, lighting::RenderOptions o, double budget) {
   PathRun run;
   run.image = lighting::Image(o.width, o.height);

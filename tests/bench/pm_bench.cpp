@@ -51,14 +51,8 @@ void registerPm(CLI::App& app) {
     lighting::Image reference =
         referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
     auto scene = lighting::Scene::load(args->scene);
-    lighting::RenderOptions o;
-    o.width = args->width;
-    o.height = args->height;
-    o.spp = args->spp;
-    o.threads = args->threads;
-    o.seed = 1;
-    o.maxDepth = scene->defaults.maxDepth;
-    o.photons = args->photons > 0 ? args->photons : scene->defaults.photons;
+    lighting::RenderOptions o =
+        benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
 
     auto t0 = std::chrono::steady_clock::now();
     lighting::RenderResult pm = lighting::makeIntegrator("pm", *scene)->render(*scene, o);

@@ -15,6 +15,7 @@
 #include "lighting/scene/accel.h"
 #include "lighting/scene/scene.h"
 #include "tests/bench/bench.h"
+#include "tests/bench/equal_time.h"
 
 namespace bench {
 
@@ -50,22 +51,7 @@ double embreeRaysPerSecond(const lighting::Scene& scene, std::int64_t count, int
                         RTCIntersectContext context;
                         rtcInitIntersectContext(&context);
                         for (std::int64_t i = r.begin(); i != r.end(); ++i) {
-                          const lighting::Ray& ray = rays[static_cast<std::size_t>(i)];
-                          RTCRayHit rh;
-                          rh.ray.org_x = ray.origin.x;
-                          rh.ray.org_y = ray.origin.y;
-                          rh.ray.org_z = ray.origin.z;
-                          rh.ray.dir_x = ray.direction.x;
-                          rh.ray.dir_y = ray.direction.y;
-                          rh.ray.dir_z = ray.direction.z;
-                          rh.ray.tnear = ray.tMin;
-                          rh.ray.tfar = ray.tMax;
-                          rh.ray.time = 0;
-                          rh.ray.mask = 0xFFFFFFFFu;
-                          rh.ray.id = 0;
-                          rh.ray.flags = 0;
-                          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                          RTCRayHit rh = lighting::toEmbreeRayHit(rays[static_cast<std::size_t>(i)]);
                           rtcIntersect1(embree, &context, &rh);
                           if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) ++localHits;
                         }
@@ -90,13 +76,7 @@ void registerRays(CLI::App& app) {
       ->check(CLI::Range(int64_t{1000}, int64_t{1} << 40));
   cmd->callback([args] {
     auto scene = lighting::Scene::load(args->scene);
-    lighting::RenderOptions o;
-    o.width = args->width;
-    o.height = args->height;
-    o.spp = args->spp;
-    o.threads = args->threads;
-    o.seed = 1;
-    o.maxDepth = scene->defaults.maxDepth;
+    lighting::RenderOptions o = benchOptions(*scene, args->width, args->height, args->spp, args->threads);
     auto pt = lighting::makeIntegrator("path");
     lighting::RenderResult r = pt->render(*scene, o);
     double renderSeconds = r.stats["time"]["render_s"].get<double>();

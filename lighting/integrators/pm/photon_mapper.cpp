@@ -1,4 +1,5 @@
 #include "lighting/integrators/pm/photon_mapper.h"
+#include "lighting/core/stopwatch.h"
 
 #include <chrono>
 
@@ -8,10 +9,6 @@
 namespace lighting {
 
 namespace {
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 bool anyReflectingDiffuse(const Scene& scene) {
   for (const Shape& s : scene.shapes) {
     if (s.light >= 0 || s.material < 0) continue;
