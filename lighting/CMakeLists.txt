@@ -1,12 +1,11 @@
 # The lighting domain: scene, Embree core, film, integrators, photon maps, ALA.
 file(GLOB_RECURSE LIGHTING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER LIGHTING_SOURCES EXCLUDE REGEX "/cli/")
+list(FILTER LIGHTING_SOURCES EXCLUDE REGEX "/app/main.cpp$")
 add_library(ala_lighting STATIC ${LIGHTING_SOURCES})
 target_include_directories(ala_lighting PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ala_lighting PUBLIC ala_framework embree TBB::tbb PkgConfig::OIIO
                                           tinyobjloader::tinyobjloader)
 
-file(GLOB ALA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(ala ${ALA_CLI_SOURCES})
+add_executable(ala ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(ala PRIVATE ala_lighting CLI11::CLI11)
 set_target_properties(ala PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "framework/io/strict_json.h"
+#include "framework/core/strict_json.h"
 #include "framework/model/model_description.h"
 
 namespace framework {

@@ -4,9 +4,8 @@
 #include <chrono>
 
 #include "lighting/core/memory_budget.h"
-#include "lighting/integrators/pm/camera_path.h"
-#include "lighting/integrators/pm/irradiance_cache.h"
-#include "lighting/integrators/pm/photon_tracer.h"
+#include "lighting/photon/camera_path.h"
+#include "lighting/photon/photon_tracer.h"
 #include "lighting/render/direct_light.h"
 
 namespace lighting {
@@ -79,7 +78,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     caustics_ = !traced.caustic.empty();
     if (!caustics_)
       skipped_.emplace_back("caustic_map", "no photon reached a diffuse surface through mirrors or glass");
-    PmSettings ps;
+    PhotonMapSettings ps;
     caustic_->build(std::move(traced), ps, scene.radius(), false);
     causticSeconds_ = secondsSince(t0);
   }

@@ -16,7 +16,7 @@
 
 #include "lighting/ala/oracle.h"
 #include "lighting/ala/swarm.h"
-#include "lighting/integrators/pm/photon_maps.h"
+#include "lighting/photon/photon_maps.h"
 #include "lighting/render/integrator.h"
 
 namespace lighting {

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "framework/io/strict_json.h"
 #include "lighting/core/sampler.h"
 #include "lighting/film/image.h"
 #include "lighting/scene/scene.h"
@@ -71,15 +70,5 @@ class Integrator {
     stats["skipped"].push_back({{"stage", stage}, {"reason", reason}});
   }
 };
-
-// Integrators by name: "path", "pm" (and more as they are added). Throws
-// std::invalid_argument listing the known names. With a scene, the integrator takes its
-// settings from the scene's "render.<name>" object, if there is one.
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name);
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene);
-std::string knownIntegrators();  // "path, pm"
-const std::vector<std::string>& integratorNames();
-// Checks a scene's "render.<name>" settings object strictly; throws InputError at its path.
-void validateIntegratorSettings(const std::string& name, const framework::json::Node& settings);
 
 }  // namespace lighting

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -14,6 +15,10 @@
 #include "lighting/scene/camera.h"
 #include "lighting/scene/light.h"
 #include "lighting/scene/material.h"
+
+namespace framework::json {
+class Node;
+}
 
 namespace lighting {
 
@@ -58,12 +63,22 @@ struct RenderDefaults {
   int maxDepth = 32;
   std::int64_t photons = 200000;
   std::int64_t agents = 50000;  // ALA: agent rays cast from the lights (the paper's 50,000)
-  // Per-integrator settings objects ("render.pm": {...}), validated when the scene loads and
-  // parsed again by makeIntegrator(name, scene).
+  // Per-integrator settings objects ("render.pm": {...}), validated when the scene loads (by
+  // the schema given to Scene::load) and read again when the integrator is created.
   std::map<std::string, nlohmann::json> integratorSettings;
 };
 
 class Accel;
+
+// What a scene's "render" object may name: the integrators and a check of each one's settings
+// object ("render.pm": {...}). The scene layer knows no integrator; the program passes the
+// registry's schema (lighting/app/registry.h: loadScene), so settings are validated when the
+// scene loads.
+struct RenderSettingsSchema {
+  std::vector<std::string> integrators;
+  // Reads `settings` strictly (InputError at its path); called for each settings object present.
+  std::function<void(const std::string& integrator, const framework::json::Node& settings)> validate;
+};
 
 class Scene {
  public:
@@ -74,7 +89,7 @@ class Scene {
 
   // Loads and validates a JSON scene file (see docs/scene-format.md) and builds the BVH.
   // Throws framework::json::InputError naming the file and JSON path of any problem.
-  static std::unique_ptr<Scene> load(const std::string& path);
+  static std::unique_ptr<Scene> load(const std::string& path, const RenderSettingsSchema& schema);
 
   // Builds the Embree scene; called by load(), or by code that assembles a scene by hand.
   void commit();

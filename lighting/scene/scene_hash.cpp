@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "framework/io/strict_json.h"
+#include "framework/core/strict_json.h"
 
 namespace lighting {
 

@@ -7,8 +7,7 @@
 #include <map>
 #include <set>
 
-#include "framework/io/strict_json.h"
-#include "lighting/render/integrator.h"
+#include "framework/core/strict_json.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -270,12 +269,13 @@ void readLight(ParsedScene& ps, const Node& l) {
   ps.scene.shapes.push_back(std::move(shape));
 }
 
-void readRender(Scene& scene, const Node& r) {
+void readRender(Scene& scene, const Node& r, const RenderSettingsSchema& schema) {
   RenderDefaults& d = scene.defaults;
-  if (auto n = r.find("integrator")) d.integrator = n->oneOf(integratorNames());
-  for (const std::string& name : integratorNames())
+  if (auto n = r.find("integrator")) d.integrator = n->oneOf(schema.integrators);
+  for (const std::string& name : schema.integrators)
     if (auto settings = r.find(name)) {
-      validateIntegratorSettings(name, *settings);
+      if (!settings->isObject()) settings->fail("expected an object of " + name + " settings");
+      if (schema.validate) schema.validate(name, *settings);
       d.integratorSettings[name] = settings->raw();
     }
   if (auto n = r.find("spp")) d.spp = static_cast<int>(n->integerInRange(1, kMaxSpp));
@@ -287,7 +287,7 @@ void readRender(Scene& scene, const Node& r) {
 
 }  // namespace
 
-std::unique_ptr<Scene> Scene::load(const std::string& path) {
+std::unique_ptr<Scene> Scene::load(const std::string& path, const RenderSettingsSchema& schema) {
   Document doc = Document::fromFile(path);
   Node root = doc.root();
   if (!root.isObject()) root.fail("expected a JSON object at the top level");
@@ -300,7 +300,7 @@ std::unique_ptr<Scene> Scene::load(const std::string& path) {
   Node film = root.at("film");
   scene->width = static_cast<int>(film.at("width").integerInRange(1, kMaxFilmSize));
   scene->height = static_cast<int>(film.at("height").integerInRange(1, kMaxFilmSize));
-  if (auto r = root.find("render")) readRender(*scene, *r);
+  if (auto r = root.find("render")) readRender(*scene, *r, schema);
 
   std::set<std::string> materialNames;
   for (const Node& m : root.at("materials").elements()) readMaterial(ps, m, materialNames);

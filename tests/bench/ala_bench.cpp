@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include "lighting/app/registry.h"
 #include "lighting/core/stopwatch.h"
 
 #include "lighting/ala/ala_integrator.h"
@@ -142,7 +143,7 @@ void registerAla(CLI::App& app) {
     ReferenceInfo refInfo;
     lighting::Image reference =
         referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
-    auto scene = lighting::Scene::load(args->scene);
+    auto scene = lighting::loadScene(args->scene);
     lighting::RenderOptions o =
         benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
     o.agents = args->agents;

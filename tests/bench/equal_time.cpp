@@ -1,3 +1,4 @@
+#include "lighting/app/registry.h"
 #include "tests/bench/equal_time.h"
 
 #include <algorithm>

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
@@ -50,7 +51,7 @@ void registerPm(CLI::App& app) {
     ReferenceInfo refInfo;
     lighting::Image reference =
         referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
-    auto scene = lighting::Scene::load(args->scene);
+    auto scene = lighting::loadScene(args->scene);
     lighting::RenderOptions o =
         benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <vector>
 
+#include "lighting/app/registry.h"
 #include "lighting/core/sampler.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/accel.h"
@@ -75,7 +76,7 @@ void registerRays(CLI::App& app) {
   cmd->add_option("--embree-rays", args->embreeRays, "Random rays for the Embree measurement")
       ->check(CLI::Range(int64_t{1000}, int64_t{1} << 40));
   cmd->callback([args] {
-    auto scene = lighting::Scene::load(args->scene);
+    auto scene = lighting::loadScene(args->scene);
     lighting::RenderOptions o = benchOptions(*scene, args->width, args->height, args->spp, args->threads);
     auto pt = lighting::makeIntegrator("path");
     lighting::RenderResult r = pt->render(*scene, o);

@@ -1,3 +1,4 @@
+#include "lighting/app/registry.h"
 #include "tests/bench/reference.h"
 
 #include <unistd.h>
@@ -27,7 +28,7 @@ lighting::Image referenceImage(const std::string& scenePath, int width, int heig
   const std::string stem = fs::path(scenePath).stem().string();
   const fs::path dir = referenceCacheDir();
   // The fingerprint leaves out the "render" object, but its max_depth changes the image.
-  auto scene = lighting::Scene::load(scenePath);
+  auto scene = lighting::loadScene(scenePath);
   const fs::path file =
       dir / (stem + "-" + lighting::sceneFingerprint(scenePath) + "-" + std::to_string(width) + "x" +
              std::to_string(height) + "-" + std::to_string(spp) + "spp-depth" +

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "tests/lighting/test_util.h"
 
@@ -17,7 +18,7 @@ std::string fileBytes(const std::string& path) {
 }
 
 TEST(Determinism, PathTracerOneAndTwoThreadsGiveIdenticalExr) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   auto dir = testutil::tempDir("determinism");
   auto one = testutil::render(*scene, "path", 64, 64, 4, 7, 1);
   auto two = testutil::render(*scene, "path", 64, 64, 4, 7, 2);

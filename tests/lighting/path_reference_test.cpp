@@ -1,6 +1,7 @@
 // The path tracer against a converged reference of the paper's Cornell box (shipped in
 // tests/data with the command that made it), and its convergence as samples grow.
 
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "lighting/scene/scene_hash.h"
 #include "tests/lighting/test_util.h"
@@ -37,7 +38,7 @@ TEST(PathReference, ReferenceMatchesTheCurrentScene) {
 
 TEST(PathReference, ErrorAgainstReferenceFallsWithSamples) {
   const Reference& ref = cornellReference();
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   double previous = 1e30;
   for (int spp : {4, 16, 64}) {
     auto r = testutil::render(*scene, "path", 128, 128, spp, 42);
@@ -56,7 +57,7 @@ TEST(PathReference, ErrorAgainstReferenceFallsWithSamples) {
 TEST(PathReference, MeanBrightnessMatchesReference) {
   // A biased estimator (a missing MIS weight, a wrong pdf) shifts the mean; noise does not.
   const Reference& ref = cornellReference();
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   auto r = testutil::render(*scene, "path", 128, 128, 64, 43);
   for (int c = 0; c < 3; ++c) {
     double m = testutil::meanChannel(r.image, c), mr = testutil::meanChannel(ref.image, c);

@@ -1,6 +1,7 @@
 // Scale invariance: the Cornell box scaled by 1e-3 and by 1e3 renders the same image within
 // noise, with no non-finite value and no light leaking into a closed box.
 
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "tests/lighting/test_util.h"
 
@@ -41,7 +42,7 @@ json scaledScene(json scene, double s) {
 std::unique_ptr<lighting::Scene> loadScaled(double s, const std::string& tag) {
   json base = testutil::readJson(testutil::sourcePath("scenes/cornell-box.json"));
   auto dir = testutil::tempDir("scale-" + tag);
-  return lighting::Scene::load(testutil::writeFile(dir / "scene.json", scaledScene(base, s).dump(2)));
+  return lighting::loadScene(testutil::writeFile(dir / "scene.json", scaledScene(base, s).dump(2)));
 }
 
 TEST(Scale, CornellBoxScaledByThousandAndThousandthMatchesWithinNoise) {
@@ -106,7 +107,7 @@ json closedBox(double s) {
 TEST(Scale, NoLightLeaksIntoAClosedBoxAtAnyScale) {
   for (double s : {1e-3, 1.0, 1e3}) {
     auto dir = testutil::tempDir("leak");
-    auto scene = lighting::Scene::load(testutil::writeFile(dir / "box.json", closedBox(s).dump()));
+    auto scene = lighting::loadScene(testutil::writeFile(dir / "box.json", closedBox(s).dump()));
     auto r = testutil::render(*scene, "path", 32, 32, 8, 1);
     double maxValue = 0;
     for (const auto& p : r.image.pixels) maxValue = std::max<double>(maxValue, lighting::maxComponent(p));

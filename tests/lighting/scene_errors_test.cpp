@@ -1,6 +1,7 @@
 // Every class of scene error is reported with the file and the JSON path of the culprit.
 
-#include "framework/io/strict_json.h"
+#include "lighting/app/registry.h"
+#include "framework/core/strict_json.h"
 #include "tests/lighting/test_util.h"
 
 namespace {
@@ -30,7 +31,7 @@ std::string loadError(const json& scene, const std::string& name) {
   auto dir = testutil::tempDir("scene-errors");
   std::string path = testutil::writeFile(dir / (name + ".json"), scene.dump(2));
   try {
-    lighting::Scene::load(path);
+    lighting::loadScene(path);
   } catch (const framework::json::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos)
         << "message does not name the file: " << e.what();
@@ -146,7 +147,7 @@ TEST(SceneErrors, MalformedJsonNamesLineAndColumn) {
   std::string path =
       testutil::writeFile(dir / "broken.json", "{\n  \"camera\": {\n    \"fov\": 45,,\n  }\n}\n");
   try {
-    lighting::Scene::load(path);
+    lighting::loadScene(path);
     FAIL() << "malformed JSON was accepted";
   } catch (const framework::json::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(path + ": <root>: malformed JSON at line 3"), std::string::npos)
@@ -156,7 +157,7 @@ TEST(SceneErrors, MalformedJsonNamesLineAndColumn) {
 
 TEST(SceneErrors, MissingFileIsReported) {
   try {
-    lighting::Scene::load("/nonexistent/scene.json");
+    lighting::loadScene("/nonexistent/scene.json");
     FAIL() << "a missing file was accepted";
   } catch (const framework::json::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.json: <root>: cannot open file for reading");
@@ -199,7 +200,7 @@ TEST(SceneErrors, IntegratorSettingsReachTheIntegrator) {
   json s = validScene();
   s["render"] = {{"pm", {{"irradiance_cache", false}, {"caustics", false}}}};
   auto dir = testutil::tempDir("scene-settings");
-  auto scene = lighting::Scene::load(testutil::writeFile(dir / "pm.json", s.dump()));
+  auto scene = lighting::loadScene(testutil::writeFile(dir / "pm.json", s.dump()));
   auto r = testutil::render(*scene, "pm", 8, 8, 1);
   bool cacheSkipped = false, causticsSkipped = false;
   for (const auto& entry : r.stats["skipped"]) {

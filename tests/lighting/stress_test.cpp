@@ -1,6 +1,7 @@
 // Numerical stress: degenerate geometry, extreme light sizes and radiances, a camera inside
 // glass, grazing views. Nothing may come out NaN or infinite, for any integrator.
 
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "tests/lighting/test_util.h"
 
@@ -30,7 +31,7 @@ json baseScene() {
 
 void expectFinite(const json& scene, const std::string& name, bool lit = true) {
   auto dir = testutil::tempDir("stress-" + name);
-  auto s = lighting::Scene::load(testutil::writeFile(dir / "scene.json", scene.dump()));
+  auto s = lighting::loadScene(testutil::writeFile(dir / "scene.json", scene.dump()));
   for (const char* integrator : {"path", "pm", "ala"}) {
     auto r = testutil::render(*s, integrator, 24, 24, 4, 5);
     std::int64_t bad = 0;
@@ -96,7 +97,7 @@ TEST(Stress, BlackSurfacesAndMirrorsFacingEachOther) {
 
 TEST(Stress, AbsurdPhotonCountIsRefusedBeforeAllocating) {
   auto dir = testutil::tempDir("stress-photons");
-  auto s = lighting::Scene::load(testutil::writeFile(dir / "scene.json", baseScene().dump()));
+  auto s = lighting::loadScene(testutil::writeFile(dir / "scene.json", baseScene().dump()));
   lighting::RenderOptions o;
   o.width = o.height = 8;
   o.spp = 1;
@@ -113,7 +114,7 @@ TEST(Stress, AbsurdPhotonCountIsRefusedBeforeAllocating) {
 
 TEST(Stress, AbsurdAgentCountIsRefusedBeforeCasting) {
   auto dir = testutil::tempDir("stress-agents");
-  auto s = lighting::Scene::load(testutil::writeFile(dir / "scene.json", baseScene().dump()));
+  auto s = lighting::loadScene(testutil::writeFile(dir / "scene.json", baseScene().dump()));
   lighting::RenderOptions o;
   o.width = o.height = 8;
   o.spp = 1;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "lighting/app/registry.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
 

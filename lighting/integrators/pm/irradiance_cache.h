@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/integrators/pm/camera_path.h"
+#include "lighting/photon/camera_path.h"
 #include "lighting/integrators/pm/final_gather.h"
 
 namespace lighting {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "framework/io/strict_json.h"
+#include "framework/core/strict_json.h"
 
 namespace lighting {
 

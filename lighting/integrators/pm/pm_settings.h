@@ -6,13 +6,17 @@
 
 #include <string>
 
+#include "lighting/photon/photon_map_settings.h"
+
 namespace framework::json {
 class Node;
 }
 
 namespace lighting {
 
-struct PmSettings {
+// The density-estimation settings (PhotonMapSettings, shared with ALA's caustic map) are the
+// base; the rest belongs to the photon mapper alone.
+struct PmSettings : PhotonMapSettings {
   // --- Stages (the skip rules of docs/photon-mapping.md switch them off automatically) ---
   bool caustics = true;         // caustic map, density estimation at camera hits
   bool indirect = true;         // global map, radiance photons, final gather, irradiance cache
@@ -22,27 +26,14 @@ struct PmSettings {
   // --- Photon tracing ---
   int shadowPhotonDepth = 4;  // surfaces a first-hit ray is continued through (J&C 1995)
 
-  // --- Density estimation ---
-  // Search radii are fractions of the scene's bounding-sphere radius, so they scale.
-  int causticPhotons = 60;          // k for the caustic estimate at camera hits
-  float causticRadius = 0.04f;      // max search radius / scene radius
-  float coneFilterK = 1.1f;         // Jensen's cone filter w = 1 - d / (k r)
-  int irradiancePhotons = 50;       // k for the precomputed irradiance (Christensen 1999)
-  float irradianceRadius = 0.15f;   // max search radius / scene radius
-  int radianceStride = 8;           // every n-th diffuse photon becomes a radiance photon
-  float radianceNormalCos = 0.85f;  // a radiance photon serves normals within ~32 degrees
-
-  // --- Shadow-photon oracle (Jensen and Christensen 1995) ---
-  int shadowLookup = 24;       // nearest direct + shadow photons examined
-  int shadowMinPhotons = 12;   // fewer of this light's photons nearby: trace the ray
-  float shadowRadius = 0.03f;  // max search radius / scene radius
+  // --- Shadow-photon oracle (Jensen and Christensen 1995; its radius is in the base) ---
+  int shadowLookup = 24;      // nearest direct + shadow photons examined
+  int shadowMinPhotons = 12;  // fewer of this light's photons nearby: trace the ray
 
   // --- Final gather (Jensen 1996; Ward and Heckbert 1992 strata) ---
   int gatherTheta = 6;          // strata in sin^2(theta) (cosine-uniform)
   int gatherPhi = 18;           // strata in phi
   int gatherExtra = 84;         // extra rays given to strata in proportion to photon flux
-  int guidePhotons = 80;        // k nearest global photons that guide the extra rays
-  float guideRadius = 0.15f;    // their max search radius / scene radius
   int gatherSpecularDepth = 6;  // specular bounces a gather ray may follow to a diffuse hit
 
   // --- Irradiance cache (Ward et al. 1988, gradients Ward and Heckbert 1992) ---

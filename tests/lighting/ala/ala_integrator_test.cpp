@@ -6,6 +6,7 @@
 #include <cstring>
 #include <set>
 
+#include "lighting/app/registry.h"
 #include "lighting/ala/ala_integrator.h"
 #include "lighting/film/image.h"
 #include "tests/lighting/test_util.h"
@@ -14,7 +15,7 @@ namespace {
 
 const lighting::Scene& cornell() {
   static std::unique_ptr<lighting::Scene> scene =
-      lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+      lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   return *scene;
 }
 
@@ -93,7 +94,7 @@ TEST(AlaIntegrator, ReportsItsStructuresAndSkipsThePhotonMaps) {
 
 TEST(AlaIntegrator, SkipsTheCausticMapWithoutSpecularSurfaces) {
   auto dir = testutil::tempDir("ala-integrator-diffuse");
-  auto scene = lighting::Scene::load(testutil::writeFile(dir / "floor.json", R"({
+  auto scene = lighting::loadScene(testutil::writeFile(dir / "floor.json", R"({
     "camera": {"position": [0, 3, -4], "look_at": [0, 0, 0], "fov": 60},
     "film": {"width": 16, "height": 16},
     "materials": [{"name": "white", "type": "diffuse", "albedo": [0.5, 0.5, 0.5]}],

@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "lighting/app/registry.h"
 #include "lighting/ala/casting.h"
 #include "lighting/ala/swarm.h"
 #include "tests/lighting/test_util.h"
@@ -28,7 +29,7 @@ const char* kTwoQuads = R"({
 
 std::unique_ptr<lighting::Scene> twoQuads() {
   auto dir = testutil::tempDir("ala-casting");
-  return lighting::Scene::load(testutil::writeFile(dir / "two-quads.json", kTwoQuads));
+  return lighting::loadScene(testutil::writeFile(dir / "two-quads.json", kTwoQuads));
 }
 
 TEST(AlaCasting, CrossingCountsMatchTheGeometryOfTwoParallelQuads) {
@@ -94,7 +95,7 @@ TEST(AlaCasting, ClonesOfOneRayFormAChainGraphOrderedByCrossings) {
 }
 
 TEST(AlaCasting, AgentsDoNotDependOnThreadCountAndAreCappedInCrossings) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   lighting::CastOptions o;
   o.agents = 4000;
   o.seed = 9;

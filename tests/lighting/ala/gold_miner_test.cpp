@@ -6,7 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "framework/io/strict_json.h"
+#include "lighting/app/registry.h"
+#include "framework/core/strict_json.h"
 #include "lighting/ala/swarm.h"
 #include "tests/lighting/test_util.h"
 
@@ -14,7 +15,7 @@ namespace {
 
 const lighting::Scene& cornell() {
   static std::unique_ptr<lighting::Scene> scene =
-      lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+      lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   return *scene;
 }
 

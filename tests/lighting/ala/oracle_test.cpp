@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lighting/app/registry.h"
 #include "lighting/ala/oracle.h"
 #include "lighting/core/sampler.h"
 #include "tests/lighting/test_util.h"
@@ -12,7 +13,7 @@ namespace {
 
 const lighting::Scene& cornell() {
   static std::unique_ptr<lighting::Scene> scene =
-      lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+      lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   return *scene;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lighting/app/registry.h"
 #include "lighting/ala/gold_miner.h"
 #include "lighting/ala/sensors.h"
 #include "tests/lighting/test_util.h"
@@ -12,7 +13,7 @@ namespace {
 
 std::unique_ptr<lighting::Scene> load(const std::string& name, const std::string& text) {
   auto dir = testutil::tempDir("ala-sensors-" + name);
-  return lighting::Scene::load(testutil::writeFile(dir / (name + ".json"), text));
+  return lighting::loadScene(testutil::writeFile(dir / (name + ".json"), text));
 }
 
 // A floor with a point light of intensity 4 at height 2 (and an optional blocker at y = 1).

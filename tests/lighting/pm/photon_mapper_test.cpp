@@ -7,6 +7,7 @@
 
 #include <cstring>
 
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "lighting/integrators/pm/photon_mapper.h"
 #include "tests/lighting/test_util.h"
@@ -28,7 +29,7 @@ lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons, int
 
 const lighting::Scene& cornell() {
   static std::unique_ptr<lighting::Scene> scene =
-      lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+      lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   return *scene;
 }
 
@@ -41,7 +42,7 @@ const lighting::Image& cornellReference128() {
 // Inside a closed diffuse sphere (R = 1, albedo 0.5) around a point light of intensity pi,
 // every wall point has radiance a I / (pi R^2 (1 - a)) = 1 (direct 0.5 plus all bounces).
 TEST(PhotonMapper, FurnaceMatchesAnalyticRadianceWithin2Percent) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
   lighting::PhotonMapper pm;
   lighting::RenderResult r = pm.render(*scene, options(32, 32, 4, 100000));
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(testutil::meanChannel(r.image, c), 1.0, 0.02) << "channel " << c;

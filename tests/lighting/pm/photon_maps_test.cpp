@@ -6,8 +6,9 @@
 
 #include <cstring>
 
+#include "lighting/app/registry.h"
 #include "lighting/integrators/pm/photon_mapper.h"
-#include "lighting/integrators/pm/photon_tracer.h"
+#include "lighting/photon/photon_tracer.h"
 #include "tests/lighting/test_util.h"
 
 namespace {
@@ -43,7 +44,7 @@ std::size_t independentTreeBytes(const std::vector<Record>& records) {
 }
 
 TEST(PhotonMaps, MemoryFiguresAreCountTimesRecordSizePlusTree) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   lighting::PhotonMapper pm;
   lighting::RenderResult r = pm.render(*scene, options(32, 32, 1, 40000));
   const nlohmann::json& maps = r.stats["photon_maps"];
@@ -73,7 +74,7 @@ TEST(PhotonMaps, MemoryFiguresAreCountTimesRecordSizePlusTree) {
 }
 
 TEST(PhotonMaps, CornellBoxNeedsEveryStage) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   lighting::RenderResult r = lighting::PhotonMapper().render(*scene, options(16, 16, 1, 40000));
   EXPECT_TRUE(r.stats["skipped"].empty()) << r.stats["skipped"].dump();
   EXPECT_GT(r.stats["photon_maps"]["caustic"]["photons"].get<int>(), 100);  // the glass ball's caustic
@@ -83,7 +84,7 @@ TEST(PhotonMaps, CornellBoxNeedsEveryStage) {
 // A closed sphere around a point light: no mirror or glass (no caustic map) and nothing
 // between the light and any wall (no shadow photons, so no shadow oracle either).
 TEST(PhotonMaps, FurnaceSkipsCausticMapAndShadowPhotons) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
   lighting::RenderResult r = lighting::PhotonMapper().render(*scene, options(8, 8, 1, 20000));
   EXPECT_TRUE(skipped(r.stats, "caustic_map"));
   EXPECT_TRUE(skipped(r.stats, "shadow_photons"));
@@ -104,7 +105,7 @@ TEST(PhotonMaps, BlackSceneSkipsIndirect) {
     "lights": [ { "name": "l", "type": "point", "position": [0, 0, 0], "intensity": [1, 1, 1] } ],
     "shapes": [ { "name": "s", "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "black" } ]
   })");
-  auto scene = lighting::Scene::load(path);
+  auto scene = lighting::loadScene(path);
   lighting::PhotonMapper pm;
   lighting::RenderResult r = pm.render(*scene, options(8, 8, 1, 5000));
   EXPECT_TRUE(skipped(r.stats, "indirect"));
@@ -115,7 +116,7 @@ TEST(PhotonMaps, BlackSceneSkipsIndirect) {
 }
 
 TEST(PhotonTracer, MapsDoNotDependOnThreadCount) {
-  auto scene = lighting::Scene::load(testutil::sourcePath("scenes/cornell-box.json"));
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   lighting::PhotonTraceOptions o;
   o.photons = 20000;
   o.seed = 9;

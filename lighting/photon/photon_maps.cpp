@@ -1,4 +1,4 @@
-#include "lighting/integrators/pm/photon_maps.h"
+#include "lighting/photon/photon_maps.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -14,7 +14,7 @@ constexpr int kRadianceLookup = 8;
 thread_local std::vector<Neighbour> tlsNeighbours;
 }  // namespace
 
-void PhotonMaps::build(TracedPhotons traced, const PmSettings& s, float sceneRadius, bool radiancePhotons) {
+void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, float sceneRadius, bool radiancePhotons) {
   settings_ = s;
   causticRadius_ = s.causticRadius * sceneRadius;
   irradianceRadius_ = s.irradianceRadius * sceneRadius;

@@ -1,4 +1,4 @@
-#include "framework/io/strict_json.h"
+#include "framework/core/strict_json.h"
 
 #include <cmath>
 #include <fstream>

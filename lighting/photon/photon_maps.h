@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/integrators/pm/photon_tracer.h"
-#include "lighting/integrators/pm/pm_settings.h"
+#include "lighting/photon/photon_tracer.h"
+#include "lighting/photon/photon_map_settings.h"
 #include "lighting/photon/point_kd_tree.h"
 
 namespace lighting {
@@ -17,7 +17,7 @@ class PhotonMaps {
   // Builds the trees from the traced photons, then the radiance photons (parallel, in the
   // caller's arena; each radiance photon depends only on the maps, so any thread count
   // gives the same values). `sceneRadius` scales the search radii of `settings`.
-  void build(TracedPhotons traced, const PmSettings& settings, float sceneRadius, bool radiancePhotons);
+  void build(TracedPhotons traced, const PhotonMapSettings& settings, float sceneRadius, bool radiancePhotons);
 
   // Outgoing radiance of caustic photons at a diffuse point (albedo / pi times the
   // cone-filtered irradiance of the k nearest caustic photons on this side).
@@ -37,7 +37,7 @@ class PhotonMaps {
   float shadowRadius() const { return shadowRadius_; }
 
  private:
-  PmSettings settings_;
+  PhotonMapSettings settings_;
   PointKdTree<Photon> direct_, caustic_, global_;
   PointKdTree<ShadowPhoton> shadow_;
   PointKdTree<RadiancePhoton> radiance_;

@@ -6,7 +6,8 @@
 #include <iostream>
 #include <optional>
 
-#include "framework/io/strict_json.h"
+#include "lighting/app/registry.h"
+#include "framework/core/strict_json.h"
 #include "lighting/film/image.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
@@ -39,7 +40,7 @@ int runRender(const RenderArgs& a) {
   ensureParentDirectory(a.output, "--output");
   if (!a.statsPath.empty()) ensureParentDirectory(a.statsPath, "--stats");
 
-  auto scene = lighting::Scene::load(a.scene);
+  auto scene = lighting::loadScene(a.scene);
   lighting::RenderOptions o;
   o.width = a.width.value_or(scene->width);
   o.height = a.height.value_or(scene->height);
@@ -84,7 +85,7 @@ int runCompare(const std::string& a, const std::string& b, std::optional<double>
 }
 
 int runInfo(const std::string& path) {
-  auto scene = lighting::Scene::load(path);
+  auto scene = lighting::loadScene(path);
   nlohmann::json lights = nlohmann::json::array();
   for (const auto& l : scene->lights) lights.push_back(l.name());
   const lighting::Bounds3& b = scene->bounds();

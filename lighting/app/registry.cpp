@@ -5,7 +5,7 @@
 #include "lighting/ala/ala_integrator.h"
 #include "lighting/integrators/path/path_tracer.h"
 #include "lighting/integrators/pm/photon_mapper.h"
-#include "lighting/render/integrator.h"
+#include "lighting/app/registry.h"
 
 namespace lighting {
 
@@ -82,5 +82,12 @@ void validateIntegratorSettings(const std::string& name, const Node& settings) {
   if (!settings.isObject()) settings.fail("expected an object of " + name + " settings");
   find(name).make(&settings);
 }
+
+const RenderSettingsSchema& renderSettingsSchema() {
+  static const RenderSettingsSchema schema{integratorNames(), validateIntegratorSettings};
+  return schema;
+}
+
+std::unique_ptr<Scene> loadScene(const std::string& path) { return Scene::load(path, renderSettingsSchema()); }
 
 }  // namespace lighting

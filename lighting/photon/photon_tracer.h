@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/integrators/pm/pm_settings.h"
 #include "lighting/photon/photon.h"
 #include "lighting/scene/scene.h"
 

@@ -1,6 +1,6 @@
-#include "lighting/integrators/pm/camera_path.h"
+#include "lighting/photon/camera_path.h"
 
-#include "lighting/integrators/pm/photon_maps.h"
+#include "lighting/photon/photon_maps.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {

@@ -1,4 +1,4 @@
-#include "lighting/integrators/pm/photon_tracer.h"
+#include "lighting/photon/photon_tracer.h"
 
 #include <tbb/parallel_for.h>
 
