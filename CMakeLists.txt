@@ -10,28 +10,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Deterministic floating point: no -ffast-math, no FMA contraction differences between
-# translation units; one thread and many threads must give the same bytes.
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter -ffp-contract=off)
-
 # --- Dependencies: all from Debian 12 packages (see .ci/setup.sh) ---------------------------
-find_package(TBB REQUIRED)
-find_package(embree 3 REQUIRED)
-find_package(Boost 1.74 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(tinyobjloader REQUIRED)
-find_package(PkgConfig REQUIRED)
-# OpenImageIO's CMake config names /usr/include/opencv4 (absent without OpenCV) and then
-# refuses to generate; its pkg-config file works.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-# FLANN is used header-only (its kd-trees); flann.pc requires hdf5, which we do not need.
-# Its serialisation headers include lz4.
-pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
-find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
-add_library(flann_headers INTERFACE)
-target_include_directories(flann_headers SYSTEM INTERFACE ${FLANN_INCLUDE_DIR})
-target_link_libraries(flann_headers INTERFACE PkgConfig::LZ4)
+# The same lookups serve the installed package (cmake/alaConfig.cmake.in repeats them).
+include(cmake/AlaDependencies.cmake)
+include(cmake/AlaLayers.cmake)
 
 add_subdirectory(framework)
 add_subdirectory(lighting)
@@ -42,3 +24,21 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# --- Install: libraries, headers, the programs, the ALA model, and a CMake package ----------
+# find_package(ala CONFIG) then gives ala::framework and ala::lighting (tests/install/ is an
+# outside project that the Install.* test builds against an installed tree).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ${ALA_EXPORTED_TARGETS} flann_headers EXPORT alaTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ala ala-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY framework lighting DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES lighting/ala/ala_model.json DESTINATION ${CMAKE_INSTALL_DATADIR}/ala)
+install(EXPORT alaTargets NAMESPACE ala:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ala)
+configure_package_config_file(cmake/alaConfig.cmake.in ${PROJECT_BINARY_DIR}/alaConfig.cmake PATH_VARS CMAKE_INSTALL_DATADIR
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ala)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/alaConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/alaConfig.cmake ${PROJECT_BINARY_DIR}/alaConfigVersion.cmake
+              cmake/AlaDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ala)

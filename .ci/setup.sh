@@ -9,7 +9,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox clang-format
 )
 
 missing=()

@@ -1,6 +1,22 @@
-# The agent runtime. Nothing in here knows about light, rays or images.
-file(GLOB_RECURSE FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(ala_framework STATIC ${FRAMEWORK_SOURCES})
-target_include_directories(ala_framework PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ala_framework PUBLIC TBB::tbb nlohmann_json::nlohmann_json Boost::boost
-                                           flann_headers)
+# The agent runtime, one library per layer, lowest first. Nothing in here knows about light.
+#   core     ids, counter-based random numbers, strict JSON reading
+#   model    declarations: agents, variables, sensor kinds, graphs, behaviours, their order
+#   storage  structure-of-arrays populations and sensor stores
+#   graph    message graphs (Boost.Graph CSR), mailboxes, the FLANN spatial index
+#   sim      the scheduler, behaviour binding, agent contexts
+#   io       model files, snapshots, reduction logs
+ala_layer(ala_framework_core core LINKS nlohmann_json::nlohmann_json)
+ala_layer(ala_framework_model model LINKS ala_framework_core)
+ala_layer(ala_framework_storage storage LINKS ala_framework_model)
+ala_layer(ala_framework_graph graph LINKS ala_framework_storage Boost::boost flann_headers TBB::tbb)
+ala_layer(ala_framework_sim sim LINKS ala_framework_graph TBB::tbb)
+ala_layer(ala_framework_io io LINKS ala_framework_sim)
+
+# The whole runtime, for users: ala::framework.
+add_library(ala_framework INTERFACE)
+target_link_libraries(ala_framework INTERFACE ala_framework_io)
+add_library(ala::framework ALIAS ala_framework)
+set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ala_framework PARENT_SCOPE)
+
+# The SIR example model's behaviours: an example, not part of the runtime library.
+ala_layer(ala_example_sir examples/sir LINKS ala_framework)

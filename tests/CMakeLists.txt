@@ -1,13 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One GoogleTest executable per top-level module, mirroring the source tree.
-foreach(module framework lighting)
+# One GoogleTest executable per top-level module, mirroring the source tree, plus `project`
+# (checks of the tree itself: the layering of the includes).
+set(framework_TEST_LIBS ala_framework ala_example_sir)
+set(lighting_TEST_LIBS ala_lighting)
+set(project_TEST_LIBS)
+foreach(module framework lighting project)
   file(GLOB_RECURSE ${module}_TEST_SOURCES CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(${module}_TEST_SOURCES)
     add_executable(${module}_tests ${${module}_TEST_SOURCES})
-    target_link_libraries(${module}_tests PRIVATE ala_${module} GTest::gtest GTest::gtest_main)
+    target_link_libraries(${module}_tests PRIVATE ${${module}_TEST_LIBS} ala_build_options GTest::gtest
+                                                  GTest::gtest_main)
+    target_include_directories(${module}_tests PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_options(${module}_tests PRIVATE ${ALA_WARNINGS})
     target_compile_definitions(${module}_tests PRIVATE
       ALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ALA_BINARY_DIR="${PROJECT_BINARY_DIR}")
     if(module STREQUAL "lighting")
@@ -17,3 +24,19 @@ foreach(module framework lighting)
                          DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# Formatting: every C++ file of the tree as the project's .clang-format wants it.
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+if(CLANG_FORMAT)
+  add_test(NAME Format.ClangFormat
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/project/check_format.cmake)
+endif()
+
+# An outside project (tests/install/) configured and built against an installed tree with
+# find_package(ala CONFIG): the export rules, the package file and the installed headers work.
+add_test(NAME Install.OutsideProjectBuildsAgainstTheInstalledTree
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+set_tests_properties(Install.OutsideProjectBuildsAgainstTheInstalledTree PROPERTIES TIMEOUT 600)

@@ -40,11 +40,11 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
 
   // 50,000 casts measured 912 B per cast (agents, ~15 sensors each, network): refuse what
   // cannot fit before casting.
-  requireMemory(static_cast<double>(options.agents) * 500.0,
-                "--agents " + std::to_string(options.agents) + ": the agents and their sensors");
+  requireMemory(static_cast<double>(settings_.agents) * 500.0,
+                "--agents " + std::to_string(settings_.agents) + ": the agents and their sensors");
   swarm_ = std::make_unique<AlaSwarm>();
   AlaSwarmOptions so;
-  so.agents = options.agents;
+  so.agents = settings_.agents;
   so.seed = options.seed;
   so.threads = options.threads;
   so.maxCrossings = settings_.maxCrossings;
@@ -69,7 +69,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   } else {
     auto t0 = std::chrono::steady_clock::now();
     PhotonTraceOptions po;
-    po.photons = options.photons;
+    po.photons = settings_.photons;
     po.seed = options.seed;
     po.maxDepth = maxDepth_;
     po.storeDirect = po.storeGlobal = po.storeShadow = false;

@@ -14,6 +14,7 @@
 
 #include <memory>
 
+#include "lighting/ala/ala_settings.h"
 #include "lighting/ala/oracle.h"
 #include "lighting/ala/swarm.h"
 #include "lighting/photon/photon_maps.h"
@@ -21,18 +22,12 @@
 
 namespace lighting {
 
-struct AlaSettings {
-  std::string modelFile;  // empty: lighting/ala/ala_model.json
-  int maxCrossings = 8;
-  int directSamples = 2;
-  AlaOracleSettings oracle;
-  bool shadowOracle = true;  // off: trace every shadow ray (tests)
-};
 
-class AlaIntegrator : public Integrator {
+class AlaIntegrator : public TileIntegrator {
  public:
   explicit AlaIntegrator(AlaSettings settings = {}) : settings_(std::move(settings)) {}
   std::string name() const override { return "ala"; }
+  nlohmann::json settings() const override { return settings_.toJson(); }
 
   const AlaSwarm& swarm() const { return *swarm_; }
   const AlaShadowOracle* shadowOracle() const { return shadow_.get(); }

@@ -28,10 +28,14 @@ struct CastAgent {
   float lightDistance = 0;     // length of the ray from the light to here
 };
 
+// Surfaces one agent ray is followed through (casting) and one penumbra ray counts (sensors):
+// the one default of both, named here.
+constexpr int kMaxCrossings = 8;
+
 struct CastOptions {
   std::int64_t agents = 50000;  // rays cast in all (the paper's 50,000)
   std::uint64_t seed = 0;
-  int maxCrossings = 8;  // surfaces one ray is followed through
+  int maxCrossings = kMaxCrossings;  // surfaces one ray is followed through
 };
 
 struct CastResult {

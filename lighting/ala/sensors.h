@@ -21,6 +21,7 @@
 #include <cstdint>
 
 #include "framework/graph/spatial_index.h"
+#include "lighting/ala/casting.h"
 #include "lighting/core/sampler.h"
 #include "lighting/scene/scene.h"
 
@@ -44,7 +45,7 @@ struct PenumbraReading {
   int samples = 0, blocked = 0;  // light samples and how many met at least one surface
 };
 PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int light, int samples,
-                                framework::CounterRng& rng, int maxCrossings = 8);
+                                framework::CounterRng& rng, int maxCrossings = kMaxCrossings);
 
 float measureGeometryGradient(const Scene& scene, const SensorSite& s, float rotation, float minDistance);
 

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 
 #include "framework/io/model_json.h"
 #include "lighting/ala/sensors.h"
@@ -12,10 +11,15 @@
 
 namespace lighting {
 
-std::string defaultAlaModelFile() {
-  if (const char* env = std::getenv("ALA_MODEL_FILE")) return env;
-  return (std::filesystem::path(__FILE__).parent_path() / "ala_model.json").string();
+namespace {
+framework::ModelDescription loadAlaModel(const std::string& modelFile,
+                                         const framework::BehaviourRegistry& registry) {
+  if (!modelFile.empty()) return framework::loadModelFile(modelFile, registry);
+  const char* env = std::getenv("ALA_MODEL_FILE");
+  if (env && *env) return framework::loadModelFile(env, registry);
+  return framework::loadModelString(builtInAlaModel(), kBuiltInAlaModelName, registry);
 }
+}  // namespace
 
 void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
@@ -31,8 +35,7 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   world_->castPerLight = cast_.castPerLight;
   framework::BehaviourRegistry registry;
   registerAlaBehaviours(registry, world_);
-  framework::ModelDescription model =
-      framework::loadModelFile(o.modelFile.empty() ? defaultAlaModelFile() : o.modelFile, registry);
+  framework::ModelDescription model = loadAlaModel(o.modelFile, registry);
   sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
   sim_->addAgents("Agent", n);
   framework::AgentPopulation& pop = sim_->population("Agent");

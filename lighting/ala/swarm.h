@@ -22,12 +22,16 @@ struct AlaSwarmOptions {
   std::int64_t agents = 50000;  // rays cast
   std::uint64_t seed = 0;
   int threads = 0;
-  int maxCrossings = 8;
-  std::string modelFile;  // empty: defaultAlaModelFile()
+  int maxCrossings = kMaxCrossings;
+  std::string modelFile;  // empty: $ALA_MODEL_FILE if set, else the built-in model
 };
 
-// lighting/ala/ala_model.json in the source tree (ALA_MODEL_FILE in the environment overrides).
-std::string defaultAlaModelFile();
+// The model lighting/ala/ala_model.json as it was when the program was built (embedded, so an
+// installed or moved binary has it); it is installed as share/ala/ala_model.json to copy and
+// retune, and ALA_MODEL_FILE (or AlaSettings::modelFile) points the program at such a copy.
+const std::string& builtInAlaModel();
+// The name errors in the built-in model are reported under.
+inline constexpr const char* kBuiltInAlaModelName = "ala_model.json (built in)";
 
 class AlaSwarm {
  public:

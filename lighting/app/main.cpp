@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -47,12 +48,22 @@ int runRender(const RenderArgs& a) {
   o.spp = a.spp.value_or(scene->defaults.spp);
   o.seed = a.seed.value_or(scene->defaults.seed);
   o.maxDepth = a.maxDepth.value_or(scene->defaults.maxDepth);
-  o.photons = a.photons.value_or(scene->defaults.photons);
-  o.agents = a.agents.value_or(scene->defaults.agents);
   o.threads = a.threads;
   o.progress = !a.quiet;
-  auto integrator =
-      lighting::makeIntegrator(a.integrator.empty() ? scene->defaults.integrator : a.integrator, *scene);
+  // Counts are integrator settings: the flags override the scene's for the integrator used.
+  const std::string name = a.integrator.empty() ? scene->defaults.integrator : a.integrator;
+  const std::vector<std::string> counts = lighting::integratorCounts(name);
+  auto takes = [&](const char* key) { return std::find(counts.begin(), counts.end(), key) != counts.end(); };
+  nlohmann::json overrides = nlohmann::json::object();
+  if (a.photons) {
+    if (!takes("photons")) throw std::runtime_error("--photons: the " + name + " integrator traces no photons");
+    overrides["photons"] = *a.photons;
+  }
+  if (a.agents) {
+    if (!takes("agents")) throw std::runtime_error("--agents: the " + name + " integrator casts no agents");
+    overrides["agents"] = *a.agents;
+  }
+  auto integrator = lighting::makeIntegrator(name, *scene, overrides);
 
   lighting::RenderResult r = integrator->render(*scene, o);
   r.stats["scene"] = a.scene;
@@ -126,7 +137,7 @@ int main(int argc, char** argv) {
   render->add_option("--seed", ra.seed, "Random seed (default: the scene's)");
   render->add_option("--max-depth", ra.maxDepth, "Maximum path length in segments")
       ->check(CLI::Range(1, 1024));
-  render->add_option("--photons", ra.photons, "Photons to trace (photon mapper)")
+  render->add_option("--photons", ra.photons, "Photons to trace (pm; ala's caustic map)")
       ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
   render->add_option("--agents", ra.agents, "Agent rays cast from the lights (ALA integrator)")
       ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));

@@ -1,11 +1,13 @@
-// The integrators `ala render --integrator NAME` knows, and their scene settings.
+// The integrators `ala render --integrator NAME` knows, their settings, and scene loading.
+#include "lighting/app/registry.h"
+
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 
 #include "lighting/ala/ala_integrator.h"
 #include "lighting/integrators/path/path_tracer.h"
 #include "lighting/integrators/pm/photon_mapper.h"
-#include "lighting/app/registry.h"
 
 namespace lighting {
 
@@ -14,30 +16,31 @@ using framework::json::Node;
 
 struct Entry {
   std::string name;
-  // Builds the integrator from its settings object, or from defaults when `settings` is null.
-  std::function<std::unique_ptr<Integrator>(const Node* settings)> make;
+  // The count settings it takes, which the scene's render.photons / render.agents default.
+  std::vector<std::string> counts;
+  // Creates the integrator from its settings object, reading every key it knows (strictly).
+  std::function<std::unique_ptr<Integrator>(const Node& settings)> create;
 };
 
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       {"path",
-       [](const Node* settings) -> std::unique_ptr<Integrator> {
+       {},
+       [](const Node& settings) -> std::unique_ptr<Integrator> {
          // The path tracer's only parameters (spp, max_depth, seed) live in "render" itself.
-         if (settings && !settings->keys().empty())
-           settings->at(settings->keys().front())
-               .fail("unknown key (the path tracer has no settings of its own)");
+         if (!settings.keys().empty())
+           settings.at(settings.keys().front()).fail("unknown key (the path tracer has no settings of its own)");
          return std::make_unique<PathTracer>();
        }},
       {"pm",
-       [](const Node* settings) -> std::unique_ptr<Integrator> {
-         return std::make_unique<PhotonMapper>(settings ? PmSettings::fromJson(*settings) : PmSettings{});
+       {"photons"},
+       [](const Node& settings) -> std::unique_ptr<Integrator> {
+         return std::make_unique<PhotonMapper>(PmSettings::fromJson(settings));
        }},
       {"ala",
-       [](const Node* settings) -> std::unique_ptr<Integrator> {
-         if (settings && !settings->keys().empty())
-           settings->at(settings->keys().front())
-               .fail("unknown key (the ALA model is tuned in lighting/ala/ala_model.json)");
-         return std::make_unique<AlaIntegrator>();
+       {"agents", "photons"},
+       [](const Node& settings) -> std::unique_ptr<Integrator> {
+         return std::make_unique<AlaIntegrator>(AlaSettings::fromJson(settings));
        }},
   };
   return entries;
@@ -47,6 +50,16 @@ const Entry& find(const std::string& name) {
   for (const Entry& e : registry())
     if (e.name == name) return e;
   throw std::invalid_argument("unknown integrator '" + name + "' (known: " + knownIntegrators() + ")");
+}
+
+std::unique_ptr<Integrator> create(const Entry& entry, const nlohmann::json& settings, const std::string& file,
+                                   const std::string& path) {
+  auto doc = framework::json::Document::fromValue(settings, file, path);
+  Node root = doc.root();
+  if (!root.isObject()) root.fail("expected an object of " + entry.name + " settings");
+  auto integrator = entry.create(root);
+  doc.requireAllRead();
+  return integrator;
 }
 }  // namespace
 
@@ -65,22 +78,43 @@ std::string knownIntegrators() {
   return s;
 }
 
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name) { return find(name).make(nullptr); }
-
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene) {
-  const Entry& entry = find(name);
-  auto it = scene.defaults.integratorSettings.find(name);
-  if (it == scene.defaults.integratorSettings.end()) return entry.make(nullptr);
-  auto doc = framework::json::Document::fromValue(it->second, scene.sourceFile, "render." + name);
-  Node root = doc.root();
-  auto integrator = entry.make(&root);
-  doc.requireAllRead();
-  return integrator;
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const nlohmann::json& settings) {
+  return create(find(name), settings.is_null() ? nlohmann::json::object() : settings, "settings", name);
 }
+
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene,
+                                           const nlohmann::json& overrides) {
+  const Entry& entry = find(name);
+  nlohmann::json settings = nlohmann::json::object();
+  auto it = scene.defaults.integratorSettings.find(name);
+  if (it != scene.defaults.integratorSettings.end()) settings = it->second;
+  // The scene-wide counts (render.photons, render.agents) default the integrator's own.
+  auto takes = [&](const std::string& key) {
+    return std::find(entry.counts.begin(), entry.counts.end(), key) != entry.counts.end();
+  };
+  if (takes("photons") && scene.defaults.photons && !settings.contains("photons"))
+    settings["photons"] = *scene.defaults.photons;
+  if (takes("agents") && scene.defaults.agents && !settings.contains("agents"))
+    settings["agents"] = *scene.defaults.agents;
+  if (!overrides.is_null())
+    for (const auto& [key, value] : overrides.items()) {
+      if (!takes(key))
+        throw std::invalid_argument("the " + name + " integrator has no '" + key + "' setting" +
+                                    (entry.counts.empty() ? "" : " (it takes: " + [&] {
+                                      std::string s;
+                                      for (const auto& c : entry.counts) s += (s.empty() ? "" : ", ") + c;
+                                      return s;
+                                    }() + ")"));
+      settings[key] = value;
+    }
+  return create(entry, settings, scene.sourceFile, "render." + name);
+}
+
+std::vector<std::string> integratorCounts(const std::string& name) { return find(name).counts; }
 
 void validateIntegratorSettings(const std::string& name, const Node& settings) {
   if (!settings.isObject()) settings.fail("expected an object of " + name + " settings");
-  find(name).make(&settings);
+  find(name).create(settings);
 }
 
 const RenderSettingsSchema& renderSettingsSchema() {

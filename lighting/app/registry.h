@@ -7,16 +7,28 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "framework/core/strict_json.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
 
-// Integrators by name. Throws std::invalid_argument listing the known names. With a scene,
-// the integrator takes its settings from the scene's "render.<name>" object, if there is one.
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name);
-std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene);
+// Integrators by name, each created from its settings (every parameter, counts included), read
+// strictly: an unknown key or a bad value throws InputError at its path. Throws
+// std::invalid_argument for an unknown name, listing the known ones.
+//   settings alone: e.g. makeIntegrator("pm", {{"photons", 50000}}); errors name "settings: pm".
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name,
+                                           const nlohmann::json& settings = nlohmann::json::object());
+//   from a scene: its "render.<name>" object, the scene-wide counts (render.photons and
+//   render.agents, for the integrators that take them) where that object has none, then
+//   `overrides` (the command line's --photons, --agents), which must name count settings the
+//   integrator takes (else std::invalid_argument).
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene,
+                                           const nlohmann::json& overrides = nlohmann::json::object());
+// The count settings an integrator takes: {"photons"} for pm, {"agents", "photons"} for ala.
+std::vector<std::string> integratorCounts(const std::string& name);
 std::string knownIntegrators();  // "path, pm, ala"
 const std::vector<std::string>& integratorNames();
 // Checks a scene's "render.<name>" settings object strictly; throws InputError at its path.

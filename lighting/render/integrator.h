@@ -1,7 +1,12 @@
 #pragma once
-// The base every integrator stands on: it owns the tiles, the TBB loop, the film, timing,
-// progress and statistics; an integrator supplies an estimator Li() and, optionally, a
-// preparation pass (photon tracing, agent casting) and its own statistics.
+// The integrator contract (in the manner of pbrt-v4's ladder of base classes):
+//   Integrator      created from its settings (every parameter, counts included; the settings
+//                   types read and write JSON), renders a scene with the options every
+//                   integrator shares, and says which settings it used.
+//   TileIntegrator  an Integrator whose pixel loop is the shared TileDriver (tiles, TBB arena,
+//                   film, progress, ray counts): it supplies an estimator Li() and, optionally, a
+//                   preparation pass (photon tracing, agent casting) and its own statistics.
+// A progressive integrator overrides render() and calls the TileDriver once per pass.
 
 #include <nlohmann/json.hpp>
 
@@ -12,35 +17,10 @@
 
 #include "lighting/core/sampler.h"
 #include "lighting/film/image.h"
+#include "lighting/render/tile_driver.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
-
-struct RenderOptions {
-  int width = 256, height = 256;
-  int spp = 16;
-  std::uint64_t seed = 0;
-  int threads = 0;  // 0: all cores
-  int maxDepth = 32;
-  std::int64_t photons = 200000;
-  std::int64_t agents = 50000;  // ALA: rays cast from the lights (the paper's 50,000)
-  bool progress = false;        // progress bar on stderr
-};
-
-// Per-thread counters, summed after the pixel loop.
-struct RayCounts {
-  std::uint64_t camera = 0, shadow = 0, indirect = 0;
-  std::uint64_t shadowSkipped = 0;  // shadow rays an oracle answered without tracing
-  std::uint64_t nonfiniteSamples = 0;
-  void add(const RayCounts& o) {
-    camera += o.camera;
-    shadow += o.shadow;
-    indirect += o.indirect;
-    shadowSkipped += o.shadowSkipped;
-    nonfiniteSamples += o.nonfiniteSamples;
-  }
-  std::uint64_t total() const { return camera + shadow + indirect; }
-};
 
 struct RenderResult {
   Image image;
@@ -52,16 +32,21 @@ class Integrator {
  public:
   virtual ~Integrator() = default;
   virtual std::string name() const = 0;
+  // Every parameter this integrator was created with (the stats record it as "settings").
+  virtual nlohmann::json settings() const = 0;
+  // Renders the image; the same seed gives the same image whatever `options.threads` is.
+  virtual RenderResult render(const Scene& scene, const RenderOptions& options) = 0;
+};
 
-  // Prepares (timed as prepare_s), renders every pixel (render_s) and collects statistics.
-  // The same seed gives the same image whatever `options.threads` is.
-  RenderResult render(const Scene& scene, const RenderOptions& options);
+class TileIntegrator : public Integrator, protected SampleEstimator {
+ public:
+  // Prepares (timed as prepare_s), renders every pixel with the TileDriver (render_s) and
+  // collects statistics.
+  RenderResult render(const Scene& scene, const RenderOptions& options) override;
 
  protected:
   // Work before the pixel loop; runs inside the render's thread arena.
   virtual void prepare(const Scene& scene, const RenderOptions& options) {}
-  // Radiance arriving at the camera along `ray`.
-  virtual Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const = 0;
   // Integrator-specific statistics: entries under stats["memory"] ending in _bytes (the
   // base adds them up into total_bytes), reasons under stats["skipped"], and anything else.
   virtual void report(nlohmann::json& stats) const {}

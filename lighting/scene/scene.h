@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,8 +62,9 @@ struct RenderDefaults {
   int spp = 16;
   std::uint64_t seed = 0;
   int maxDepth = 32;
-  std::int64_t photons = 200000;
-  std::int64_t agents = 50000;  // ALA: agent rays cast from the lights (the paper's 50,000)
+  // Scene-wide defaults of the integrators' count settings (pm and ala photons, ala agents);
+  // absent: each integrator's own default.
+  std::optional<std::int64_t> photons, agents;
   // Per-integrator settings objects ("render.pm": {...}), validated when the scene loads (by
   // the schema given to Scene::load) and read again when the integrator is created.
   std::map<std::string, nlohmann::json> integratorSettings;

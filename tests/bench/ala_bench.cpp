@@ -145,35 +145,35 @@ void registerAla(CLI::App& app) {
         referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
     auto scene = lighting::loadScene(args->scene);
     lighting::RenderOptions o =
-        benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
-    o.agents = args->agents;
+        benchOptions(*scene, args->width, args->height, args->spp, args->threads);
 
     auto t0 = std::chrono::steady_clock::now();
-    auto alaIntegrator = lighting::makeIntegrator("ala", *scene);
+    auto alaIntegrator =
+        lighting::makeIntegrator("ala", *scene, countOverrides("ala", args->photons, args->agents));
     lighting::RenderResult ala = alaIntegrator->render(*scene, o);
     const double budget = secondsSince(t0);
 
     auto t1 = std::chrono::steady_clock::now();
-    auto pmIntegrator = lighting::makeIntegrator("pm", *scene);
+    auto pmIntegrator = lighting::makeIntegrator("pm", *scene, countOverrides("pm", args->photons));
     lighting::RenderResult pm1 = pmIntegrator->render(*scene, o);
     const double pm1Seconds = secondsSince(t1);
     nlohmann::json ludd = luddFigures(*scene, dynamic_cast<const lighting::AlaIntegrator&>(*alaIntegrator),
                                       dynamic_cast<const lighting::PhotonMapper&>(*pmIntegrator));
-    lighting::RenderOptions o2 = o;
-    o2.photons = std::max<std::int64_t>(
-        1000, static_cast<std::int64_t>(o.photons * std::clamp(budget / pm1Seconds, 0.05, 4.0)));
+    const std::int64_t pm1Photons = pm1.stats["settings"]["photons"];
+    const std::int64_t pm2Photons = std::max<std::int64_t>(
+        1000, static_cast<std::int64_t>(pm1Photons * std::clamp(budget / pm1Seconds, 0.05, 4.0)));
     auto t2 = std::chrono::steady_clock::now();
-    lighting::RenderResult pm2 = lighting::makeIntegrator("pm", *scene)->render(*scene, o2);
+    lighting::RenderResult pm2 =
+        lighting::makeIntegrator("pm", *scene, countOverrides("pm", pm2Photons))->render(*scene, o);
     const double pm2Seconds = secondsSince(t2);
 
     PathRun path = pathAtEqualTime(*scene, o, budget);
 
     nlohmann::json curve = nlohmann::json::array();
     for (std::int64_t agents : args->curve) {
-      lighting::RenderOptions oc = o;
-      oc.agents = agents;
       auto tc = std::chrono::steady_clock::now();
-      lighting::RenderResult rc = lighting::makeIntegrator("ala", *scene)->render(*scene, oc);
+      lighting::RenderResult rc =
+          lighting::makeIntegrator("ala", *scene, countOverrides("ala", args->photons, agents))->render(*scene, o);
       double seconds = secondsSince(tc);
       curve.push_back({{"agents", agents},
                        {"seconds", seconds},
@@ -212,8 +212,8 @@ void registerAla(CLI::App& app) {
           {"structures", ala.stats["ala"]},
           {"oracle", ala.stats["oracle"]},
           {"skipped", ala.stats["skipped"]}}},
-        {"pm_at_given_photons", pmSummary(pm1, pm1Seconds, pm1Error, o.photons)},
-        {"pm_near_equal_time", pmSummary(pm2, pm2Seconds, pm2Error, o2.photons)},
+        {"pm_at_given_photons", pmSummary(pm1, pm1Seconds, pm1Error, pm1Photons)},
+        {"pm_near_equal_time", pmSummary(pm2, pm2Seconds, pm2Error, pm2Photons)},
         {"ludd", ludd},
         {"ala_curve", curve},
         {"path",

@@ -7,7 +7,7 @@
 namespace bench {
 
 lighting::RenderOptions benchOptions(const lighting::Scene& scene, int width, int height, int spp,
-                                     int threads, std::int64_t photons) {
+                                     int threads) {
   lighting::RenderOptions o;
   o.width = width;
   o.height = height;
@@ -15,8 +15,15 @@ lighting::RenderOptions benchOptions(const lighting::Scene& scene, int width, in
   o.threads = threads;
   o.seed = 1;
   o.maxDepth = scene.defaults.maxDepth;
-  o.photons = photons > 0 ? photons : scene.defaults.photons;
-  o.agents = scene.defaults.agents;
+  return o;
+}
+
+nlohmann::json countOverrides(const std::string& integrator, std::int64_t photons, std::int64_t agents) {
+  nlohmann::json o = nlohmann::json::object();
+  const std::vector<std::string> counts = lighting::integratorCounts(integrator);
+  auto takes = [&](const char* key) { return std::find(counts.begin(), counts.end(), key) != counts.end(); };
+  if (photons > 0 && takes("photons")) o["photons"] = photons;
+  if (agents > 0 && takes("agents")) o["agents"] = agents;
   return o;
 }
 

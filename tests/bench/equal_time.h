@@ -4,6 +4,10 @@
 // further pass takes the samples that fit in half the remaining budget, until not one sample fits; the
 // overshoot is therefore at most one sample's time. Shared by `ala-bench pm` and `ala-bench ala`.
 
+#include <nlohmann/json.hpp>
+
+#include <string>
+
 #include "lighting/render/integrator.h"
 
 namespace bench {
@@ -15,9 +19,11 @@ struct PathRun {
 };
 
 // The render options every benchmark starts from: its size, samples and threads, seed 1,
-// the scene's depth, `photons` (or the scene's when <= 0) and the default agent count.
+// the scene's depth. Photon and agent counts are integrator settings (countOverrides).
 lighting::RenderOptions benchOptions(const lighting::Scene& scene, int width, int height, int spp,
-                                     int threads, std::int64_t photons = 0);
+                                     int threads);
+// {"photons": n} and/or {"agents": n} for the integrators that take them; 0 leaves the scene's.
+nlohmann::json countOverrides(const std::string& integrator, std::int64_t photons, std::int64_t agents = 0);
 
 PathRun pathAtEqualTime(const lighting::Scene& scene, lighting::RenderOptions o, double budget);
 

@@ -53,10 +53,11 @@ void registerPm(CLI::App& app) {
         referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
     auto scene = lighting::loadScene(args->scene);
     lighting::RenderOptions o =
-        benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
+        benchOptions(*scene, args->width, args->height, args->spp, args->threads);
 
     auto t0 = std::chrono::steady_clock::now();
-    lighting::RenderResult pm = lighting::makeIntegrator("pm", *scene)->render(*scene, o);
+    auto pmIntegrator = lighting::makeIntegrator("pm", *scene, countOverrides("pm", args->photons));
+    lighting::RenderResult pm = pmIntegrator->render(*scene, o);
     double pmSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double budget = args->seconds > 0 ? args->seconds : pmSeconds;
     PathRun path = pathAtEqualTime(*scene, o, budget);
@@ -71,7 +72,7 @@ void registerPm(CLI::App& app) {
         {"width", args->width},
         {"height", args->height},
         {"threads", args->threads},
-        {"photons", o.photons},
+        {"photons", pm.stats["settings"]["photons"]},
         {"seconds", budget},
         {"pm_relmse", pmError.relmse},
         {"path_relmse", pathError.relmse},

@@ -101,9 +101,8 @@ TEST(Stress, AbsurdPhotonCountIsRefusedBeforeAllocating) {
   lighting::RenderOptions o;
   o.width = o.height = 8;
   o.spp = 1;
-  o.photons = 2000000000;
   try {
-    lighting::makeIntegrator("pm")->render(*s, o);
+    lighting::makeIntegrator("pm", {{"photons", 2000000000}})->render(*s, o);
     FAIL() << "2e9 photons were accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("--photons 2000000000: the photon maps: needs at least"),
@@ -118,9 +117,8 @@ TEST(Stress, AbsurdAgentCountIsRefusedBeforeCasting) {
   lighting::RenderOptions o;
   o.width = o.height = 8;
   o.spp = 1;
-  o.agents = 2000000000;
   try {
-    lighting::makeIntegrator("ala")->render(*s, o);
+    lighting::makeIntegrator("ala", {{"agents", 2000000000}})->render(*s, o);
     FAIL() << "2e9 agents were accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("--agents 2000000000: the agents and their sensors: needs at least"),

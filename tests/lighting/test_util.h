@@ -49,8 +49,6 @@ inline lighting::RenderResult render(const lighting::Scene& scene, const std::st
   o.seed = seed;
   o.threads = threads;
   o.maxDepth = scene.defaults.maxDepth;
-  o.photons = scene.defaults.photons;
-  o.agents = scene.defaults.agents;
   return lighting::makeIntegrator(integrator, scene)->render(scene, o);
 }
 

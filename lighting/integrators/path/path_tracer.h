@@ -6,9 +6,12 @@
 
 namespace lighting {
 
-class PathTracer : public Integrator {
+// The path tracer's parameters (spp, max_depth, seed) are the RenderOptions every integrator
+// shares; it has no settings of its own.
+class PathTracer : public TileIntegrator {
  public:
   std::string name() const override { return "path"; }
+  nlohmann::json settings() const override { return nlohmann::json::object(); }
 
  protected:
   void prepare(const Scene& scene, const RenderOptions& options) override { maxDepth_ = options.maxDepth; }

@@ -35,8 +35,8 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
   // Every emitted photon leaves at least one direct-map record and its tree entry (~70 B;
   // 500k photons measured 170 B each over all maps): refuse what cannot fit.
-  requireMemory(static_cast<double>(options.photons) * 70.0,
-                "--photons " + std::to_string(options.photons) + ": the photon maps");
+  requireMemory(static_cast<double>(settings_.photons) * 70.0,
+                "--photons " + std::to_string(settings_.photons) + ": the photon maps");
   lookups_.clear();
   plan_ = Plan();
   plan_.caustics = settings_.caustics;
@@ -62,7 +62,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
 
   auto t0 = std::chrono::steady_clock::now();
   PhotonTraceOptions po;
-  po.photons = options.photons;
+  po.photons = settings_.photons;
   po.seed = options.seed;
   po.maxDepth = maxDepth_;
   po.storeCaustic = plan_.caustics;

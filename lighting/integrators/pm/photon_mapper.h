@@ -22,10 +22,11 @@
 
 namespace lighting {
 
-class PhotonMapper : public Integrator {
+class PhotonMapper : public TileIntegrator {
  public:
   explicit PhotonMapper(PmSettings settings = {});
   std::string name() const override { return "pm"; }
+  nlohmann::json settings() const override { return settings_.toJson(); }
 
   const PhotonMaps& maps() const { return maps_; }
   const IrradianceCache* cache() const { return cache_.get(); }

@@ -1,5 +1,7 @@
 #include "lighting/integrators/pm/pm_settings.h"
 
+#include <nlohmann/json.hpp>
+
 #include <stdexcept>
 
 #include "framework/core/strict_json.h"
@@ -13,6 +15,7 @@ void require(bool ok, const char* field, const char* expected) {
 }  // namespace
 
 void PmSettings::validate() const {
+  require(photons >= 1, "photons", "an integer >= 1");
   require(shadowPhotonDepth >= 1, "shadow_photon_depth", "an integer >= 1");
   require(causticPhotons >= 1, "caustic_photons", "an integer >= 1");
   require(causticRadius > 0, "caustic_radius", "a number > 0");
@@ -39,52 +42,83 @@ void PmSettings::validate() const {
   require(directSamples >= 1, "direct_samples", "an integer >= 1");
 }
 
+namespace {
+// Every field once, by its JSON name and range: fromJson reads through this table, toJson writes
+// through it, so the two can never disagree.
+template <typename Settings, typename Visitor>
+void visitFields(Settings& s, Visitor&& v) {
+  v.count("photons", s.photons, 1, 2000000000);
+  v.flag("caustics", s.caustics);
+  v.flag("indirect", s.indirect);
+  v.flag("shadow_photons", s.shadowPhotons);
+  v.flag("irradiance_cache", s.irradianceCache);
+  v.flag("gradients", s.gradients);
+  v.integer("shadow_photon_depth", s.shadowPhotonDepth, 1, 64);
+  v.integer("caustic_photons", s.causticPhotons, 1, 10000);
+  v.number("caustic_radius", s.causticRadius, 1e-6, 1.0);
+  v.number("cone_filter_k", s.coneFilterK, 1.0, 100.0);
+  v.integer("irradiance_photons", s.irradiancePhotons, 1, 10000);
+  v.number("irradiance_radius", s.irradianceRadius, 1e-6, 1.0);
+  v.integer("radiance_stride", s.radianceStride, 1, 1000000);
+  v.number("radiance_normal_cos", s.radianceNormalCos, -0.999, 0.999);
+  v.integer("shadow_lookup", s.shadowLookup, 1, 10000);
+  v.integer("shadow_min_photons", s.shadowMinPhotons, 1, 10000);
+  v.number("shadow_radius", s.shadowRadius, 1e-6, 1.0);
+  v.integer("gather_theta", s.gatherTheta, 2, 1024);
+  v.integer("gather_phi", s.gatherPhi, 3, 1024);
+  v.integer("gather_extra", s.gatherExtra, 0, 65536);
+  v.integer("guide_photons", s.guidePhotons, 1, 10000);
+  v.number("guide_radius", s.guideRadius, 1e-6, 1.0);
+  v.integer("gather_specular_depth", s.gatherSpecularDepth, 0, 64);
+  v.number("cache_error", s.cacheError, 1e-3, 1.999);
+  v.integer("cache_coarse_spacing", s.cacheCoarseSpacing, 1, 4096);
+  v.integer("cache_fine_spacing", s.cacheFineSpacing, 1, 4096);
+  v.number("cache_min_pixels", s.cacheMinPixels, 1e-3, 1e5);
+  v.number("cache_max_pixels", s.cacheMaxPixels, 1e-3, 1e5);
+  v.integer("direct_samples", s.directSamples, 1, 1024);
+}
+
+struct Reader {
+  const framework::json::Node& object;
+  void flag(const char* key, bool& field) {
+    if (auto n = object.find(key)) field = n->boolean();
+  }
+  void integer(const char* key, int& field, int lo, int hi) {
+    if (auto n = object.find(key)) field = static_cast<int>(n->integerInRange(lo, hi));
+  }
+  void count(const char* key, std::int64_t& field, std::int64_t lo, std::int64_t hi) {
+    if (auto n = object.find(key)) field = n->integerInRange(lo, hi);
+  }
+  void number(const char* key, float& field, double lo, double hi) {
+    if (auto n = object.find(key)) field = static_cast<float>(n->numberInRange(lo, hi, "a number"));
+  }
+};
+
+struct Writer {
+  nlohmann::json& out;
+  void flag(const char* key, const bool& field) { out[key] = field; }
+  void integer(const char* key, const int& field, int, int) { out[key] = field; }
+  void count(const char* key, const std::int64_t& field, std::int64_t, std::int64_t) { out[key] = field; }
+  void number(const char* key, const float& field, double, double) { out[key] = field; }
+};
+}  // namespace
+
 PmSettings PmSettings::fromJson(const framework::json::Node& object) {
   PmSettings s;
   if (!object.isObject()) object.fail("expected an object of photon-mapper settings");
-  auto flag = [&](const char* key, bool& field) {
-    if (auto n = object.find(key)) field = n->boolean();
-  };
-  auto integer = [&](const char* key, int& field, int lo, int hi) {
-    if (auto n = object.find(key)) field = static_cast<int>(n->integerInRange(lo, hi));
-  };
-  auto number = [&](const char* key, float& field, double lo, double hi) {
-    if (auto n = object.find(key)) field = static_cast<float>(n->numberInRange(lo, hi, "a number"));
-  };
-  flag("caustics", s.caustics);
-  flag("indirect", s.indirect);
-  flag("shadow_photons", s.shadowPhotons);
-  flag("irradiance_cache", s.irradianceCache);
-  flag("gradients", s.gradients);
-  integer("shadow_photon_depth", s.shadowPhotonDepth, 1, 64);
-  integer("caustic_photons", s.causticPhotons, 1, 10000);
-  number("caustic_radius", s.causticRadius, 1e-6, 1.0);
-  number("cone_filter_k", s.coneFilterK, 1.0, 100.0);
-  integer("irradiance_photons", s.irradiancePhotons, 1, 10000);
-  number("irradiance_radius", s.irradianceRadius, 1e-6, 1.0);
-  integer("radiance_stride", s.radianceStride, 1, 1000000);
-  number("radiance_normal_cos", s.radianceNormalCos, -0.999, 0.999);
-  integer("shadow_lookup", s.shadowLookup, 1, 10000);
-  integer("shadow_min_photons", s.shadowMinPhotons, 1, 10000);
-  number("shadow_radius", s.shadowRadius, 1e-6, 1.0);
-  integer("gather_theta", s.gatherTheta, 2, 1024);
-  integer("gather_phi", s.gatherPhi, 3, 1024);
-  integer("gather_extra", s.gatherExtra, 0, 65536);
-  integer("guide_photons", s.guidePhotons, 1, 10000);
-  number("guide_radius", s.guideRadius, 1e-6, 1.0);
-  integer("gather_specular_depth", s.gatherSpecularDepth, 0, 64);
-  number("cache_error", s.cacheError, 1e-3, 1.999);
-  integer("cache_coarse_spacing", s.cacheCoarseSpacing, 1, 4096);
-  integer("cache_fine_spacing", s.cacheFineSpacing, 1, 4096);
-  number("cache_min_pixels", s.cacheMinPixels, 1e-3, 1e5);
-  number("cache_max_pixels", s.cacheMaxPixels, 1e-3, 1e5);
-  integer("direct_samples", s.directSamples, 1, 1024);
+  visitFields(s, Reader{object});
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {
     object.fail(e.what());
   }
   return s;
+}
+
+nlohmann::json PmSettings::toJson() const {
+  nlohmann::json out = nlohmann::json::object();
+  visitFields(*this, Writer{out});
+  return out;
 }
 
 }  // namespace lighting

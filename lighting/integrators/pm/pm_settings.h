@@ -1,9 +1,12 @@
 #pragma once
-// Every parameter of the photon mapper, with its default and the reason for it. The photon
-// count, seed, depth, spp and threads come from RenderOptions (`ala render --photons ...`);
-// the rest default here and are set through the API (tests, benchmarks) or the scene's
+// Every parameter of the photon mapper, with its default and the reason for it, the photon
+// count included (`ala render --photons`); seed, depth, spp and threads come from RenderOptions.
+// Fields default here and are set through the API (tests, benchmarks) or the scene's
 // "render.pm" object (fromJson), and are listed in docs/photon-mapping.md.
 
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
 #include <string>
 
 #include "lighting/photon/photon_map_settings.h"
@@ -24,6 +27,7 @@ struct PmSettings : PhotonMapSettings {
   bool irradianceCache = true;  // off: a full final gather at every camera hit (slow; tests)
 
   // --- Photon tracing ---
+  std::int64_t photons = 200000;  // photons emitted in all (`--photons`, the scene's render.photons)
   int shadowPhotonDepth = 4;  // surfaces a first-hit ray is continued through (J&C 1995)
 
   // --- Shadow-photon oracle (Jensen and Christensen 1995; its radius is in the base) ---
@@ -55,6 +59,8 @@ struct PmSettings : PhotonMapSettings {
   // naming its JSON path); cross-field rules are checked by validate() and reported at the
   // object's path.
   static PmSettings fromJson(const framework::json::Node& object);
+  // Every field by its snake_case name: what the stats record as "settings".
+  nlohmann::json toJson() const;
 };
 
 }  // namespace lighting

@@ -19,22 +19,26 @@ const lighting::Scene& cornell() {
   return *scene;
 }
 
-lighting::RenderOptions options(int size, int spp, std::int64_t agents, int threads) {
+lighting::RenderOptions options(int size, int spp, int threads) {
   lighting::RenderOptions o;
   o.width = o.height = size;
   o.spp = spp;
-  o.agents = agents;
-  o.photons = 50000;  // the caustic map's photons (the glass ball)
   o.threads = threads;
   o.seed = 1;
   o.maxDepth = 32;
   return o;
 }
 
+lighting::AlaSettings agents(std::int64_t n, lighting::AlaSettings s = {}) {
+  s.agents = n;
+  s.photons = 50000;  // the caustic map's photons (the glass ball)
+  return s;
+}
+
 // Measured 0.0251 at 128x128, 4 spp, 50,000 agents (docs/ala.md).
 TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
-  lighting::AlaIntegrator ala;
-  lighting::RenderResult r = ala.render(cornell(), options(128, 4, 50000, 2));
+  lighting::AlaIntegrator ala(agents(50000));
+  lighting::RenderResult r = ala.render(cornell(), options(128, 4, 2));
   lighting::Image ref = lighting::readImage(testutil::sourcePath("tests/data/cornell-box-128-path-ref.exr"));
   double relmse = lighting::compareImages(r.image, ref).relmse;
   std::cout << "ala relMSE " << relmse << ", shadow answered "
@@ -49,11 +53,11 @@ TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
 // differs from the image tracing every shadow ray by far less than the noise (measured: 0, with
 // 51.6% of the shadow rays skipped; the pixel samples are the same, only skipped rays can differ).
 TEST(AlaIntegrator, ShadowOracleDoesNotChangeTheImage) {
-  lighting::AlaSettings off;
+  lighting::AlaSettings off = agents(20000);
   off.shadowOracle = false;
-  lighting::AlaIntegrator with, without(off);
-  lighting::RenderResult a = with.render(cornell(), options(64, 2, 20000, 2));
-  lighting::RenderResult b = without.render(cornell(), options(64, 2, 20000, 2));
+  lighting::AlaIntegrator with(agents(20000)), without(off);
+  lighting::RenderResult a = with.render(cornell(), options(64, 2, 2));
+  lighting::RenderResult b = without.render(cornell(), options(64, 2, 2));
   double diff = lighting::compareImages(a.image, b.image).relmse;
   std::cout << "relMSE oracle vs traced " << diff << ", skipped " << a.stats["shadow_rays"]["skipped_share"]
             << "\n";
@@ -63,9 +67,9 @@ TEST(AlaIntegrator, ShadowOracleDoesNotChangeTheImage) {
 }
 
 TEST(AlaIntegrator, OneAndTwoThreadsGiveByteIdenticalImages) {
-  lighting::AlaIntegrator a, b;
-  lighting::RenderResult one = a.render(cornell(), options(64, 2, 8000, 1));
-  lighting::RenderResult two = b.render(cornell(), options(64, 2, 8000, 2));
+  lighting::AlaIntegrator a(agents(8000)), b(agents(8000));
+  lighting::RenderResult one = a.render(cornell(), options(64, 2, 1));
+  lighting::RenderResult two = b.render(cornell(), options(64, 2, 2));
   ASSERT_EQ(one.image.pixels.size(), two.image.pixels.size());
   EXPECT_EQ(std::memcmp(one.image.pixels.data(), two.image.pixels.data(),
                         one.image.pixels.size() * sizeof(lighting::Rgb)),
@@ -74,8 +78,8 @@ TEST(AlaIntegrator, OneAndTwoThreadsGiveByteIdenticalImages) {
 }
 
 TEST(AlaIntegrator, ReportsItsStructuresAndSkipsThePhotonMaps) {
-  lighting::AlaIntegrator ala;
-  lighting::RenderResult r = ala.render(cornell(), options(32, 1, 5000, 2));
+  lighting::AlaIntegrator ala(agents(5000));
+  lighting::RenderResult r = ala.render(cornell(), options(32, 1, 2));
   const auto& s = r.stats;
   for (const char* key : {"ala_agents_bytes", "ala_sensors_bytes", "ala_network_bytes", "caustic_map_bytes"})
     EXPECT_GT(s["memory"][key].get<std::uint64_t>(), 0u) << key;
@@ -100,8 +104,8 @@ TEST(AlaIntegrator, SkipsTheCausticMapWithoutSpecularSurfaces) {
     "materials": [{"name": "white", "type": "diffuse", "albedo": [0.5, 0.5, 0.5]}],
     "lights": [{"name": "bulb", "type": "point", "position": [0, 2, 0], "intensity": [4, 4, 4]}],
     "shapes": [{"name": "floor", "type": "quad", "corner": [-4, 0, -4], "edge_u": [8, 0, 0], "edge_v": [0, 0, 8], "material": "white"}]})"));
-  lighting::AlaIntegrator ala;
-  lighting::RenderResult r = ala.render(*scene, options(16, 1, 2000, 2));
+  lighting::AlaIntegrator ala(agents(2000));
+  lighting::RenderResult r = ala.render(*scene, options(16, 1, 2));
   bool caustic = false;
   for (const auto& e : r.stats["skipped"]) caustic |= e["stage"] == "caustic_map";
   EXPECT_TRUE(caustic);

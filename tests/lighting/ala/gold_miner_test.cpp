@@ -20,7 +20,7 @@ const lighting::Scene& cornell() {
 }
 
 std::string modelText() {
-  std::ifstream in(lighting::defaultAlaModelFile());
+  std::ifstream in(std::string(ALA_SOURCE_DIR) + "/lighting/ala/ala_model.json");
   std::stringstream s;
   s << in.rdbuf();
   return s.str();

@@ -14,17 +14,20 @@
 
 namespace {
 
-lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons, int threads = 2,
-                                std::uint64_t seed = 1) {
+lighting::RenderOptions options(int w, int h, int spp, int threads = 2, std::uint64_t seed = 1) {
   lighting::RenderOptions o;
   o.width = w;
   o.height = h;
   o.spp = spp;
-  o.photons = photons;
   o.threads = threads;
   o.seed = seed;
   o.maxDepth = 32;
   return o;
+}
+
+lighting::PmSettings photons(std::int64_t n, lighting::PmSettings s = {}) {
+  s.photons = n;
+  return s;
 }
 
 const lighting::Scene& cornell() {
@@ -43,8 +46,8 @@ const lighting::Image& cornellReference128() {
 // every wall point has radiance a I / (pi R^2 (1 - a)) = 1 (direct 0.5 plus all bounces).
 TEST(PhotonMapper, FurnaceMatchesAnalyticRadianceWithin2Percent) {
   auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
-  lighting::PhotonMapper pm;
-  lighting::RenderResult r = pm.render(*scene, options(32, 32, 4, 100000));
+  lighting::PhotonMapper pm(photons(100000));
+  lighting::RenderResult r = pm.render(*scene, options(32, 32, 4));
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(testutil::meanChannel(r.image, c), 1.0, 0.02) << "channel " << c;
   EXPECT_EQ(r.stats["nonfinite_samples"], 0);
   // The indirect half came from the cache, not from per-pixel gathers.
@@ -60,8 +63,8 @@ TEST(PhotonMapper, CornellRelMseFallsWithPhotonCount) {
   const std::int64_t counts[] = {500, 3000, 20000};
   double previous = 1e30, first = 0, last = 0;
   for (std::int64_t n : counts) {
-    lighting::PhotonMapper pm;
-    lighting::RenderResult r = pm.render(cornell(), options(128, 128, 8, n));
+    lighting::PhotonMapper pm(photons(n));
+    lighting::RenderResult r = pm.render(cornell(), options(128, 128, 8));
     lighting::ImageError e = lighting::compareImages(r.image, cornellReference128());
     EXPECT_EQ(e.nonfinitePixels, 0);
     EXPECT_LT(e.relmse, previous) << n << " photons";
@@ -76,12 +79,12 @@ TEST(PhotonMapper, CornellRelMseFallsWithPhotonCount) {
 // The shadow-photon shortcut on the direct-only image: it must skip most shadow rays and
 // change the image little against tracing every shadow ray (same seed, same light samples).
 TEST(PhotonMapper, ShadowPhotonShortcutIsAccurateAndSkipsMostShadowRays) {
-  lighting::PmSettings directOnly;
+  lighting::PmSettings directOnly = photons(200000);
   directOnly.indirect = false;
   directOnly.caustics = false;
   lighting::PmSettings traced = directOnly;
   traced.shadowPhotons = false;
-  auto o = options(128, 128, 4, 200000);
+  auto o = options(128, 128, 4);
   lighting::RenderResult withOracle = lighting::PhotonMapper(directOnly).render(cornell(), o);
   lighting::RenderResult allTraced = lighting::PhotonMapper(traced).render(cornell(), o);
   lighting::ImageError e = lighting::compareImages(withOracle.image, allTraced.image);
@@ -94,11 +97,11 @@ TEST(PhotonMapper, ShadowPhotonShortcutIsAccurateAndSkipsMostShadowRays) {
 }
 
 TEST(PhotonMapper, OneAndTwoThreadsGiveByteIdenticalImages) {
-  auto o1 = options(64, 64, 2, 30000, 1, 5);
+  auto o1 = options(64, 64, 2, 1, 5);
   auto o2 = o1;
   o2.threads = 2;
-  lighting::RenderResult a = lighting::PhotonMapper().render(cornell(), o1);
-  lighting::RenderResult b = lighting::PhotonMapper().render(cornell(), o2);
+  lighting::RenderResult a = lighting::PhotonMapper(photons(30000)).render(cornell(), o1);
+  lighting::RenderResult b = lighting::PhotonMapper(photons(30000)).render(cornell(), o2);
   ASSERT_EQ(a.image.pixels.size(), b.image.pixels.size());
   EXPECT_EQ(0, std::memcmp(a.image.pixels.data(), b.image.pixels.data(), a.image.bytes()));
   EXPECT_EQ(a.stats["photon_maps"], b.stats["photon_maps"]);

@@ -13,15 +13,20 @@
 
 namespace {
 
-lighting::RenderOptions options(int w, int h, int spp, std::int64_t photons) {
+lighting::RenderOptions options(int w, int h, int spp) {
   lighting::RenderOptions o;
   o.width = w;
   o.height = h;
   o.spp = spp;
-  o.photons = photons;
   o.threads = 2;
   o.seed = 3;
   return o;
+}
+
+lighting::PmSettings photons(std::int64_t n) {
+  lighting::PmSettings s;
+  s.photons = n;
+  return s;
 }
 
 bool skipped(const nlohmann::json& stats, const std::string& stage) {
@@ -45,8 +50,8 @@ std::size_t independentTreeBytes(const std::vector<Record>& records) {
 
 TEST(PhotonMaps, MemoryFiguresAreCountTimesRecordSizePlusTree) {
   auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
-  lighting::PhotonMapper pm;
-  lighting::RenderResult r = pm.render(*scene, options(32, 32, 1, 40000));
+  lighting::PhotonMapper pm(photons(40000));
+  lighting::RenderResult r = pm.render(*scene, options(32, 32, 1));
   const nlohmann::json& maps = r.stats["photon_maps"];
   auto check = [&](const std::string& name, const auto& map, std::size_t recordSize) {
     SCOPED_TRACE(name);
@@ -75,7 +80,7 @@ TEST(PhotonMaps, MemoryFiguresAreCountTimesRecordSizePlusTree) {
 
 TEST(PhotonMaps, CornellBoxNeedsEveryStage) {
   auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
-  lighting::RenderResult r = lighting::PhotonMapper().render(*scene, options(16, 16, 1, 40000));
+  lighting::RenderResult r = lighting::PhotonMapper(photons(40000)).render(*scene, options(16, 16, 1));
   EXPECT_TRUE(r.stats["skipped"].empty()) << r.stats["skipped"].dump();
   EXPECT_GT(r.stats["photon_maps"]["caustic"]["photons"].get<int>(), 100);  // the glass ball's caustic
   EXPECT_GT(r.stats["photon_maps"]["shadow"]["photons"].get<int>(), 100);   // behind bunny and ball
@@ -85,7 +90,7 @@ TEST(PhotonMaps, CornellBoxNeedsEveryStage) {
 // between the light and any wall (no shadow photons, so no shadow oracle either).
 TEST(PhotonMaps, FurnaceSkipsCausticMapAndShadowPhotons) {
   auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/pm-furnace.json"));
-  lighting::RenderResult r = lighting::PhotonMapper().render(*scene, options(8, 8, 1, 20000));
+  lighting::RenderResult r = lighting::PhotonMapper(photons(20000)).render(*scene, options(8, 8, 1));
   EXPECT_TRUE(skipped(r.stats, "caustic_map"));
   EXPECT_TRUE(skipped(r.stats, "shadow_photons"));
   EXPECT_FALSE(skipped(r.stats, "indirect"));
@@ -106,8 +111,8 @@ TEST(PhotonMaps, BlackSceneSkipsIndirect) {
     "shapes": [ { "name": "s", "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "black" } ]
   })");
   auto scene = lighting::loadScene(path);
-  lighting::PhotonMapper pm;
-  lighting::RenderResult r = pm.render(*scene, options(8, 8, 1, 5000));
+  lighting::PhotonMapper pm(photons(5000));
+  lighting::RenderResult r = pm.render(*scene, options(8, 8, 1));
   EXPECT_TRUE(skipped(r.stats, "indirect"));
   EXPECT_EQ(r.stats["photon_maps"]["global"]["photons"], 0);
   EXPECT_EQ(r.stats["photon_maps"]["radiance"]["photons"], 0);

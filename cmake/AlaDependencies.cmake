@@ -1,0 +1,27 @@
+# The project's dependencies, all Debian 12 packages (.ci/setup.sh installs them). Included by
+# the build and by the installed package's alaConfig.cmake, so that both find the same ones.
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OpenImageIO's CMake config names /usr/include/opencv4 (absent without OpenCV) and then
+# refuses to generate; its pkg-config file works.
+if(NOT TARGET PkgConfig::OIIO)
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+endif()
+# FLANN is used header-only (its kd-trees); flann.pc requires hdf5, which we do not need.
+# Its serialisation headers include lz4.
+if(NOT TARGET PkgConfig::LZ4)
+  pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET GLOBAL liblz4)
+endif()
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
+# The build defines flann_headers (exported with the project's targets); the installed package
+# gets it from alaTargets.cmake.
+if(NOT ALA_FROM_INSTALLED_PACKAGE)
+  add_library(flann_headers INTERFACE)
+  target_include_directories(flann_headers SYSTEM INTERFACE ${FLANN_INCLUDE_DIR})
+  target_link_libraries(flann_headers INTERFACE PkgConfig::LZ4)
+  find_package(CLI11 REQUIRED)  # the programs only
+endif()

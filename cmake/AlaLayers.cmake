@@ -1,0 +1,49 @@
+# One static library per layer folder. `ala_layer(TARGET FOLDER [RECURSE] LINKS ...)` globs the
+# folder's .cpp files (not main.cpp), gives the target the project's include root (the source
+# tree when building, include/ once installed), the build options every layer shares, and the
+# links that match its includes. The arrows between layers are checked by the Layering.* tests
+# (tests/layering_test.cpp), so a link here that has no include behind it, or an include with no
+# link, shows up.
+
+# Options every target of the project carries. -ffp-contract=off is PUBLIC on purpose: the
+# determinism of the images (same bytes for any thread count) rests on no translation unit
+# fusing multiply-adds differently, and inline code in our headers is compiled by whoever
+# includes them, an outside project too.
+add_library(ala_build_options INTERFACE)
+add_library(ala::build_options ALIAS ala_build_options)
+target_compile_options(ala_build_options INTERFACE -ffp-contract=off)
+target_compile_features(ala_build_options INTERFACE cxx_std_20)
+
+# Warnings are ours, not our users': PRIVATE to each target.
+set(ALA_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+option(ALA_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
+if(ALA_WERROR)
+  list(APPEND ALA_WARNINGS -Werror)
+endif()
+
+set(ALA_EXPORTED_TARGETS ala_build_options)
+
+function(ala_layer target folder)
+  cmake_parse_arguments(ARG "RECURSE" "" "LINKS;PRIVATE_LINKS" ${ARGN})
+  if(ARG_RECURSE)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  endif()
+  list(FILTER sources EXCLUDE REGEX "/main\\.cpp$")
+  if(NOT sources)  # a header-only layer
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                   $<INSTALL_INTERFACE:include>)
+    target_link_libraries(${target} INTERFACE ala_build_options ${ARG_LINKS} ${ARG_PRIVATE_LINKS})
+    set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ${target} PARENT_SCOPE)
+    return()
+  endif()
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${target} PUBLIC ala_build_options ${ARG_LINKS} PRIVATE ${ARG_PRIVATE_LINKS})
+  target_compile_options(${target} PRIVATE ${ALA_WARNINGS})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${target})
+  set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ${target} PARENT_SCOPE)
+endfunction()

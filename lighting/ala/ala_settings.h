@@ -1,0 +1,35 @@
+#pragma once
+// Every parameter of `--integrator ala` that is not in the model file, with its default: the
+// agent and caustic-photon counts (`--agents`, `--photons`, or the scene's render.agents and
+// render.photons), the model file, the casting depth, direct lighting and the oracles. The
+// scene's "render.ala" object sets any of them by its snake_case name, read strictly
+// (fromJson); toJson writes them all (the stats' "settings"). The agents' own behaviour (the
+// gold miner's parameters, the sensor kinds, the networks) is tuned in the model file.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "lighting/ala/oracle.h"
+
+namespace framework::json {
+class Node;
+}
+
+namespace lighting {
+
+struct AlaSettings {
+  std::int64_t agents = 50000;     // agent rays cast from the lights (the paper's 50,000)
+  std::int64_t photons = 200000;   // photons of the caustic map (scenes with mirrors or glass)
+  std::string modelFile;           // empty: $ALA_MODEL_FILE if set, else the built-in model
+  int maxCrossings = kMaxCrossings;  // surfaces one agent ray is followed through (casting.h)
+  int directSamples = 2;           // light samples per camera hit and per sample
+  bool shadowOracle = true;        // off: trace every shadow ray (tests)
+  AlaOracleSettings oracle;
+
+  static AlaSettings fromJson(const framework::json::Node& object);
+  nlohmann::json toJson() const;
+};
+
+}  // namespace lighting

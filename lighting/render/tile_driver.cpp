@@ -1,0 +1,113 @@
+#include "lighting/render/tile_driver.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+#include "lighting/core/memory_budget.h"
+
+namespace lighting {
+
+namespace {
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, int total) : enabled_(enabled && ::isatty(2)), total_(total) {}
+  void tick() {
+    if (!enabled_) return;
+    int done = ++done_;
+    int percent = static_cast<int>(100LL * done / total_);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (percent == shown_) return;
+    shown_ = percent;
+    int bars = percent / 2;
+    std::fprintf(stderr, "\rrendering [%.*s%*s] %3d%%", bars,
+                 "##################################################", 50 - bars, "", percent);
+    if (done == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  int total_;
+  std::atomic<int> done_{0};
+  std::mutex mutex_;
+  int shown_ = -1;
+};
+}  // namespace
+
+struct TileDriver::Arena {
+  explicit Arena(int threads) : arena(threads) {}
+  tbb::task_arena arena;
+};
+
+TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
+  // The sums (3 doubles per pixel) and the image (3 floats) both live at the end.
+  requireMemory(static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(Rgb)),
+                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
+                    ": the film");
+  threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  arena_ = std::make_unique<Arena>(threads_);
+  sums_.assign(static_cast<std::size_t>(options.width) * options.height * 3, 0.0);
+}
+
+TileDriver::~TileDriver() = default;
+
+void TileDriver::executeImpl(const std::function<void()>& f) { arena_->arena.execute(f); }
+
+RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample,
+                                 int count) {
+  const int width = options_.width, height = options_.height;
+  const int tilesX = (width + kTileSize - 1) / kTileSize;
+  const int tilesY = (height + kTileSize - 1) / kTileSize;
+  const int tileCount = tilesX * tilesY;
+  tbb::enumerable_thread_specific<RayCounts> counts;
+  ProgressBar progress(options_.progress, tileCount);
+  arena_->arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tileCount, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          RayCounts& local = counts.local();
+          for (int tile = range.begin(); tile != range.end(); ++tile) {
+            int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+            int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+            for (int y = y0; y < y1; ++y)
+              for (int x = x0; x < x1; ++x) {
+                std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
+                double* sum = &sums_[3 * pixel];
+                for (int s = firstSample; s < firstSample + count; ++s) {
+                  Sampler sampler(options_.seed, RandomDomain::Camera, pixel, static_cast<std::uint64_t>(s));
+                  Vec2 jitter = sampler.next2D();
+                  Ray ray = scene.camera.generateRay(x + jitter.x, y + jitter.y, width, height);
+                  ++local.camera;
+                  Rgb L = estimator.Li(scene, ray, sampler, local);
+                  if (!isFinite(L)) {  // counted and reported, never averaged into the image
+                    ++local.nonfiniteSamples;
+                    continue;
+                  }
+                  for (int c = 0; c < 3; ++c) sum[c] += L[c];
+                }
+              }
+            progress.tick();
+          }
+        },
+        tbb::simple_partitioner());
+  });
+  RayCounts total;
+  counts.combine_each([&](const RayCounts& c) { total.add(c); });
+  return total;
+}
+
+Image TileDriver::image(int samples) const {
+  Image img(options_.width, options_.height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) img.pixels[i][c] = static_cast<float>(sums_[3 * i + c] / samples);
+  return img;
+}
+
+}  // namespace lighting

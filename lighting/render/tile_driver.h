@@ -1,0 +1,86 @@
+#pragma once
+// The pixel loop every integrator shares: the image cut into 16x16 tiles, the tiles run in
+// parallel in a TBB arena of the requested thread count, each pixel's samples drawn in order
+// from counter-based random numbers keyed by (seed, pixel, sample), summed in double and
+// written once. So an image does not depend on the thread count, and a progressive
+// integrator can add samples pass by pass (sample ranges) to the same sums.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "lighting/core/sampler.h"
+#include "lighting/film/image.h"
+#include "lighting/scene/scene.h"
+
+namespace lighting {
+
+// What every integrator shares; each integrator's own parameters (photon and agent counts
+// among them) are its settings (Integrator::settings()).
+struct RenderOptions {
+  int width = 256, height = 256;
+  int spp = 16;
+  std::uint64_t seed = 0;
+  int threads = 0;  // 0: all cores
+  int maxDepth = 32;
+  bool progress = false;  // progress bar on stderr
+};
+
+// Per-thread counters, summed after the pixel loop.
+struct RayCounts {
+  std::uint64_t camera = 0, shadow = 0, indirect = 0;
+  std::uint64_t shadowSkipped = 0;  // shadow rays an oracle answered without tracing
+  std::uint64_t nonfiniteSamples = 0;
+  void add(const RayCounts& o) {
+    camera += o.camera;
+    shadow += o.shadow;
+    indirect += o.indirect;
+    shadowSkipped += o.shadowSkipped;
+    nonfiniteSamples += o.nonfiniteSamples;
+  }
+  std::uint64_t total() const { return camera + shadow + indirect; }
+};
+
+// Radiance arriving at the camera along a ray: what an integrator supplies to the driver.
+class SampleEstimator {
+ public:
+  virtual ~SampleEstimator() = default;
+  virtual Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const = 0;
+};
+
+class TileDriver {
+ public:
+  static constexpr int kTileSize = 16;
+
+  // Refuses a film that cannot fit in memory (before anything is allocated).
+  explicit TileDriver(const RenderOptions& options);
+  ~TileDriver();
+  TileDriver(const TileDriver&) = delete;
+  TileDriver& operator=(const TileDriver&) = delete;
+
+  int threads() const { return threads_; }
+  // Runs `f` inside the driver's arena (preparation passes use the same threads).
+  template <typename F>
+  void execute(F&& f) {
+    executeImpl(std::function<void()>(std::forward<F>(f)));
+  }
+
+  // Adds samples [firstSample, firstSample + count) of every pixel to the running sums (RGB per
+  // pixel, double) and returns the rays they traced. Samples that come out NaN or infinite are
+  // counted in nonfiniteSamples and left out of the sums.
+  RayCounts addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample, int count);
+  // The sums divided by `samples` (the image after that many samples per pixel).
+  Image image(int samples) const;
+
+ private:
+  void executeImpl(const std::function<void()>& f);
+
+  RenderOptions options_;
+  int threads_ = 1;
+  struct Arena;
+  std::unique_ptr<Arena> arena_;
+  std::vector<double> sums_;  // 3 per pixel, row-major
+};
+
+}  // namespace lighting

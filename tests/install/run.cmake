@@ -1,0 +1,22 @@
+# Installs the build tree into a fresh prefix, then configures and builds the outside project
+# beside this script against it with find_package(ala CONFIG), and runs it. Any step failing
+# fails the test (Install.OutsideProjectBuildsAgainstTheInstalledTree).
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(LAST_OUTPUT "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
+# The installed program finds its ALA model without the source tree (it is built in).
+run(${WORK_DIR}/build/outside_example ${SOURCE_DIR}/tiny-box.json)
+message(STATUS "${LAST_OUTPUT}")
+if(NOT LAST_OUTPUT MATCHES "mean radiance")
+  message(FATAL_ERROR "the outside example printed no result")
+endif()
