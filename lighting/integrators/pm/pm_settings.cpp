@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "framework/core/strict_json.h"
+#include "lighting/core/float_text.h"
 
 namespace lighting {
 
@@ -99,7 +100,7 @@ struct Writer {
   void flag(const char* key, const bool& field) { out[key] = field; }
   void integer(const char* key, const int& field, int, int) { out[key] = field; }
   void count(const char* key, const std::int64_t& field, std::int64_t, std::int64_t) { out[key] = field; }
-  void number(const char* key, const float& field, double, double) { out[key] = field; }
+  void number(const char* key, const float& field, double, double) { out[key] = shortestDouble(field); }
 };
 }  // namespace
 
