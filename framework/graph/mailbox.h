@@ -58,6 +58,11 @@ class Mailbox {
   // gives `born` newcomers empty inboxes.
   void remap(const std::vector<std::uint32_t>* survivors, std::size_t born);
   void reset(std::size_t receivers);  // empty inboxes
+  // Bytes allocated for the delivered inboxes (capacities: payloads, offsets, entries).
+  std::size_t bytes() const {
+    return payloads_.capacity() + offsets_.capacity() * sizeof(std::uint32_t) +
+           entries_.capacity() * sizeof(Delivered);
+  }
 
  private:
   struct Delivered {

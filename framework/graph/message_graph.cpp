@@ -85,6 +85,18 @@ void MessageGraph::bind(std::span<const AgentId> ids) {
   dirty_ = false;
 }
 
+std::size_t MessageGraph::bytes() const {
+  // The CSR's edge property vectors are sized exactly to the edge count when it is built
+  // (their capacity is not reachable through Boost's interface).
+  const auto& fwd = csr_.m_forward;
+  const auto& bwd = csr_.m_backward;
+  return edges_.capacity() * sizeof(GraphEdge) + boundIds_.capacity() * sizeof(AgentId) +
+         (fwd.m_rowstart.capacity() + fwd.m_column.capacity()) * sizeof(std::uint32_t) +
+         fwd.m_column.size() * sizeof(EdgeWeight) +
+         (bwd.m_rowstart.capacity() + bwd.m_column.capacity()) * sizeof(std::uint32_t) +
+         bwd.m_column.size() * sizeof(std::uint32_t);
+}
+
 std::vector<AgentId> MessageGraph::sendersTo(AgentId id) const {
   std::vector<AgentId> out;
   auto it = std::lower_bound(boundIds_.begin(), boundIds_.end(), id);

@@ -51,6 +51,11 @@ class MessageGraph {
   const Csr& csr() const { return csr_; }
   std::size_t vertexCount() const { return boost::num_vertices(csr_); }
 
+  // Bytes allocated (capacities): the edge list, the ids it was bound to, and the Boost CSR
+  // graph's arrays (forward row starts, targets and weights; the backward row starts, sources
+  // and forward-edge indices that make it bidirectional).
+  std::size_t bytes() const;
+
   // Agents whose messages reach `id` / that `id`'s messages reach, ascending; needs bind().
   std::vector<AgentId> sendersTo(AgentId id) const;
   std::vector<AgentId> receiversOf(AgentId id) const;

@@ -1,6 +1,6 @@
 #pragma once
-// The byte layout of one message graph's messages: each declared field at a fixed offset in a
-// fixed-size record, so messages live in flat byte buffers and fields are read by offset.
+// The byte layout of one message graph's messages (a RecordLayout of its declared fields), so
+// messages live in flat byte buffers and fields are read by offset.
 
 #include <cstddef>
 #include <cstring>
@@ -10,6 +10,7 @@
 
 #include "framework/core/agent_id.h"
 #include "framework/model/message_graph_description.h"
+#include "framework/storage/record_layout.h"
 
 namespace framework {
 
@@ -19,34 +20,16 @@ struct MessageField {
   std::uint32_t offset = 0;
 };
 
-class MessageLayout {
+class MessageLayout : public RecordLayout {
  public:
   MessageLayout() = default;
-  explicit MessageLayout(const MessageGraphDescription& description);
-
-  std::size_t recordSize() const { return recordSize_; }
-  const std::vector<VariableDescription>& fields() const { return *fields_; }
-  std::size_t offset(std::size_t field) const { return offsets_[field]; }
-  int fieldIndex(const std::string& name) const;
+  explicit MessageLayout(const MessageGraphDescription& description)
+      : RecordLayout("message graph '" + description.name() + "'", description.fields()) {}
 
   template <typename T>
   MessageField<T> field(const std::string& name) const {
-    int i = fieldIndex(name);
-    if (i < 0) throw std::out_of_range("message graph '" + graph_ + "': no field '" + name + "'");
-    if (!accessibleAs<T>((*fields_)[i].type))
-      throw std::invalid_argument("message graph '" + graph_ + "': field '" + name + "' is " +
-                                  std::string(typeName((*fields_)[i].type)));
-    return {static_cast<std::uint32_t>(offsets_[i])};
+    return {offsetOf<T>(name)};
   }
-  // Writes the declared defaults into a fresh record.
-  void initialise(std::byte* record) const;
-  Value get(const std::byte* record, std::size_t field) const;
-
- private:
-  std::string graph_;
-  const std::vector<VariableDescription>* fields_ = nullptr;
-  std::vector<std::size_t> offsets_;
-  std::size_t recordSize_ = 0;
 };
 
 // A received message: who sent it and its fields (valid during the step it is read in).
@@ -57,9 +40,7 @@ class MessageView {
   AgentId sender() const { return sender_; }
   template <typename T>
   T get(MessageField<T> f) const {
-    StorageOf<T> v;
-    std::memcpy(&v, record_ + f.offset, sizeof v);
-    return static_cast<T>(v);
+    return loadField<T>(record_ + f.offset);
   }
   template <typename T>
   T get(const std::string& name) const {
@@ -79,8 +60,7 @@ class MessageWriter {
       : buffer_(buffer), offset_(offset), layout_(layout) {}
   template <typename T>
   MessageWriter& set(MessageField<T> f, T value) {
-    StorageOf<T> v = static_cast<StorageOf<T>>(value);
-    std::memcpy(buffer_->data() + offset_ + f.offset, &v, sizeof v);
+    storeField(buffer_->data() + offset_ + f.offset, value);
     return *this;
   }
   template <typename T>

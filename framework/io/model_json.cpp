@@ -48,13 +48,33 @@ void readAgent(ModelDescription& model, const json::Node& a) {
   if (auto sensors = a.find("sensors"))
     for (const auto& s : sensors->elements()) {
       std::string kind = s.at("kind").string();
+      std::vector<SensorFieldDeclaration> fields;
+      if (auto list = s.find("fields")) {
+        for (const auto& f : list->elements()) {
+          std::string field = f.at("name").string();
+          ValueType type = readType(f.at("type"));
+          std::optional<Value> initial;
+          if (auto d = f.find("default")) initial = readValue(*d, type);
+          fields.push_back({field, type, initial});
+        }
+        if (fields.empty())
+          list->fail("expected at least one field (or no \"fields\" key: one float 'value')");
+      }
       nlohmann::json params = nlohmann::json::object();
       if (auto p = s.find("parameters")) {
         if (!p->isObject()) p->fail("expected an object");
         p->markSubtreeRead();  // domain data, handed on verbatim
         params = p->raw();
       }
-      declare(s.at("kind"), [&] { agent->newSensorKind(kind, params); });
+      // A bad field is reported at the field that caused it: each prefix of the list is checked
+      // at the name of its last field.
+      if (auto list = s.find("fields"))
+        for (std::size_t i = 0; i < fields.size(); ++i)
+          declare(list->elements()[i].at("name"), [&] {
+            checkSensorFields(agent->name(), kind,
+                              {fields.begin(), fields.begin() + static_cast<std::ptrdiff_t>(i + 1)});
+          });
+      declare(s.at("kind"), [&] { agent->newSensorKind(kind, fields, params); });
     }
   if (auto pos = a.find("position")) declare(*pos, [&] { agent->setPositionVariable(pos->string()); });
   if (auto count = a.find("population"))
@@ -85,6 +105,29 @@ void readGraph(ModelDescription& model, const json::Node& g) {
   if (auto fields = g.find("fields"))
     readVariables(*fields,
                   [&](const std::string& n, ValueType t, const Value& v) { graph->newField(n, t, v); });
+}
+
+// [{"name", "type", "default"?}]: a typed property, or an object ("type": "object", no default:
+// set from C++ only).
+void readEnvironment(ModelDescription& model, const json::Node& list) {
+  std::vector<std::string> types;
+  for (ValueType t : {ValueType::Float, ValueType::Double, ValueType::Int32, ValueType::Int64,
+                      ValueType::UInt8, ValueType::Bool, ValueType::Vec3})
+    types.emplace_back(typeName(t));
+  types.emplace_back("object");
+  for (const auto& e : list.elements()) {
+    std::string name = e.at("name").string();
+    std::string type = e.at("type").oneOf(types);
+    if (type == "object") {
+      if (auto d = e.find("default")) d->fail("an environment object has no default (C++ sets it)");
+      declare(e.at("name"), [&] { model.environment().newObject(name); });
+      continue;
+    }
+    ValueType t = *parseTypeName(type);
+    Value initial = defaultValue(t);
+    if (auto d = e.find("default")) initial = readValue(*d, t);
+    declare(e.at("name"), [&] { model.environment().newProperty(name, t, initial); });
+  }
 }
 
 // First pass: the behaviour and everything except its dependencies (which may name behaviours
@@ -153,6 +196,7 @@ ModelDescription loadModel(const json::Document& doc, const BehaviourRegistry& r
   std::string name = root.at("model").string();
   ModelDescription model(name, registry);
   for (const auto& a : root.at("agents").elements()) readAgent(model, a);
+  if (auto env = root.find("environment")) readEnvironment(model, *env);
   if (auto graphs = root.find("graphs"))
     for (const auto& g : graphs->elements()) readGraph(model, g);
   std::vector<json::Node> behaviours;

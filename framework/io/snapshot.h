@@ -20,7 +20,8 @@ void writeSnapshotJson(const Simulation& sim, const std::string& path);
 std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graph = "");
 void writeAgentsPly(const Simulation& sim, const std::string& agentType, const std::string& path,
                     const std::string& graph = "");
-// Vertices are the sensors of `agentType`, with kind, owner id and value as properties.
+// Vertices are the sensors of `agentType`, with kind, owner id and every field of every kind
+// (property <kind>_<field>, 0 for sensors of other kinds) as properties.
 std::string sensorsPly(const Simulation& sim, const std::string& agentType);
 void writeSensorsPly(const Simulation& sim, const std::string& agentType, const std::string& path);
 

@@ -41,9 +41,11 @@ nlohmann::json snapshotJson(const Simulation& sim) {
         nlohmann::json s = nlohmann::json::array();
         for (std::uint32_t j = sensors.begin(i); j < sensors.end(i); ++j) {
           Vec3 p = sensors.positions()[j];
-          s.push_back({{"kind", type.sensorKinds()[sensors.kinds()[j]].name},
-                       {"position", {p.x, p.y, p.z}},
-                       {"value", sensors.values()[j]}});
+          const SensorKindDescription& kind = type.sensorKinds()[sensors.kinds()[j]];
+          nlohmann::json one = {{"kind", kind.name}, {"position", {p.x, p.y, p.z}}};
+          for (std::size_t f = 0; f < kind.fields.size(); ++f)
+            one[kind.fields[f].name] = toJson(sensors.get(j, f));
+          s.push_back(std::move(one));
         }
         a["sensors"] = std::move(s);
       }

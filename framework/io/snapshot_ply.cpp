@@ -112,22 +112,37 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType, const
 std::string sensorsPly(const Simulation& sim, const std::string& agentType) {
   const AgentPopulation& pop = sim.population(agentType);
   const SensorStore& s = pop.sensors();
+  const auto& kinds = pop.description().sensorKinds();
   std::string out = "ply\nformat ascii 1.0\ncomment model " + sim.model().name() + " step " +
                     std::to_string(sim.stepCount()) + " sensors of " + agentType + "\n";
-  for (std::size_t k = 0; k < pop.description().sensorKinds().size(); ++k)
-    out += "comment kind " + std::to_string(k) + " " + pop.description().sensorKinds()[k].name + "\n";
+  for (std::size_t k = 0; k < kinds.size(); ++k)
+    out += "comment kind " + std::to_string(k) + " " + kinds[k].name + "\n";
   out += "element vertex " + std::to_string(s.size()) + "\n";
   out +=
-      "property float x\nproperty float y\nproperty float z\nproperty ushort kind\n"
-      "property double owner\nproperty float value\nend_header\n";
+      "property float x\nproperty float y\nproperty float z\nproperty ushort kind\nproperty double owner\n";
+  // A PLY element has one property list, so every field of every kind is a property named
+  // <kind>_<field>; a sensor of another kind writes 0 there.
+  for (const auto& k : kinds)
+    for (const auto& f : k.fields) {
+      if (f.type == ValueType::Vec3) {
+        for (const char* c : {"_x", "_y", "_z"}) out += "property float " + k.name + "_" + f.name + c + "\n";
+      } else {
+        out += std::string("property ") + plyType(f.type) + " " + k.name + "_" + f.name + "\n";
+      }
+    }
+  out += "end_header\n";
   for (std::size_t j = 0; j < s.size(); ++j) {
     putValue(out, s.positions()[j]);
     out += ' ';
     put(out, static_cast<unsigned>(s.kinds()[j]));
     out += ' ';
     put(out, static_cast<double>(pop.id(s.owners()[j]).value()));
-    out += ' ';
-    put(out, s.values()[j]);
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+      for (std::size_t f = 0; f < kinds[k].fields.size(); ++f) {
+        out += ' ';
+        putValue(out, k == s.kinds()[j] ? s.get(static_cast<std::uint32_t>(j), f)
+                                        : defaultValue(kinds[k].fields[f].type));
+      }
     out += '\n';
   }
   return out;

@@ -16,6 +16,28 @@ bool isIdentifier(const std::string& s) {
 }
 }  // namespace
 
+std::vector<VariableDescription> checkSensorFields(const std::string& agent, const std::string& kind,
+                                                   const std::vector<SensorFieldDeclaration>& fields) {
+  auto fail = [&](const std::string& message) {
+    throw ModelError("agent '" + agent + "': sensor kind '" + kind + "': " + message);
+  };
+  std::vector<VariableDescription> declared;
+  for (const auto& f : fields) {
+    if (!isIdentifier(f.name)) fail("invalid field name '" + f.name + "'");
+    // Snapshots write a sensor as {kind, position, owner, fields...}: these names are taken.
+    if (f.name == "kind" || f.name == "position" || f.name == "owner")
+      fail("field name '" + f.name + "' is reserved for the sensor's own " + f.name);
+    for (const auto& d : declared)
+      if (d.name == f.name) fail("duplicate field '" + f.name + "'");
+    Value initial = f.initial ? *f.initial : defaultValue(f.type);
+    if (typeOf(initial) != f.type)
+      fail("field '" + f.name + "' is declared " + std::string(typeName(f.type)) + " but its default is " +
+           std::string(typeName(typeOf(initial))));
+    declared.push_back({f.name, f.type, initial});
+  }
+  return declared;
+}
+
 AgentDescription::AgentDescription(ModelDescription* model, std::string name)
     : model_(model), name_(std::move(name)) {}
 
@@ -34,11 +56,15 @@ AgentDescription& AgentDescription::newVariable(const std::string& name, ValueTy
   return *this;
 }
 
-AgentDescription& AgentDescription::newSensorKind(const std::string& kind, nlohmann::json parameters) {
+AgentDescription& AgentDescription::newSensorKind(const std::string& kind,
+                                                  std::vector<SensorFieldDeclaration> fields,
+                                                  nlohmann::json parameters) {
   if (!isIdentifier(kind)) fail("invalid sensor kind name '" + kind + "'");
   if (sensorKindIndex(kind) >= 0) fail("duplicate sensor kind '" + kind + "'");
   if (sensorKinds_.size() >= 65535) fail("too many sensor kinds");
-  sensorKinds_.push_back({kind, std::move(parameters)});
+  if (fields.empty()) fields.push_back({"value", ValueType::Float, std::nullopt});
+  std::vector<VariableDescription> declared = checkSensorFields(name_, kind, fields);
+  sensorKinds_.push_back({kind, std::move(declared), std::move(parameters)});
   return *this;
 }
 

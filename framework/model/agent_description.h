@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,13 +22,29 @@ struct VariableDescription {
   Value initial;  // holds a value of `type`
 };
 
+// A field a sensor kind declares: its name, type and, optionally, the default a new sensor
+// takes (else the zero of the type).
+struct SensorFieldDeclaration {
+  std::string name;
+  ValueType type = ValueType::Float;
+  std::optional<Value> initial = std::nullopt;
+};
+
 // A sensor kind ("irradiance", "penumbra", "temperature"): an agent carries any number of
-// sensors of each kind it declares; each sensor has a position and a float value. Parameters
-// are free-form data for the domain (e.g. a median value), kept with the model.
+// sensors of each kind it declares; each sensor has an owner, a position and the kind's typed
+// fields (as a message graph's messages do). A kind that declares no field has one, `value`
+// (float, default 0), which is what every sensor held before fields existed. Parameters are
+// free-form data for the domain (e.g. a median value), kept with the model.
 struct SensorKindDescription {
   std::string name;
+  std::vector<VariableDescription> fields;  // never empty
   nlohmann::json parameters = nlohmann::json::object();
 };
+
+// Checks a sensor kind's field list (names, reserved names, duplicates, default types) and
+// returns it with every default filled in; throws ModelError "agent 'A': sensor kind 'k': ...".
+std::vector<VariableDescription> checkSensorFields(const std::string& agent, const std::string& kind,
+                                                   const std::vector<SensorFieldDeclaration>& fields);
 
 class AgentDescription {
  public:
@@ -41,7 +58,8 @@ class AgentDescription {
   }
   // `initial` must hold a value of `type`.
   AgentDescription& newVariable(const std::string& name, ValueType type, Value initial);
-  AgentDescription& newSensorKind(const std::string& kind,
+  // Field names must be identifiers other than the sensor's own `kind`, `position`, `owner`.
+  AgentDescription& newSensorKind(const std::string& kind, std::vector<SensorFieldDeclaration> fields = {},
                                   nlohmann::json parameters = nlohmann::json::object());
   AgentDescription& setPositionVariable(const std::string& name);  // a vec3 variable
   AgentDescription& setInitialCount(std::size_t count);

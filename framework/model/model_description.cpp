@@ -11,6 +11,7 @@ ModelDescription::ModelDescription(const ModelDescription& other)
     : name_(other.name_),
       registry_(other.registry_),
       agents_(other.agents_),
+      environment_(other.environment_),
       graphs_(other.graphs_),
       behaviours_(other.behaviours_),
       layers_(other.layers_) {
@@ -22,6 +23,7 @@ ModelDescription& ModelDescription::operator=(const ModelDescription& other) {
   name_ = other.name_;
   registry_ = other.registry_;
   agents_ = other.agents_;
+  environment_ = other.environment_;
   graphs_ = other.graphs_;
   behaviours_ = other.behaviours_;
   layers_ = other.layers_;

@@ -12,6 +12,7 @@
 #include "framework/model/agent_description.h"
 #include "framework/model/behaviour_description.h"
 #include "framework/model/behaviour_registry.h"
+#include "framework/model/environment_description.h"
 #include "framework/model/message_graph_description.h"
 #include "framework/model/model_error.h"
 
@@ -39,6 +40,10 @@ class ModelDescription {
   const AgentDescription* findAgent(const std::string& name) const;
   int agentIndex(const std::string& name) const;  // -1 when absent
   const std::deque<AgentDescription>& agents() const { return agents_; }
+
+  // Model-wide properties and objects every behaviour may read (FLAME GPU 2's environment).
+  EnvironmentDescription& environment() { return environment_; }
+  const EnvironmentDescription& environment() const { return environment_; }
 
   // Message graphs.
   MessageGraphDescription& newKnnGraph(const std::string& name, const std::string& agentType, std::size_t k,
@@ -84,6 +89,7 @@ class ModelDescription {
   std::string name_;
   BehaviourRegistry registry_;
   std::deque<AgentDescription> agents_;
+  EnvironmentDescription environment_;
   std::deque<MessageGraphDescription> graphs_;
   std::deque<BehaviourDescription> behaviours_;
   std::vector<std::vector<std::string>> layers_;

@@ -16,6 +16,7 @@ AgentContext::AgentContext(Simulation& sim, const BoundBehaviour& behaviour, Thr
       columns_(sim.columnPointers_[behaviour.agentType].data()),
       ids_(sim.populations_[behaviour.agentType].ids().data()),
       sensors_(&sim.populations_[behaviour.agentType].sensors()),
+      environment_(sim.environment_.get()),
       dead_(sim.dead_[behaviour.agentType].data()) {}
 
 void AgentContext::bind(std::size_t index) {
@@ -47,27 +48,32 @@ std::size_t AgentContext::sensorCount(SensorKindRef kind) const {
   return n;
 }
 
-void AgentContext::setSensorValue(SensorKindRef kind, std::uint32_t s, float value) {
-  if (!kind.writable || s < sensorsBegin() || s >= sensorsEnd() || sensors_->kinds()[s] != kind.kind)
+void AgentContext::requireOwnSensor(bool writable, std::uint32_t s) const {
+  if (!writable || s < sensorsBegin() || s >= sensorsEnd())
     throw std::logic_error("behaviour '" + behaviour().name() +
-                           "': setSensorValue on a sensor it may not write");
-  sensors_->values()[s] = value;
+                           "': sets a field of a sensor it may not write");
 }
 
-void AgentContext::addSensor(SensorKindRef kind, Vec3 position, float value) {
+SensorWriter AgentContext::addSensor(SensorKindRef kind, Vec3 position) {
   if (!kind.writable)
     throw std::logic_error("behaviour '" + behaviour().name() + "': adds a read-only sensor kind");
   std::uint64_t seq = (std::uint64_t{behaviour_->rank} << 32) | sensorEdits_++;
+  // The record goes into this thread's buffer (amortised growth: no allocation per sensor).
+  std::vector<std::byte>& buffer = scratch_->sensorRecords[type_];
+  const RecordLayout& layout = sensors_->layout(kind.kind);
+  const std::size_t at = buffer.size();
+  buffer.resize(at + layout.recordSize());
+  layout.initialise(buffer.data() + at);
   scratch_->sensorEdits[type_].push_back(
-      {static_cast<std::uint32_t>(index_), seq, false, kind.kind, position, value});
+      {static_cast<std::uint32_t>(index_), seq, false, kind.kind, position, at});
+  return SensorWriter(&buffer, at, kind.kind);
 }
 
 void AgentContext::clearSensors(SensorKindRef kind) {
   if (!kind.writable)
     throw std::logic_error("behaviour '" + behaviour().name() + "': clears a read-only sensor kind");
   std::uint64_t seq = (std::uint64_t{behaviour_->rank} << 32) | sensorEdits_++;
-  scratch_->sensorEdits[type_].push_back(
-      {static_cast<std::uint32_t>(index_), seq, true, kind.kind, Vec3{}, 0.0f});
+  scratch_->sensorEdits[type_].push_back({static_cast<std::uint32_t>(index_), seq, true, kind.kind, Vec3{}});
 }
 
 Inbox AgentContext::inbox(MessageInput in) const {

@@ -14,6 +14,7 @@
 #include "framework/sim/handles.h"
 #include "framework/sim/step_scratch.h"
 #include "framework/storage/agent_population.h"
+#include "framework/storage/environment.h"
 
 namespace framework {
 
@@ -119,10 +120,31 @@ class AgentContext {
   std::size_t sensorCount(SensorKindRef kind) const;
   std::uint16_t sensorKind(std::uint32_t s) const { return sensors_->kinds()[s]; }
   Vec3 sensorPosition(std::uint32_t s) const { return sensors_->positions()[s]; }
-  float sensorValue(std::uint32_t s) const { return sensors_->values()[s]; }
-  void setSensorValue(SensorKindRef kind, std::uint32_t s, float value);
-  void addSensor(SensorKindRef kind, Vec3 position, float value);  // at the end of the step
-  void clearSensors(SensorKindRef kind);                           // at the end of the step
+  // A field of sensor s (which must be of the field's kind): O(1), no lookup.
+  template <typename T>
+  T get(SensorField<T> f, std::uint32_t s) const {
+    return sensors_->get(f, s);
+  }
+  // In place, on one of this agent's own sensors, through a field of a written kind.
+  template <typename T>
+  void set(SensorField<T> f, std::uint32_t s, T value) {
+    requireOwnSensor(f.writable, s);
+    sensors_->set(f, s, value);
+  }
+  // A new sensor, added at the end of the step; its fields take their declared defaults
+  // unless set through the writer (valid until the next addSensor).
+  SensorWriter addSensor(SensorKindRef kind, Vec3 position);
+  void clearSensors(SensorKindRef kind);  // at the end of the step
+
+  // The model's environment (read-only during a step).
+  template <typename T>
+  T get(EnvProperty<T> h) const {
+    return environment_->get(h);
+  }
+  template <typename T>
+  const T& get(EnvObject<T> h) const {
+    return environment_->object(h);
+  }
 
   Inbox inbox(MessageInput in) const;
   // A message to every agent this one has an out-edge to in the graph; delivered at the end of
@@ -146,6 +168,7 @@ class AgentContext {
   [[noreturn]] void failAccess(const char* verb, const std::string& variable) const;
   [[noreturn]] void failType(const std::string& variable, ValueType declared, ValueType asked) const;
   void requirePort(const std::vector<int>& ports, int graph, const char* what) const;
+  void requireOwnSensor(bool writable, std::uint32_t s) const;
 
   Simulation* sim_;
   const BoundBehaviour* behaviour_;
@@ -155,6 +178,7 @@ class AgentContext {
   void* const* columns_;
   const AgentId* ids_;
   SensorStore* sensors_;
+  const Environment* environment_;
   std::uint8_t* dead_;
   std::size_t index_ = 0;
   AgentId id_;

@@ -5,10 +5,12 @@
 
 #include <string>
 
-#include "framework/graph/message_layout.h"
 #include "framework/core/strict_json.h"
+#include "framework/graph/message_layout.h"
 #include "framework/model/model_description.h"
 #include "framework/sim/handles.h"
+#include "framework/storage/environment.h"
+#include "framework/storage/sensor_store.h"
 
 namespace framework {
 
@@ -39,6 +41,37 @@ class BehaviourSetup {
   }
   SensorKindRef readSensors(const std::string& kind) const;
   SensorKindRef writeSensors(const std::string& kind) const;
+  // A field of a sensor kind the behaviour declared (through readSensors / writeSensors);
+  // writable when the kind is.
+  template <typename T>
+  SensorField<T> field(SensorKindRef kind, const std::string& name) const {
+    const SensorKindDescription& k = agent_->sensorKinds()[kind.kind];
+    RecordLayout layout("sensor kind '" + k.name + "'", k.fields);
+    int i = layout.fieldIndex(name);
+    if (i < 0) fail("sensor kind '" + k.name + "' has no field '" + name + "'");
+    if (!accessibleAs<T>(k.fields[i].type))
+      fail("sensor field '" + name + "' of kind '" + k.name + "' is " +
+           std::string(typeName(k.fields[i].type)) + ", not " + std::string(typeName(ValueTypeOf<T>::value)));
+    return {kind.kind, static_cast<std::uint32_t>(layout.offset(i)), kind.writable};
+  }
+  // The model's environment: a declared property of type T, or a declared object (whose type
+  // is checked when it is read, since C++ sets it after binding).
+  template <typename T>
+  EnvProperty<T> environment(const std::string& name) const {
+    const EnvironmentDescription& env = model_->environment();
+    int i = env.propertyIndex(name);
+    if (i < 0) fail("reads environment property '" + name + "', which the model does not declare");
+    if (env.properties()[i].type != ValueTypeOf<T>::value)
+      fail("environment property '" + name + "' is " + std::string(typeName(env.properties()[i].type)) +
+           ", not " + std::string(typeName(ValueTypeOf<T>::value)));
+    return {i};
+  }
+  template <typename T>
+  EnvObject<T> environmentObject(const std::string& name) const {
+    int i = model_->environment().objectIndex(name);
+    if (i < 0) fail("reads environment object '" + name + "', which the model does not declare");
+    return {i};
+  }
   MessageInput input(const std::string& graph) const;
   MessageOutput output(const std::string& graph) const;
   template <typename T>

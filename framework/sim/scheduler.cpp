@@ -13,7 +13,14 @@ namespace framework {
 void Simulation::initialise() {
   if (initialised_) return;
   initialised_ = true;
-  for (const auto& b : initBehaviours_) runBehaviour(b);
+  environment_->lock(true);
+  try {
+    for (const auto& b : initBehaviours_) runBehaviour(b);
+  } catch (...) {
+    environment_->lock(false);
+    throw;
+  }
+  environment_->lock(false);
   endOfStep(false);
   for (std::size_t g = 0; g < graphs_.size(); ++g) {
     if (model_->graphs()[g].topology() != GraphTopology::Custom) buildTopology(static_cast<int>(g));
@@ -26,9 +33,16 @@ void Simulation::initialise() {
 
 void Simulation::step() {
   if (!initialised_) initialise();
-  bindGraphs(false);  // agents added or custom edges edited since the last step
-  for (const auto& layer : layers_)
-    for (const auto& b : layer) runBehaviour(b);
+  bindGraphs(false);         // agents added or custom edges edited since the last step
+  environment_->lock(true);  // every agent of the step sees the same environment
+  try {
+    for (const auto& layer : layers_)
+      for (const auto& b : layer) runBehaviour(b);
+  } catch (...) {
+    environment_->lock(false);
+    throw;
+  }
+  environment_->lock(false);
   endOfStep(true);
   ++step_;
   for (const auto& observer : observers_) observer(*this);
@@ -94,11 +108,14 @@ void Simulation::endOfStep(bool inStep) {
     }
     std::vector<SensorEdit> edits;
     for (auto& s : scratch_->local) {
-      auto& e = s.sensorEdits[t];
-      edits.insert(edits.end(), e.begin(), e.end());
-      e.clear();
+      for (SensorEdit e : s.sensorEdits[t]) {
+        if (!e.clear) e.record = s.sensorRecords[t].data() + e.recordOffset;
+        edits.push_back(e);
+      }
+      s.sensorEdits[t].clear();
     }
     if (anyDead || !edits.empty()) pop.sensors().update(std::move(edits), anyDead ? &survivors : nullptr, 0);
+    for (auto& s : scratch_->local) s.sensorRecords[t].clear();
     for (std::size_t g = 0; g < graphs_.size(); ++g)
       if (model_->agentIndex(model_->graphs()[g].agentType()) == static_cast<int>(t))
         mailboxes_[g].remap(anyDead ? &survivors : nullptr, born[t]);

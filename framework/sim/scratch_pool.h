@@ -14,6 +14,7 @@ struct Simulation::ScratchPool {
           ThreadScratch s;
           s.outboxes.resize(graphs);
           s.sensorEdits.resize(types);
+          s.sensorRecords.resize(types);
           return s;
         }) {}
   tbb::enumerable_thread_specific<ThreadScratch> local;

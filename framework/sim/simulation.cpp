@@ -13,6 +13,7 @@ namespace framework {
 Simulation::Simulation(const ModelDescription& model, SimulationConfig config)
     : model_(std::make_unique<ModelDescription>(model)), config_(config) {
   model_->validate();
+  environment_ = std::make_unique<Environment>(model_->environment());
   setThreadCount(config.threads);
   for (const auto& a : model_->agents()) {
     populations_.emplace_back(a);

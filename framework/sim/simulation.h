@@ -26,6 +26,7 @@
 #include "framework/model/model_description.h"
 #include "framework/sim/step_scratch.h"
 #include "framework/storage/agent_population.h"
+#include "framework/storage/environment.h"
 
 namespace framework {
 
@@ -74,6 +75,11 @@ class Simulation {
   const Mailbox& mailbox(const std::string& name) const;
   void rebuildGraph(const std::string& name);  // recompute a kNN or chain topology now
 
+  // The model's environment: set properties and objects before or between steps (a set during
+  // a step throws); behaviours read it through handles.
+  Environment& environment() { return *environment_; }
+  const Environment& environment() const { return *environment_; }
+
   // A kd-tree over the current positions of an agent type (rebuilt when positions may have
   // changed, i.e. once per step at most); for queries between steps.
   const SpatialIndex& spatialIndex(const std::string& agentType);
@@ -105,6 +111,7 @@ class Simulation {
   SimulationConfig config_;
   std::unique_ptr<tbb::task_arena> arena_;
   AgentIdAllocator ids_;
+  std::unique_ptr<Environment> environment_;
   std::vector<AgentPopulation> populations_;
   std::vector<std::vector<std::uint8_t>> dead_;     // per type, per agent: death requested
   std::vector<std::vector<void*>> columnPointers_;  // per type, refreshed before each behaviour

@@ -25,8 +25,9 @@ struct PendingBirth {
 };
 
 struct ThreadScratch {
-  std::vector<Outbox> outboxes;                      // per message graph
-  std::vector<std::vector<SensorEdit>> sensorEdits;  // per agent type
+  std::vector<Outbox> outboxes;                       // per message graph
+  std::vector<std::vector<SensorEdit>> sensorEdits;   // per agent type
+  std::vector<std::vector<std::byte>> sensorRecords;  // per agent type: the added sensors' fields
   std::vector<PendingBirth> births;
 };
 

@@ -25,7 +25,8 @@ AgentPopulation::ColumnData makeColumn(ValueType t) {
 }
 }  // namespace
 
-AgentPopulation::AgentPopulation(const AgentDescription& description) : description_(&description) {
+AgentPopulation::AgentPopulation(const AgentDescription& description)
+    : description_(&description), sensors_(description.sensorKinds()) {
   for (const auto& v : description.variables()) columns_.push_back(makeColumn(v.type));
 }
 
@@ -100,6 +101,15 @@ std::size_t AgentPopulation::append(AgentId id) {
   }
   sensors_.appendAgents(1);
   return ids_.size() - 1;
+}
+
+std::size_t AgentPopulation::variableBytes() const {
+  std::size_t n = ids_.capacity() * sizeof(AgentId);
+  for (const auto& c : columns_)
+    std::visit(
+        [&](const auto& v) { n += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); },
+        c);
+  return n;
 }
 
 void AgentPopulation::reserve(std::size_t count) {

@@ -62,6 +62,11 @@ class AgentPopulation {
   SensorStore& sensors() { return sensors_; }
   const SensorStore& sensors() const { return sensors_; }
 
+  // Bytes allocated for the ids and the variable columns (capacities); sensors().bytes() for
+  // the sensors, bytes() for both.
+  std::size_t variableBytes() const;
+  std::size_t bytes() const { return variableBytes() + sensors_.bytes(); }
+
   // Appends an agent with default values; ids must increase. Returns its index.
   std::size_t append(AgentId id);
   void reserve(std::size_t count);

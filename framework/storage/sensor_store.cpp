@@ -5,17 +5,45 @@
 
 namespace framework {
 
+SensorStore::SensorStore(const std::vector<SensorKindDescription>& kinds) {
+  for (const auto& k : kinds)
+    tables_.push_back({k.name, RecordLayout("sensor kind '" + k.name + "'", k.fields), {}});
+}
+
+std::uint16_t SensorStore::kindIndex(const std::string& kind) const {
+  for (std::size_t k = 0; k < tables_.size(); ++k)
+    if (tables_[k].name == kind) return static_cast<std::uint16_t>(k);
+  throw std::out_of_range("SensorStore: no sensor kind '" + kind + "'");
+}
+
+void SensorStore::failKind(std::uint16_t kind, std::uint32_t sensor) const {
+  throw std::logic_error(
+      "SensorStore: sensor " + std::to_string(sensor) + " is of " + tables_[kinds_[sensor]].layout.owner() +
+      ", not of " + (kind < tables_.size() ? tables_[kind].layout.owner() : "kind #" + std::to_string(kind)));
+}
+
+Value SensorStore::get(std::uint32_t sensor, std::size_t field) const {
+  const KindTable& t = tables_[kinds_[sensor]];
+  return t.layout.get(t.records.data() + std::size_t{slots_[sensor]} * t.layout.recordSize(), field);
+}
+
 void SensorStore::appendAgents(std::size_t count) { offsets_.insert(offsets_.end(), count, offsets_.back()); }
 
-void SensorStore::add(std::uint32_t agent, std::uint16_t kind, Vec3 position, float value) {
+SensorWriter SensorStore::add(std::uint32_t agent, std::uint16_t kind, Vec3 position) {
   if (agent >= agentCount()) throw std::out_of_range("SensorStore::add: no such agent");
+  if (kind >= tables_.size()) throw std::out_of_range("SensorStore::add: no such sensor kind");
   for (std::size_t a = agent + 1; a < agentCount(); ++a)
     if (count(a) != 0) throw std::logic_error("SensorStore::add: later agents already carry sensors");
+  KindTable& t = tables_[kind];
+  const std::size_t size = t.layout.recordSize(), at = t.records.size();
   kinds_.push_back(kind);
   owners_.push_back(agent);
   positions_.push_back(position);
-  values_.push_back(value);
+  slots_.push_back(static_cast<std::uint32_t>(at / size));
+  t.records.resize(at + size);
+  t.layout.initialise(t.records.data() + at);
   for (std::size_t a = agent + 1; a < offsets_.size(); ++a) ++offsets_[a];
+  return SensorWriter(&t.records, at, kind);
 }
 
 void SensorStore::update(std::vector<SensorEdit> edits, const std::vector<std::uint32_t>* survivors,
@@ -27,62 +55,90 @@ void SensorStore::update(std::vector<SensorEdit> edits, const std::vector<std::u
   std::sort(edits.begin(), edits.end(), [](const SensorEdit& a, const SensorEdit& b) {
     return a.agent != b.agent ? a.agent < b.agent : a.sequence < b.sequence;
   });
+  const std::size_t kindCount = tables_.size();
+  // Room for everything that may survive, so that a step of additions allocates exactly once.
+  std::vector<std::size_t> added(kindCount, 0);
+  std::size_t additions = 0;
+  for (const SensorEdit& e : edits)
+    if (!e.clear) ++added[e.kind], ++additions;
   std::size_t oldAgents = agentCount();
   std::vector<std::uint16_t> kinds;
-  std::vector<std::uint32_t> owners;
+  std::vector<std::uint32_t> owners, slots;
   std::vector<Vec3> positions;
-  std::vector<float> values;
   std::vector<std::uint32_t> offsets{0};
-  kinds.reserve(kinds_.size());
-  owners.reserve(kinds_.size());
-  positions.reserve(kinds_.size());
-  values.reserve(kinds_.size());
+  std::vector<std::vector<std::byte>> records(kindCount);
+  kinds.reserve(kinds_.size() + additions);
+  owners.reserve(kinds_.size() + additions);
+  positions.reserve(kinds_.size() + additions);
+  slots.reserve(kinds_.size() + additions);
+  for (std::size_t k = 0; k < kindCount; ++k)
+    records[k].reserve(tables_[k].records.size() + added[k] * tables_[k].layout.recordSize());
   offsets.reserve((survivors ? survivors->size() : oldAgents) + born + 1);
 
+  auto append = [&](std::uint16_t kind, std::uint32_t owner, Vec3 position, const std::byte* record) {
+    const std::size_t size = tables_[kind].layout.recordSize();
+    kinds.push_back(kind);
+    owners.push_back(owner);
+    positions.push_back(position);
+    slots.push_back(static_cast<std::uint32_t>(records[kind].size() / size));
+    records[kind].insert(records[kind].end(), record, record + size);
+  };
+  std::vector<std::size_t> firstRecord(kindCount);  // per kind, where this agent's records start
   std::size_t e = 0, s = 0;
   for (std::uint32_t a = 0; a < oldAgents; ++a) {
     bool keep = !survivors || (s < survivors->size() && (*survivors)[s] == a);
     if (survivors && keep) ++s;
     std::size_t first = kinds.size();
+    for (std::size_t k = 0; k < kindCount; ++k) firstRecord[k] = records[k].size();
     std::uint32_t owner = static_cast<std::uint32_t>(offsets.size() - 1);
     if (keep)
       for (std::uint32_t j = begin(a); j < end(a); ++j) {
-        kinds.push_back(kinds_[j]);
-        owners.push_back(owner);
-        positions.push_back(positions_[j]);
-        values.push_back(values_[j]);
+        const KindTable& t = tables_[kinds_[j]];
+        append(kinds_[j], owner, positions_[j],
+               t.records.data() + std::size_t{slots_[j]} * t.layout.recordSize());
       }
     for (; e < edits.size() && edits[e].agent == a; ++e) {
       if (!keep) continue;  // a dead agent's edits die with it
       const SensorEdit& ed = edits[e];
       if (!ed.clear) {
-        kinds.push_back(ed.kind);
-        owners.push_back(owner);
-        positions.push_back(ed.position);
-        values.push_back(ed.value);
+        append(ed.kind, owner, ed.position, ed.record);
         continue;
       }
+      // A clear removes every sensor of the kind this agent has so far: the tail of that
+      // kind's table from where the agent started, so the other sensors keep their slots.
+      auto cleared = [&](std::uint16_t k) { return ed.kind == SensorEdit::kAllKinds || k == ed.kind; };
       std::size_t w = first;
       for (std::size_t r = first; r < kinds.size(); ++r)
-        if (!(ed.kind == SensorEdit::kAllKinds || kinds[r] == ed.kind)) {
+        if (!cleared(kinds[r])) {
           kinds[w] = kinds[r];
           positions[w] = positions[r];
-          values[w] = values[r];
+          slots[w] = slots[r];
           ++w;
         }
       kinds.resize(w);
       owners.resize(w);
       positions.resize(w);
-      values.resize(w);
+      slots.resize(w);
+      for (std::size_t k = 0; k < kindCount; ++k)
+        if (cleared(static_cast<std::uint16_t>(k))) records[k].resize(firstRecord[k]);
     }
     if (keep) offsets.push_back(static_cast<std::uint32_t>(kinds.size()));
   }
   kinds_ = std::move(kinds);
   owners_ = std::move(owners);
   positions_ = std::move(positions);
-  values_ = std::move(values);
+  slots_ = std::move(slots);
   offsets_ = std::move(offsets);
+  for (std::size_t k = 0; k < kindCount; ++k) tables_[k].records = std::move(records[k]);
   appendAgents(born);
+}
+
+std::size_t SensorStore::bytes() const {
+  std::size_t n = kinds_.capacity() * sizeof(std::uint16_t) + owners_.capacity() * sizeof(std::uint32_t) +
+                  positions_.capacity() * sizeof(Vec3) + slots_.capacity() * sizeof(std::uint32_t) +
+                  offsets_.capacity() * sizeof(std::uint32_t);
+  for (const KindTable& t : tables_) n += t.records.capacity();
+  return n;
 }
 
 }  // namespace framework

@@ -10,23 +10,6 @@
 
 namespace lighting {
 
-namespace {
-std::size_t agentRowBytes(const framework::AgentDescription& d) {
-  std::size_t row = sizeof(framework::AgentId);
-  for (const auto& v : d.variables()) row += framework::storageSize(v.type);
-  return row;
-}
-
-std::size_t graphBytes(const framework::MessageGraph& g) {
-  // The edge list plus the Boost CSR graph (out- and in-edges: target + weight each, and two
-  // offset arrays).
-  const std::size_t csrEdges = boost::num_edges(g.csr());
-  return g.edgeCount() * sizeof(framework::GraphEdge) +
-         2 * csrEdges * (sizeof(std::uint32_t) + sizeof(framework::EdgeWeight)) +
-         2 * (g.vertexCount() + 1) * sizeof(std::uint32_t);
-}
-}  // namespace
-
 void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
   skipped_.clear();
@@ -58,7 +41,6 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   auto tr = std::chrono::steady_clock::now();
   irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracle);
   refineSeconds_ = secondsSince(tr);
-  swarm_->releaseSideTables();  // the oracles hold what they need
 
   caustic_ = std::make_unique<PhotonMaps>();
   caustics_ = false;
@@ -129,16 +111,14 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
         {"occluded", s.occluded},
         {"answered_share", asked > 0 ? static_cast<double>(s.visible + s.occluded) / asked : 0.0}}},
       {"irradiance", {{"recomputed", i.recomputed}, {"interpolated", i.interpolated}}}};
-  const std::size_t sideBytes = swarm_->world().irradianceIndirect.size() * sizeof(Rgb) +
-                                swarm_->world().irradianceNormal.size() * sizeof(Vec3) +
-                                swarm_->world().penumbraBlocked.size();
-  stats["memory"]["ala_agents_bytes"] = pop.size() * agentRowBytes(pop.description()) +
-                                        swarm_->world().agents->bytes() + (shadow_ ? shadow_->bytes() : 0);
-  stats["memory"]["ala_sensors_bytes"] =
-      sensors.size() *
-          (sizeof(std::uint16_t) + sizeof(std::uint32_t) + sizeof(framework::Vec3) + sizeof(float)) +
-      sensors.offsets().size() * sizeof(std::uint32_t) + sideBytes + irradiance_->bytes();
-  stats["memory"]["ala_network_bytes"] = graphBytes(proximity) + graphBytes(paths);
+  // Counted by the containers themselves (capacities): the framework's stores and graphs, the
+  // agents' kd-tree and the oracles' own tables.
+  const framework::Simulation& sim = swarm_->simulation();
+  stats["memory"]["ala_agents_bytes"] =
+      pop.variableBytes() + swarm_->agentIndex()->bytes() + (shadow_ ? shadow_->bytes() : 0);
+  stats["memory"]["ala_sensors_bytes"] = sensors.bytes() + irradiance_->bytes();
+  stats["memory"]["ala_network_bytes"] = proximity.bytes() + paths.bytes() +
+                                         sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes();
   if (caustics_) stats["memory"]["caustic_map_bytes"] = caustic_->caustic().bytes();
   stats["time"]["cast_s"] = swarm_->castSeconds();
   stats["time"]["network_s"] = swarm_->networkSeconds();

@@ -3,22 +3,41 @@
 #include <cmath>
 #include <string>
 
+#include "framework/graph/spatial_index.h"
 #include "framework/sim/agent_context.h"
 #include "framework/sim/behaviour_setup.h"
 #include "lighting/ala/sensors.h"
 #include "lighting/ala/vec_bridge.h"
+#include "lighting/scene/scene.h"
 
 namespace lighting {
 
 namespace {
 enum class Kind { Penumbra, Irradiance, Geometry, Proximity };
 
+// The handles of one sensor kind's fields (only irradiance and penumbra carry more than a value).
+struct KindFields {
+  framework::SensorKindRef kind;
+  framework::SensorField<float> value;
+  framework::SensorField<framework::Vec3> indirect, normal;  // irradiance
+  framework::SensorField<std::uint8_t> blocked, samples;     // penumbra
+};
+
+// What the deployment reads from the model's environment.
+struct GoldMinerEnvironment {
+  framework::EnvObject<Scene> scene;
+  framework::EnvObject<framework::SpatialIndex> agents;
+  framework::EnvObject<std::vector<std::uint64_t>> castsPerLight;
+  framework::EnvProperty<float> proximityRadius;
+  framework::EnvProperty<double> proximityPerCast;
+};
+
 struct GoldMinerParameters {
   std::vector<Kind> kinds;
-  std::vector<framework::SensorKindRef> refs;
+  std::vector<KindFields> fields;
   double gamma0, epsilon, startDistance, cost, sigmaMax;
   int maxPerKind, maxSensors;
-  double penumbraMedian, geometryMedian, proximityPerCast;
+  double penumbraMedian, geometryMedian;
   int penumbraSamples, irradianceLightSamples, irradianceGatherRays;
   double geometryMinDistance;
 };
@@ -30,7 +49,7 @@ Kind kindOf(const std::string& name) {
   return Kind::Proximity;
 }
 
-framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr<AlaWorld> world) {
+framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
   namespace fj = framework::json;
   fj::Node p = s.parameters();
   GoldMinerParameters g;
@@ -40,7 +59,18 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr
     for (Kind seen : g.kinds)
       if (seen == kindOf(name)) k.fail("sensor kind '" + name + "' listed twice");
     g.kinds.push_back(kindOf(name));
-    g.refs.push_back(s.writeSensors(name));
+    KindFields f;
+    f.kind = s.writeSensors(name);
+    f.value = s.field<float>(f.kind, "value");
+    if (g.kinds.back() == Kind::Irradiance) {
+      f.indirect = s.field<framework::Vec3>(f.kind, "indirect");
+      f.normal = s.field<framework::Vec3>(f.kind, "normal");
+    }
+    if (g.kinds.back() == Kind::Penumbra) {
+      f.blocked = s.field<std::uint8_t>(f.kind, "blocked");
+      f.samples = s.field<std::uint8_t>(f.kind, "samples");
+    }
+    g.fields.push_back(f);
   }
   if (g.kinds.empty()) kinds.fail("expected at least one sensor kind");
   g.gamma0 = p.at("gamma0").positive();
@@ -53,22 +83,22 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr
   fj::Node median = p.at("median");
   g.penumbraMedian = median.at("penumbra").positive();
   g.geometryMedian = median.at("geometry").positive();
-  g.proximityPerCast = median.at("proximity_per_cast").positive();
   g.penumbraSamples = static_cast<int>(p.at("penumbra_light_samples").integerInRange(1, 64));
   g.irradianceLightSamples = static_cast<int>(p.at("irradiance_light_samples").integerInRange(1, 64));
   g.irradianceGatherRays = static_cast<int>(p.at("irradiance_gather_rays").integerInRange(0, 1024));
   g.geometryMinDistance = p.at("geometry_min_distance").positive();
-  world->maxPerKind = g.maxPerKind;
-  world->penumbraSamples = g.penumbraSamples;
-  world->proximityPerCast = g.proximityPerCast;
+  GoldMinerEnvironment env{
+      s.environmentObject<Scene>("scene"), s.environmentObject<framework::SpatialIndex>("agent_index"),
+      s.environmentObject<std::vector<std::uint64_t>>("casts_per_light"),
+      s.environment<float>("proximity_radius"), s.environment<double>("proximity_median_per_cast")};
 
   auto position = s.read<framework::Vec3>("position");
   auto normal = s.read<framework::Vec3>("normal");
   auto lightVar = s.read<std::int32_t>("light");
   auto deployed = s.write<std::int32_t>("sensors");
 
-  return [g, world, position, normal, lightVar, deployed](framework::AgentContext& a) {
-    const Scene& scene = *world->scene;
+  return [g, env, position, normal, lightVar, deployed](framework::AgentContext& a) {
+    const Scene& scene = a.get(env.scene);
     const float radius = scene.radius();
     const SensorSite agent{fromFramework(a.get(position)), normalize(fromFramework(a.get(normal)))};
     const int light = a.get(lightVar);
@@ -90,13 +120,15 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr
           continue;
         }
         float value = 0, median = 1;
-        const std::size_t slot = world->slot(a.index(), placed);
+        const KindFields& fields = g.fields[k];
+        framework::SensorWriter sensor = a.addSensor(fields.kind, toFramework(site.p));
         switch (kind) {
           case Kind::Penumbra: {
             PenumbraReading r = measurePenumbra(scene, site, light, g.penumbraSamples, rng);
             value = r.value;
             median = static_cast<float>(g.penumbraMedian);
-            world->penumbraBlocked[slot] = static_cast<std::uint8_t>(r.blocked);
+            sensor.set(fields.blocked, static_cast<std::uint8_t>(r.blocked))
+                .set(fields.samples, static_cast<std::uint8_t>(r.samples));
             break;
           }
           case Kind::Irradiance: {
@@ -105,8 +137,7 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr
             value = r.value;
             median = placed > 0 ? static_cast<float>(irradianceSum / placed) : value;
             irradianceSum += value;
-            world->irradianceIndirect[slot] = r.indirect;
-            world->irradianceNormal[slot] = site.n;
+            sensor.set(fields.indirect, toFramework(r.indirect)).set(fields.normal, toFramework(site.n));
             break;
           }
           case Kind::Geometry:
@@ -115,16 +146,17 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr
             median = static_cast<float>(g.geometryMedian);
             break;
           case Kind::Proximity: {
-            value = measureProximity(*world->agents, site.p, world->proximityRadius);
-            std::uint64_t cast = light >= 0 ? world->castPerLight[static_cast<std::size_t>(light)] : 0;
-            median = static_cast<float>(static_cast<double>(cast) * g.proximityPerCast);
+            value = measureProximity(a.get(env.agents), site.p, a.get(env.proximityRadius));
+            const auto& casts = a.get(env.castsPerLight);
+            std::uint64_t cast = light >= 0 ? casts[static_cast<std::size_t>(light)] : 0;
+            median = static_cast<float>(static_cast<double>(cast) * a.get(env.proximityPerCast));
             break;
           }
         }
+        sensor.set(fields.value, value);
         float sigma = coefficientOfInterest(value, median, static_cast<float>(g.sigmaMax));
         sumSigma += sigma;
         gamma += sigma - sumSigma / 10.0 - g.cost;  // Alg. 1, with the cost per sensor
-        a.addSensor(g.refs[k], toFramework(site.p), value);
         ++placed;
         ++total;
       }
@@ -134,21 +166,14 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s, std::shared_ptr
 }
 }  // namespace
 
-void AlaWorld::resize(std::size_t agentCount) {
-  std::size_t n = agentCount * static_cast<std::size_t>(maxPerKind);
-  irradianceIndirect.assign(n, Rgb(0.0f));
-  irradianceNormal.assign(n, Vec3(0.0f));
-  penumbraBlocked.assign(n, 0);
-}
-
 float coefficientOfInterest(float value, float median, float sigmaMax) {
   if (!std::isfinite(value)) return sigmaMax;
   if (std::fabs(median) <= 1e-12f) return std::fabs(value) <= 1e-12f ? 0.0f : sigmaMax;
   return std::min(sigmaMax, std::fabs(value - median) / std::fabs(median));
 }
 
-void registerAlaBehaviours(framework::BehaviourRegistry& registry, std::shared_ptr<AlaWorld> world) {
-  registry.add("ala.gold_miner", [world](framework::BehaviourSetup& s) { return goldMiner(s, world); });
+void registerAlaBehaviours(framework::BehaviourRegistry& registry) {
+  registry.add("ala.gold_miner", goldMiner);
 }
 
 }  // namespace lighting

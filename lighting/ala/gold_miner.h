@@ -1,6 +1,6 @@
 #pragma once
-// The gold miner (paper 4.3, Algorithm 1) as the framework behaviour "ala.gold_miner", and
-// the world it senses (the scene and the cast agents, which the framework never sees).
+// The gold miner (paper 4.3, Algorithm 1) as the framework behaviour "ala.gold_miner"; what it
+// senses (the scene, the cast agents) comes through the model's environment.
 //
 // Algorithm 1 as printed starts with gamma = 0 and loops while gamma > 0, so it never deploys
 // a sensor. Our reading, for each sensor kind in `kinds` order:
@@ -24,40 +24,20 @@
 // value is not also ~0, else 0. Distances are in scene radii. Every parameter is required and
 // read strictly from the model file (lighting/ala/ala_model.json).
 
-#include <memory>
+#include <cstdint>
 #include <vector>
 
-#include "framework/graph/spatial_index.h"
 #include "framework/model/behaviour_registry.h"
-#include "lighting/scene/scene.h"
 
 namespace lighting {
 
-// What the deployment senses and where it leaves what a float sensor value cannot hold.
-struct AlaWorld {
-  const Scene* scene = nullptr;
-  std::shared_ptr<framework::SpatialIndex> agents;  // positions of all cast agents
-  std::vector<std::uint64_t> castPerLight;
-  float proximityRadius = 0;  // world units (see AlaSwarm: uniform density reads the median)
-
-  // Set by the gold miner's factory from its parameters.
-  int maxPerKind = 0;
-  int penumbraSamples = 0;
-  double proximityPerCast = 0.01;
-
-  // Side tables, slot = agent index * maxPerKind + ordinal of the sensor within its kind
-  // (sensors of one agent and kind are stored in the order they were added).
-  std::vector<Rgb> irradianceIndirect;        // one-bounce indirect irradiance of each irradiance sensor
-  std::vector<Vec3> irradianceNormal;         // its surface normal
-  std::vector<std::uint8_t> penumbraBlocked;  // light samples of a penumbra sensor that met a surface
-  void resize(std::size_t agentCount);
-  std::size_t slot(std::size_t agent, int ordinal) const {
-    return agent * static_cast<std::size_t>(maxPerKind) + static_cast<std::size_t>(ordinal);
-  }
-};
-
-// Registers "ala.gold_miner" bound to `world` (which must outlive the simulation).
-void registerAlaBehaviours(framework::BehaviourRegistry& registry, std::shared_ptr<AlaWorld> world);
+// Registers "ala.gold_miner". It reads the model's environment (lighting/ala/ala_model.json):
+// objects `scene` (lighting::Scene), `agent_index` (framework::SpatialIndex over every cast
+// agent), `casts_per_light` (std::vector<std::uint64_t>), properties `proximity_radius`
+// (float, world units) and `proximity_median_per_cast` (double); and it writes the sensor
+// fields: every kind's `value`, irradiance `indirect` (RGB) and `normal`, penumbra `blocked`
+// and `samples` (light samples that met a surface, of how many).
+void registerAlaBehaviours(framework::BehaviourRegistry& registry);
 
 // The coefficient of interest sigma = |value - median| / median, guarded, at most sigmaMax.
 float coefficientOfInterest(float value, float median, float sigmaMax);

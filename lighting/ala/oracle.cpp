@@ -52,12 +52,13 @@ Vec3 sideFacing(const Light& light, const SurfaceHit& hit) {
 AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings)
     : scene_(scene),
       settings_(settings),
-      agents_(swarm.world().agents),
+      agents_(swarm.agentIndex()),
       radius_(settings.shadowRadius * scene.radius()) {
   const framework::AgentPopulation& pop = swarm.agents();
   const framework::SensorStore& sensors = pop.sensors();
-  const AlaWorld& world = swarm.world();
-  const int penumbra = pop.description().sensorKindIndex("penumbra");
+  const auto value = sensors.field<float>("penumbra", "value");
+  const auto blockedSamples = sensors.field<std::uint8_t>("penumbra", "blocked");
+  const auto samples = sensors.field<std::uint8_t>("penumbra", "samples");
   auto position = pop.column<framework::Vec3>("position");
   auto normal = pop.column<framework::Vec3>("normal");
   auto light = pop.column<std::int32_t>("light");
@@ -72,11 +73,12 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
     double sum = 0;
     int ordinal = 0, unblocked = 0, blocked = 0;
     for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
-      if (sensors.kinds()[s] != penumbra) continue;
-      sum += sensors.values()[s];
-      int b = world.penumbraBlocked[world.slot(i, ordinal++)];
+      if (sensors.kinds()[s] != value.kind) continue;
+      ++ordinal;
+      sum += sensors.get(value, s);
+      int b = sensors.get(blockedSamples, s);
       if (b == 0) ++unblocked;
-      if (b == world.penumbraSamples) ++blocked;
+      if (b == sensors.get(samples, s)) ++blocked;
     }
     v.yes = sum - settings_.penumbraMedian > 0;
     v.state = ordinal == 0 ? 1 : unblocked == ordinal ? 0 : blocked == ordinal ? 2 : 1;
@@ -155,18 +157,16 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
     : scene_(scene), settings_(settings) {
   const framework::AgentPopulation& pop = swarm.agents();
   const framework::SensorStore& sensors = pop.sensors();
-  const AlaWorld& world = swarm.world();
-  const int irradiance = pop.description().sensorKindIndex("irradiance");
+  const auto indirect = sensors.field<framework::Vec3>("irradiance", "indirect");
+  const auto normal = sensors.field<framework::Vec3>("irradiance", "normal");
   std::vector<framework::Vec3> points;
   std::vector<framework::AgentId> ids;
   for (std::size_t i = 0; i < pop.size(); ++i) {
-    int ordinal = 0;
     for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
-      if (sensors.kinds()[s] != irradiance) continue;
-      std::size_t slot = world.slot(i, ordinal++);
+      if (sensors.kinds()[s] != indirect.kind) continue;
       positions_.push_back(fromFramework(sensors.positions()[s]));
-      normals_.push_back(world.irradianceNormal[slot]);
-      indirect_.push_back(world.irradianceIndirect[slot]);
+      normals_.push_back(fromFramework(sensors.get(normal, s)));
+      indirect_.push_back(fromFramework(sensors.get(indirect, s)));
       points.push_back(sensors.positions()[s]);
       ids.push_back(framework::AgentId(s));  // sensor index: a stable tie-break
     }

@@ -79,7 +79,7 @@ class AlaShadowOracle : public ShadowOracle {
   };
   const Scene& scene_;
   AlaOracleSettings settings_;
-  std::shared_ptr<framework::SpatialIndex> agents_;
+  std::shared_ptr<const framework::SpatialIndex> agents_;
   std::vector<Voter> voters_;
   std::vector<std::uint32_t> offsets_, neighbours_;  // the proximity network, by population index
   float radius_ = 0;

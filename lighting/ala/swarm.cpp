@@ -26,13 +26,10 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   cast_ = castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
 
-  world_ = std::make_shared<AlaWorld>();
-  world_->scene = &scene;
-  world_->castPerLight = cast_.castPerLight;
   framework::BehaviourRegistry registry;
-  registerAlaBehaviours(registry, world_);
-  framework::ModelDescription model =
-      framework::loadModelFile(o.modelFile.empty() ? defaultAlaModelFile() : o.modelFile, registry);
+  registerAlaBehaviours(registry);
+  const std::string modelFile = o.modelFile.empty() ? defaultAlaModelFile() : o.modelFile;
+  framework::ModelDescription model = framework::loadModelFile(modelFile, registry);
   sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
   sim_->addAgents("Agent", n);
   framework::AgentPopulation& pop = sim_->population("Agent");
@@ -51,20 +48,30 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
     crossings[i] = a.crossings;
     distance[i] = a.lightDistance;
   }
+  // What the gold miner senses, through the model's environment. The scene outlives the
+  // swarm (the caller owns it), so the environment holds it without owning it.
+  framework::Environment& env = sim_->environment();
+  env.setObject<Scene>("scene", std::shared_ptr<const Scene>(&scene, [](const Scene*) {}));
+  env.setObject<std::vector<std::uint64_t>>(
+      "casts_per_light", std::make_shared<const std::vector<std::uint64_t>>(cast_.castPerLight));
   // Our own index over the agents (the simulation's cached one is rebuilt when it initialises).
-  world_->agents = std::make_shared<framework::SpatialIndex>();
-  world_->agents->build(std::span<const framework::Vec3>(position.data(), n), pop.ids());
+  auto agents = std::make_shared<framework::SpatialIndex>();
+  agents->build(std::span<const framework::Vec3>(position.data(), n), pop.ids());
+  agentIndex_ = agents;
+  env.setObject<framework::SpatialIndex>("agent_index", agentIndex_);
   // Proximity sensors count the agents within a radius chosen so that agents spread uniformly
   // over the scene's surfaces read the median of Table 1 (agents cast per light / 100):
   // pi r^2 (stored agents / area) = median.
+  const double perCast = env.get<double>("proximity_median_per_cast");
+  if (!(perCast > 0))
+    throw framework::ModelError(modelFile + ": environment property 'proximity_median_per_cast' must be > 0");
   double area = surfaceArea(scene);
   double perLight = scene.lights.empty() ? 0.0 : static_cast<double>(cast_.cast) / scene.lights.size();
-  double median = world_->proximityPerCast * perLight;
-  world_->proximityRadius =
-      n > 0 && area > 0 ? static_cast<float>(std::sqrt(median * area / (kPi * static_cast<double>(n))))
-                        : 0.0f;
-  world_->proximityRadius = std::min(world_->proximityRadius, 0.25f * scene.radius());
-  world_->resize(n);
+  double median = perCast * perLight;
+  float proximityRadius = n > 0 && area > 0
+                              ? static_cast<float>(std::sqrt(median * area / (kPi * static_cast<double>(n))))
+                              : 0.0f;
+  env.set<float>("proximity_radius", std::min(proximityRadius, 0.25f * scene.radius()));
   castSeconds_ = secondsSince(t0);
 
   auto t1 = std::chrono::steady_clock::now();
@@ -74,12 +81,6 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   auto t2 = std::chrono::steady_clock::now();
   sim_->step();
   deploySeconds_ = secondsSince(t2);
-}
-
-void AlaSwarm::releaseSideTables() {
-  world_->irradianceIndirect = {};
-  world_->irradianceNormal = {};
-  world_->penumbraBlocked = {};
 }
 
 }  // namespace lighting

@@ -42,18 +42,17 @@ class AlaSwarm {
   framework::Simulation& simulation() { return *sim_; }
   const framework::Simulation& simulation() const { return *sim_; }
   const framework::AgentPopulation& agents() const { return sim_->population("Agent"); }
-  const AlaWorld& world() const { return *world_; }
   const CastResult& cast() const { return cast_; }
-  // The side tables of the deployment (irradiance RGB and normals, blocked penumbra samples)
-  // are only read when the oracles are built; this frees them.
-  void releaseSideTables();
+  // The kd-tree over every cast agent (the environment's `agent_index`), shared with the
+  // shadow oracle.
+  std::shared_ptr<const framework::SpatialIndex> agentIndex() const { return agentIndex_; }
 
   double castSeconds() const { return castSeconds_; }
   double networkSeconds() const { return networkSeconds_; }
   double deploySeconds() const { return deploySeconds_; }
 
  private:
-  std::shared_ptr<AlaWorld> world_;
+  std::shared_ptr<const framework::SpatialIndex> agentIndex_;
   std::unique_ptr<framework::Simulation> sim_;
   CastResult cast_;
   double castSeconds_ = 0, networkSeconds_ = 0, deploySeconds_ = 0;

@@ -91,13 +91,13 @@ nlohmann::json luddFigures(const lighting::Scene& scene, const lighting::AlaInte
                            const lighting::PhotonMapper& pm) {
   const auto& agents = ala.swarm().agents();
   const auto& sensors = agents.sensors();
-  const int kind = agents.description().sensorKindIndex("irradiance");
+  const auto value = sensors.field<float>("irradiance", "value");
   std::vector<framework::Vec3> alaPoints;
   std::vector<double> alaValues;
   for (std::size_t s = 0; s < sensors.size(); ++s)
-    if (sensors.kinds()[s] == kind) {
+    if (sensors.kinds()[s] == value.kind) {
       alaPoints.push_back(sensors.positions()[s]);
-      alaValues.push_back(sensors.values()[s]);
+      alaValues.push_back(sensors.get(value, static_cast<std::uint32_t>(s)));
     }
   std::vector<framework::Vec3> pmPoints;
   std::vector<double> pmValues;

@@ -49,6 +49,7 @@ inline BehaviourRegistry cellRegistry() {
     auto energy = s.write<float>("energy");
     auto generation = s.write<std::int32_t>("generation");
     auto probe = s.writeSensors("probe");
+    auto probeValue = s.field<float>(probe, "value");
     auto child = s.birth("Cell");
     return AgentFunction([=](AgentContext& a) {
       CounterRng rng = a.random();
@@ -56,7 +57,7 @@ inline BehaviourRegistry cellRegistry() {
       Vec3 step(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f);
       a.set(pos, x + step * 0.02f);
       if (a.step() % 10 == 0) a.clearSensors(probe);
-      a.addSensor(probe, x, a.get(energy));
+      a.addSensor(probe, x).set(probeValue, a.get(energy));
       double u = rng.nextDouble();
       if (u < p) {
         a.die();

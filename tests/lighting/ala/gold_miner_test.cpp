@@ -6,9 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "lighting/app/registry.h"
 #include "framework/core/strict_json.h"
 #include "lighting/ala/swarm.h"
+#include "lighting/ala/vec_bridge.h"
+#include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
 
 namespace {
@@ -37,6 +38,9 @@ TEST(AlaGoldMiner, TerminatesWithinItsBoundsOnTheCornellBox) {
   const auto& sensors = pop.sensors();
   ASSERT_GT(pop.size(), 2000u);  // the box is open at the front: some rays leave it
   auto deployed = pop.column<std::int32_t>("sensors");
+  const char* kindNames[4] = {"penumbra", "irradiance", "geometry", "proximity"};
+  framework::SensorField<float> value[4];
+  for (int k = 0; k < 4; ++k) value[k] = sensors.field<float>(kindNames[k], "value");
   std::size_t total = 0;
   int most = 0;
   std::size_t kindTotals[4] = {0, 0, 0, 0};
@@ -46,7 +50,7 @@ TEST(AlaGoldMiner, TerminatesWithinItsBoundsOnTheCornellBox) {
     for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
       ++perKind[sensors.kinds()[s]];
       ++kindTotals[sensors.kinds()[s]];
-      kindValues[sensors.kinds()[s]] += sensors.values()[s];
+      kindValues[sensors.kinds()[s]] += sensors.get(value[sensors.kinds()[s]], s);
     }
     for (int k = 0; k < 4; ++k) EXPECT_LE(perKind[k], 6);
     EXPECT_LE(sensors.count(i), 20u);
@@ -61,12 +65,59 @@ TEST(AlaGoldMiner, TerminatesWithinItsBoundsOnTheCornellBox) {
   EXPECT_LT(mean, 19.0);
   EXPECT_GE(most, 15);
   // Every sensor value is finite (the guards hold).
-  for (float v : sensors.values()) EXPECT_TRUE(std::isfinite(v));
+  for (std::uint32_t s = 0; s < sensors.size(); ++s)
+    EXPECT_TRUE(std::isfinite(sensors.get(value[sensors.kinds()[s]], s)));
   std::cout << "agents " << pop.size() << ", sensors " << total << ", mean " << mean
             << "; per kind (count, mean value):";
   for (int k = 0; k < 4; ++k)
     std::cout << " " << kindTotals[k] << " " << kindValues[k] / std::max<std::size_t>(1, kindTotals[k]);
   std::cout << "\n";
+}
+
+TEST(AlaGoldMiner, SensorFieldsHoldWhatTheOraclesRead) {
+  lighting::AlaSwarm swarm;
+  lighting::AlaSwarmOptions o;
+  o.agents = 2000;
+  o.seed = 4;
+  o.threads = 2;
+  swarm.build(cornell(), o);
+  const auto& sensors = swarm.agents().sensors();
+  const auto value = sensors.field<float>("penumbra", "value");
+  const auto blocked = sensors.field<std::uint8_t>("penumbra", "blocked");
+  const auto samples = sensors.field<std::uint8_t>("penumbra", "samples");
+  const auto irradiance = sensors.field<float>("irradiance", "value");
+  const auto indirect = sensors.field<framework::Vec3>("irradiance", "indirect");
+  const auto normal = sensors.field<framework::Vec3>("irradiance", "normal");
+  std::size_t penumbra = 0, open = 0, shut = 0, lit = 0;
+  for (std::uint32_t s = 0; s < sensors.size(); ++s) {
+    if (sensors.kinds()[s] == value.kind) {
+      ++penumbra;
+      ASSERT_EQ(sensors.get(samples, s), 4);  // penumbra_light_samples in ala_model.json
+      ASSERT_LE(sensors.get(blocked, s), 4);
+      // No sample met a surface: no crossing, so the reading is exactly 0; and the converse.
+      ASSERT_EQ(sensors.get(blocked, s) == 0, sensors.get(value, s) == 0.0f) << s;
+      open += sensors.get(blocked, s) == 0;
+      shut += sensors.get(blocked, s) == 4;
+    } else if (sensors.kinds()[s] == indirect.kind) {
+      lighting::Vec3 n = lighting::fromFramework(sensors.get(normal, s));
+      ASSERT_NEAR(lighting::length(n), 1.0f, 1e-5f);
+      lighting::Rgb e = lighting::fromFramework(sensors.get(indirect, s));
+      ASSERT_TRUE(lighting::isFinite(e));
+      // value = luminance(direct + indirect), the direct part >= 0.
+      ASSERT_LE(lighting::luminance(e), sensors.get(irradiance, s) * (1 + 1e-5f) + 1e-6f);
+      lit += lighting::luminance(e) > 0;
+    }
+  }
+  EXPECT_EQ(penumbra, sensors.sizeOfKind(value.kind));
+  EXPECT_GT(open, penumbra / 2);  // most of the box is lit
+  EXPECT_GT(shut, 0u);            // under the blocks, fully shadowed sensors
+  EXPECT_GT(lit, sensors.sizeOfKind(indirect.kind) * 9 / 10);
+  // The environment the deployment read: the radius the swarm computed, shared index.
+  const auto& env = swarm.simulation().environment();
+  EXPECT_GT(env.get<float>("proximity_radius"), 0.0f);
+  EXPECT_LE(env.get<float>("proximity_radius"), 0.25f * cornell().radius());
+  EXPECT_EQ(&env.object<framework::SpatialIndex>("agent_index"), swarm.agentIndex().get());
+  EXPECT_EQ(&env.object<lighting::Scene>("scene"), &cornell());
 }
 
 TEST(AlaGoldMiner, ATypoInAParameterIsAnErrorNamingItsPath) {
