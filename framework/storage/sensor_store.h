@@ -99,7 +99,7 @@ class SensorStore {
   }
   template <typename T>
   void set(SensorField<T> f, std::uint32_t sensor, T value) {
-    storeField(const_cast<std::byte*>(recordOf(f.kind, sensor)) + f.offset, value);
+    storeField(recordOf(f.kind, sensor) + f.offset, value);
   }
   Value get(std::uint32_t sensor, std::size_t field) const;  // any field, by index (exports)
 
@@ -124,6 +124,11 @@ class SensorStore {
   const std::byte* recordOf(std::uint16_t kind, std::uint32_t sensor) const {
     if (kinds_[sensor] != kind) failKind(kind, sensor);
     const KindTable& t = tables_[kind];
+    return t.records.data() + std::size_t{slots_[sensor]} * t.layout.recordSize();
+  }
+  std::byte* recordOf(std::uint16_t kind, std::uint32_t sensor) {
+    if (kinds_[sensor] != kind) failKind(kind, sensor);
+    KindTable& t = tables_[kind];
     return t.records.data() + std::size_t{slots_[sensor]} * t.layout.recordSize();
   }
   [[noreturn]] void failKind(std::uint16_t kind, std::uint32_t sensor) const;
