@@ -79,7 +79,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     if (!caustics_)
       skipped_.emplace_back("caustic_map", "no photon reached a diffuse surface through mirrors or glass");
     PhotonMapSettings ps;
-    caustic_->build(std::move(traced), ps, scene.radius(), false);
+    caustic_->build(std::move(traced), ps, scene, false);
     causticSeconds_ = secondsSince(t0);
   }
 }

@@ -8,6 +8,7 @@
 #include "lighting/ala/sensors.h"
 #include "lighting/ala/vec_bridge.h"
 #include "lighting/core/sampling.h"
+#include "lighting/photon/same_surface.h"
 
 namespace lighting {
 
@@ -115,11 +116,20 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   const float r2 = radius_ * radius_;
   int votes = 0, yes = 0;
   bool allLit = true, allShadowed = true;
+  // Voters on the query's surface only (normal, and the disc of same_surface.h); an agent of
+  // another surface within the radius that does not lie behind the query's plane is evidence
+  // of an obstacle (a wall on this floor, with lit agents coplanar beyond it): trace.
+  const SurfaceQuery q = surfaceQuery(hit.p, side, radius_, kSameSurfaceCos);
+  bool evidence = false;
   auto consider = [&](std::uint32_t i) {
     const Voter& v = voters_[i];
-    if (v.light != light || dot(v.normal, side) <= kSameSurfaceCos) return;
     Vec3 d = v.position - hit.p;
     if (dot(d, d) > r2) return;
+    if (!onSameSurface(q, v.position, v.normal)) {
+      evidence = evidence || isObstacleEvidence(q, v.position, v.normal);
+      return;
+    }
+    if (v.light != light) return;
     ++votes;
     if (v.yes) ++yes;
     if (!(v.crossings == 0 && v.state == 0)) allLit = false;
@@ -127,7 +137,7 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   };
   consider(closest);
   for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
-  if (votes < settings_.shadowMinAgents) return unknown();
+  if (evidence || votes < settings_.shadowMinAgents) return unknown();
   if (2 * yes >= votes) return unknown();  // the median answer is YES: trace
   if (allLit) {
     ++count.visible;
@@ -199,8 +209,19 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   double weights = 0, distances = 0;
   int used = 0;
   const float floor = 1e-4f * scene_.radius();
+  // Sensors of the query's surface only: facing its way and within the disc of
+  // same_surface.h (radius: the farthest of the nearest sensors), so neither a sensor behind
+  // the tangent plane nor one on a table top above a floor serves. A sensor that fails the
+  // test without lying behind the plane is evidence of another surface within the radius (a
+  // wall on this floor: the sensors beyond it are coplanar with the query and would pass):
+  // then refuse, and the caller recomputes with rays.
+  if (near.empty()) return false;
+  const SurfaceQuery q =
+      surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
+  for (const auto& nb : near)
+    if (isObstacleEvidence(q, positions_[nb.index], normals_[nb.index])) return false;
   for (const auto& nb : near) {
-    if (dot(normals_[nb.index], n) < settings_.irradianceNormalCos) continue;
+    if (!onSameSurface(q, positions_[nb.index], normals_[nb.index])) continue;
     float d = std::sqrt(nb.distance2);
     float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
     sum += indirect_[nb.index] * w;

@@ -5,6 +5,7 @@
 
 #include "lighting/ala/vec_bridge.h"
 #include "lighting/core/sampling.h"
+#include "lighting/photon/same_surface.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {
@@ -27,6 +28,13 @@ bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangen
   }
   // Lift above the surface, walk along it, then look down: the surface must continue there.
   const float lift = 0.25f * distance + scene.offsetFor(agent.p);
+  // The lift itself must be free: under a table top lower than the lift, the walk would start
+  // above it and the sensor land on the lit top face, serving the floor below it.
+  Ray up;
+  up.origin = agent.p + agent.n * scene.offsetFor(agent.p);
+  up.direction = agent.n;
+  up.tMax = lift;
+  if (scene.occluded(up)) return false;
   Ray walk;
   walk.origin = agent.p + agent.n * lift;
   walk.direction = tangent;
@@ -40,6 +48,9 @@ bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangen
   if (!scene.intersect(down, hit) || hit.light >= 0) return false;
   Vec3 n = dot(hit.ng, agent.n) >= 0 ? hit.ns : -hit.ns;
   if (dot(n, agent.n) < kSameSurfaceCos) return false;
+  // And on the agent's surface: within the disc of same_surface.h around its tangent plane.
+  if (std::fabs(dot(hit.p - agent.p, agent.n)) > kDiscThickness * distance + scene.offsetFor(agent.p))
+    return false;
   out = {hit.p, n};
   return true;
 }

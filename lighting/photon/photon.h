@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "lighting/core/math.h"
+#include "lighting/photon/same_surface.h"
 
 namespace lighting {
 
@@ -28,10 +29,15 @@ struct ShadowPhoton {
 
 // A radiance photon (Christensen 1999): the irradiance precomputed at a subset of the photon
 // positions, looked up by nearest neighbour at final-gather hits.
+// `reach` is the radius of its density estimate: it serves gather hits no farther than that,
+// and only inside `free` (the obstacles around it, probed where its neighbourhood showed
+// another surface; see same_surface.h).
 struct RadiancePhoton {
   Vec3 position;
   Vec3 normal;
   Rgb irradiance;
+  float reach = 0;
+  FreeDisc free = FreeDisc::open();
 };
 
 }  // namespace lighting

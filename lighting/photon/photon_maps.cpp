@@ -14,12 +14,16 @@ constexpr int kRadianceLookup = 8;
 thread_local std::vector<Neighbour> tlsNeighbours;
 }  // namespace
 
-void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, float sceneRadius, bool radiancePhotons) {
+void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, const Scene& scene,
+                       bool radiancePhotons) {
   settings_ = s;
+  scene_ = &scene;
+  const float sceneRadius = scene.radius();
   causticRadius_ = s.causticRadius * sceneRadius;
   irradianceRadius_ = s.irradianceRadius * sceneRadius;
   guideRadius_ = s.guideRadius * sceneRadius;
   shadowRadius_ = s.shadowRadius * sceneRadius;
+  probeRays_ = 0;
 
   std::vector<RadiancePhoton> radiance;
   if (radiancePhotons) {
@@ -36,19 +40,36 @@ void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, float s
     const auto& photons = union_.records();
     const std::size_t stride = static_cast<std::size_t>(s.radianceStride);
     radiance.resize((photons.size() + stride - 1) / stride);
+    std::vector<std::uint64_t> probes(radiance.size(), 0);
     const float maxR2 = irradianceRadius_ * irradianceRadius_;
     tbb::parallel_for(std::size_t{0}, radiance.size(), [&](std::size_t i) {
       const Photon& at = photons[i * stride];
       std::vector<Neighbour>& nb = tlsNeighbours;
       union_.knn(at.position, s.irradiancePhotons, maxR2, nb);
-      Rgb sum(0.0f);
-      for (const Neighbour& q : nb) {
-        const Photon& p = photons[q.index];
-        if (dot(p.normal, at.normal) > kSameSurfaceCos) sum += p.power;
-      }
       float r2 = static_cast<int>(nb.size()) == s.irradiancePhotons ? nb.back().distance2 : maxR2;
-      radiance[i] = {at.position, at.normal, r2 > 0 ? sum / (kPi * r2) : Rgb(0.0f)};
+      const float r = std::sqrt(r2);
+      // Only photons of this surface (disc, same side, arrived from this side) count; where
+      // another surface shows within r, the free disc is probed and the photons beyond an
+      // obstacle (the far side of a wall standing on this floor) are left out too.
+      const SurfaceQuery q = surfaceQuery(at.position, at.normal, r, kSameSurfaceCos);
+      FreeDisc free = FreeDisc::open();
+      for (const Neighbour& n : nb) {
+        const Photon& p = photons[n.index];
+        if (isObstacleEvidence(q, p.position, p.normal)) {
+          free = probeFreeDisc(scene, at.position, at.normal, r, &probes[i]);
+          break;
+        }
+      }
+      Rgb sum(0.0f);
+      for (const Neighbour& n : nb) {
+        const Photon& p = photons[n.index];
+        if (onSameSurface(q, p.position, p.normal) && dot(p.wi, at.normal) > 0 &&
+            free.allows(at.normal, p.position - at.position, r))
+          sum += p.power;
+      }
+      radiance[i] = {at.position, at.normal, r2 > 0 ? sum / (kPi * r2) : Rgb(0.0f), r, free};
     });
+    for (std::uint64_t n : probes) probeRays_ += n;
   }
   // FLANN builds a tree on one thread; the five trees are independent.
   tbb::parallel_invoke(
@@ -68,10 +89,22 @@ Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo)
   if (!(r > 0)) return Rgb(0.0f);
   // Cone filter (Jensen 2001, 7.1.1): w = 1 - d / (k r), normalised by 1 - 2 / (3k).
   const float k = settings_.coneFilterK;
+  // Same surface, arrived from this side, and (where another surface shows within r) inside
+  // the free disc probed here: a caustic on the other side of a thin wall stays there.
+  const SurfaceQuery sq = surfaceQuery(p, n, r, kSameSurfaceCos);
+  bool evidence = false, any = false;
+  for (const Neighbour& q : nb) {
+    const Photon& ph = caustic_.records()[q.index];
+    evidence = evidence || isObstacleEvidence(sq, ph.position, ph.normal);
+    any = any || (onSameSurface(sq, ph.position, ph.normal) && dot(ph.wi, n) > 0);
+  }
+  if (!any) return Rgb(0.0f);
+  const FreeDisc free = evidence && scene_ ? probeFreeDisc(*scene_, p, n, r) : FreeDisc::open();
   Rgb sum(0.0f);
   for (const Neighbour& q : nb) {
     const Photon& ph = caustic_.records()[q.index];
-    if (dot(ph.normal, n) <= kSameSurfaceCos) continue;
+    if (!onSameSurface(sq, ph.position, ph.normal) || !(dot(ph.wi, n) > 0)) continue;
+    if (!free.allows(n, ph.position - p, r)) continue;
     sum += ph.power * (1.0f - std::sqrt(q.distance2) / (k * r));
   }
   Rgb E = sum / ((1.0f - 2.0f / (3.0f * k)) * kPi * r2);
@@ -84,7 +117,13 @@ Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
   radiance_.knn(p, kRadianceLookup, irradianceRadius_ * irradianceRadius_, nb);
   for (const Neighbour& q : nb) {
     const RadiancePhoton& rp = radiance_.records()[q.index];
-    if (dot(rp.normal, n) >= settings_.radianceNormalCos) return rp.irradiance;
+    // A radiance photon knows the disc of its own estimate: it serves a point of its surface
+    // (normal, disc) within that radius and inside its free polygon, never across a wall.
+    if (dot(rp.normal, n) < settings_.radianceNormalCos || q.distance2 > rp.reach * rp.reach) continue;
+    const Vec3 offset = p - rp.position;
+    if (std::fabs(dot(offset, rp.normal)) > kDiscThickness * rp.reach) continue;
+    if (!rp.free.allows(rp.normal, offset, rp.reach)) continue;
+    return rp.irradiance;
   }
   return Rgb(0.0f);
 }
@@ -96,9 +135,12 @@ bool PhotonMaps::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells
   std::vector<Neighbour>& nb = tlsNeighbours;
   global_.knn(p, settings_.guidePhotons, guideRadius_ * guideRadius_, nb);
   bool any = false;
+  // The guide only allocates rays (the estimate stays unbiased whatever it says), so the cheap
+  // tests suffice: photons of this surface's disc that arrived from this side.
+  const SurfaceQuery sq = surfaceQuery(p, frame.n, guideRadius_, kSameSurfaceCos);
   for (const Neighbour& q : nb) {
     const Photon& ph = global_.records()[q.index];
-    if (dot(ph.normal, frame.n) <= kSameSurfaceCos) continue;
+    if (!onSameSurface(sq, ph.position, ph.normal)) continue;
     Vec3 local = frame.toLocal(ph.wi);
     if (local.z <= 0) continue;
     float sin2 = std::clamp(1.0f - local.z * local.z, 0.0f, 1.0f);

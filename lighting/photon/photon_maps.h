@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/photon/photon_tracer.h"
 #include "lighting/photon/photon_map_settings.h"
+#include "lighting/photon/photon_tracer.h"
 #include "lighting/photon/point_kd_tree.h"
 
 namespace lighting {
@@ -17,7 +17,10 @@ class PhotonMaps {
   // Builds the trees from the traced photons, then the radiance photons (parallel, in the
   // caller's arena; each radiance photon depends only on the maps, so any thread count
   // gives the same values). `sceneRadius` scales the search radii of `settings`.
-  void build(TracedPhotons traced, const PhotonMapSettings& settings, float sceneRadius, bool radiancePhotons);
+  // The scene (kept by pointer: it must outlive the maps) probes the free discs of
+  // same_surface.h near edges, so that no estimate reads photons across a wall.
+  void build(TracedPhotons traced, const PhotonMapSettings& settings, const Scene& scene,
+             bool radiancePhotons);
 
   // Outgoing radiance of caustic photons at a diffuse point (albedo / pi times the
   // cone-filtered irradiance of the k nearest caustic photons on this side).
@@ -35,9 +38,13 @@ class PhotonMaps {
   const PointKdTree<ShadowPhoton>& shadow() const { return shadow_; }
   const PointKdTree<RadiancePhoton>& radiance() const { return radiance_; }
   float shadowRadius() const { return shadowRadius_; }
+  // Probe rays traced while building the radiance photons (their free discs near edges).
+  std::uint64_t probeRays() const { return probeRays_; }
 
  private:
   PhotonMapSettings settings_;
+  const Scene* scene_ = nullptr;
+  std::uint64_t probeRays_ = 0;
   PointKdTree<Photon> direct_, caustic_, global_;
   PointKdTree<ShadowPhoton> shadow_;
   PointKdTree<RadiancePhoton> radiance_;

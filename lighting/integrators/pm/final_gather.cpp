@@ -77,6 +77,7 @@ GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& 
   invDistance.assign(cells, 0.0f);
 
   GatherResult r;
+  std::fill(r.reach, r.reach + kProbeDirections, kInfinity);
   double invDistanceSum = 0;
   for (int j = 0; j < M; ++j)
     for (int k = 0; k < N; ++k) {
@@ -91,6 +92,11 @@ GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& 
         float d = kInfinity;
         sum += traceGatherRay(scene_.spawnRay(hit, normalize(dir)), sampler, counts, d);
         inv += std::isfinite(d) && d > 0 ? 1.0f / d : 0.0f;
+        if (j == M - 1 && std::isfinite(d)) {  // near the horizon: a wall or a corner nearby
+          int sector =
+              std::min(kProbeDirections - 1, static_cast<int>(phi / (2.0f * kPi) * kProbeDirections));
+          r.reach[sector] = std::min(r.reach[sector], d * sinTheta);
+        }
       }
       radiance[c] = sum / static_cast<float>(count[c]);
       invDistance[c] = inv / static_cast<float>(count[c]);

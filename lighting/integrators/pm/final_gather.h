@@ -22,6 +22,10 @@ struct GatherResult {
   Vec3 rotationGradient[3];            // per colour channel: dE/d(rotation), Ward and Heckbert 1992
   Vec3 translationGradient[3];         // per colour channel: dE/dx
   float harmonicDistance = kInfinity;  // Ward's R_i: harmonic mean distance of the gather hits
+  // The nearest obstacle seen by the rays of the lowest stratum (within 24 degrees of the
+  // tangent plane), as a distance along the plane, per azimuth sector of Frame(n) (the
+  // sectors of same_surface.h's FreeDisc): how far the record may see along its surface.
+  float reach[kProbeDirections];
   int rays = 0;
 };
 

@@ -41,10 +41,35 @@ CacheRecord IrradianceCache::makeRecord(const SurfaceHit& hit, const Vec3& n, fl
   // not swallow the budget; at most some tens, so large flat walls still get records.
   R = std::clamp(R, settings_.cacheMinPixels * footprint, settings_.cacheMaxPixels * footprint);
   r.radius = R;
+  // Bounded gradients: the limit above no longer holds once the clamp raised R, and near a
+  // corner the Ward-Heckbert translation gradient (differences over the *minimum* hit
+  // distance) is huge where E is small, so the first-order extrapolation overshoots by orders
+  // of magnitude (pixels of 3,498 where the lamp's radiance is 110). Krivanek et al. 2006's
+  // limit is therefore applied to the gradients themselves, after the clamp: within the
+  // region the record serves (d < a R, normals within acos(1 - a^2)), neither gradient term
+  // may move E by more than a E, so the extrapolated value stays within E (1 +- 2a) of what
+  // the record's own rays saw (the spirit of Jarosz et al. 2008 and Schwarzhaupt et al.
+  // 2012, who model occlusion in the gradient; we bound it instead, at no cost).
+  const float a = settings_.cacheError;
+  const float sinMax = std::sqrt(std::max(0.0f, 1.0f - (1.0f - a * a) * (1.0f - a * a)));
   for (int c = 0; c < 3; ++c) {
-    r.rotationGradient[c] = settings_.gradients ? g.rotationGradient[c] : Vec3(0.0f);
-    r.translationGradient[c] = settings_.gradients ? g.translationGradient[c] : Vec3(0.0f);
+    Vec3 rot = settings_.gradients ? g.rotationGradient[c] : Vec3(0.0f);
+    Vec3 trans = settings_.gradients ? g.translationGradient[c] : Vec3(0.0f);
+    const float E = std::max(0.0f, g.irradiance[c]);
+    const float tl = length(trans) * R, rl = length(rot) * sinMax;
+    if (tl > E) trans = tl > 0 ? trans * (E / tl) : Vec3(0.0f);
+    if (rl > a * E) rot = rl > 0 ? rot * (a * E / rl) : Vec3(0.0f);
+    r.rotationGradient[c] = rot;
+    r.translationGradient[c] = trans;
   }
+  // The free disc from the gather's lowest stratum: a record never serves a point beyond the
+  // nearest wall its horizon rays met (the floor on the other side of a partition, the other
+  // side of a corner), which Ward's "in front" test alone lets through when the two are coplanar.
+  r.free = FreeDisc::open();
+  for (int k = 0; k < kProbeDirections; ++k)
+    if (g.reach[k] < R)
+      r.free.reach[k] =
+          static_cast<std::uint8_t>(std::clamp(std::floor(g.reach[k] / R * 255.0f), 0.0f, 254.0f));
   return r;
 }
 
@@ -123,6 +148,8 @@ bool IrradianceCache::interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance)
     // Ward's test against records "in front" of p: they see a different neighbourhood.
     Vec3 d = p - r.position;
     if (dot(d, normalize(n + r.normal)) < -0.05f * r.radius) continue;
+    // Nor beyond an obstacle its gather rays met along the surface (a wall, a corner).
+    if (!r.free.allows(r.normal, d, r.radius)) continue;
     double w = 1.0 / std::max(error, 1e-4f);
     Vec3 axis = cross(r.normal, n);
     for (int c = 0; c < 3; ++c) {

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/photon/camera_path.h"
 #include "lighting/integrators/pm/final_gather.h"
+#include "lighting/photon/camera_path.h"
 
 namespace lighting {
 
@@ -20,6 +20,7 @@ struct CacheRecord {
   Rgb irradiance;
   float radius = 0;  // Ward's R_i after the clamps
   Vec3 rotationGradient[3], translationGradient[3];
+  FreeDisc free;  // how far along its surface the gather saw no obstacle (radius R_i)
 };
 
 struct CacheBuildStats {

@@ -85,7 +85,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   }
 
   auto t1 = std::chrono::steady_clock::now();
-  maps_.build(std::move(traced), settings_, scene.radius(), plan_.indirect);
+  maps_.build(std::move(traced), settings_, scene, plan_.indirect);
   mapSeconds_ = secondsSince(t1);
 
   oracle_.reset();

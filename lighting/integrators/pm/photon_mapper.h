@@ -15,9 +15,9 @@
 
 #include "lighting/integrators/pm/final_gather.h"
 #include "lighting/integrators/pm/irradiance_cache.h"
-#include "lighting/photon/photon_maps.h"
 #include "lighting/integrators/pm/pm_settings.h"
 #include "lighting/integrators/pm/shadow_photon_oracle.h"
+#include "lighting/photon/photon_maps.h"
 #include "lighting/render/integrator.h"
 
 namespace lighting {

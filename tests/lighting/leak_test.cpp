@@ -1,0 +1,123 @@
+// Light must not cross surfaces (issue 9): scenes where the path tracer's answer is exactly 0,
+// or known, and where a density estimate, a cache record, a sensor or a voter found on the far
+// side of a wall, a table top or a sphere would show as light where there is none. Every
+// integrator is rendered; pm and ala must match path to the issue's bounds.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lighting/app/registry.h"
+#include "lighting/film/image.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+struct Region {
+  double mean = 0, max = 0;
+};
+
+// Luminance statistics over the pixels [x0, x1) x [y0, y1).
+Region luminanceOf(const lighting::Image& img, int x0, int y0, int x1, int y1) {
+  Region r;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      double l = lighting::luminance(img.at(x, y));
+      r.mean += l;
+      r.max = std::max(r.max, l);
+      ++n;
+    }
+  if (n > 0) r.mean /= n;
+  return r;
+}
+
+Region whole(const lighting::Image& img) { return luminanceOf(img, 0, 0, img.width, img.height); }
+
+std::unique_ptr<lighting::Scene> load(const std::string& name) {
+  return lighting::loadScene(testutil::sourcePath("tests/lighting/data/" + name));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Two rooms sharing one zero-thickness wall: the camera in the unlit room.
+// ---------------------------------------------------------------------------------------------
+
+// The lit room's mean, seen from the mirrored camera, is the scale of the issue's bound
+// (dark room <= 1e-4 x lit room).
+double litRoomMean(const std::string& integrator) {
+  auto scene = load("leak-two-rooms.json");
+  scene->camera = lighting::Camera({-1.8f, 1.0f, 0.2f}, {0.0f, 0.6f, 1.6f}, {0, 1, 0}, 80.0f);
+  return whole(testutil::render(*scene, integrator, 64, 64, 4, 1).image).mean;
+}
+
+class TwoRooms : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TwoRooms, DarkRoomStaysDark) {
+  const std::string integrator = GetParam();
+  auto scene = load("leak-two-rooms.json");
+  auto r = testutil::render(*scene, integrator, 64, 64, 4, 1);
+  const Region dark = whole(r.image);
+  const double lit = litRoomMean(integrator);
+  std::cout << "[ two rooms ] " << integrator << ": dark room mean " << dark.mean << ", max " << dark.max
+            << "; lit room mean " << lit << "\n";
+  ASSERT_GT(lit, 0.05) << "the lit room must be lit, or the bound means nothing";
+  if (integrator == "path") {
+    EXPECT_EQ(dark.max, 0.0);  // no path reaches the dark room
+  } else {
+    EXPECT_LE(dark.mean, 1e-4 * lit);
+    EXPECT_LE(dark.max, 1e-2 * lit);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Leak, TwoRooms, ::testing::Values("path", "pm", "ala"));
+
+// ---------------------------------------------------------------------------------------------
+// A thin table top 0.04 above a floor in its shadow: everything under it is 0.
+// ---------------------------------------------------------------------------------------------
+
+class TableTop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TableTop, NoLightUnderATableTop) {
+  const std::string integrator = GetParam();
+  auto scene = load("leak-table.json");
+  auto r = testutil::render(*scene, integrator, 64, 32, 4, 1);
+  const Region under = whole(r.image);
+  const double top = 0.75 / 3.14159265 * 8.0 / (1.96 * 1.96);  // the lit table top's radiance
+  std::cout << "[ table ] " << integrator << ": under the table mean " << under.mean << ", max " << under.max
+            << " (table top " << top << ")\n";
+  if (integrator == "path") {
+    EXPECT_EQ(under.max, 0.0);
+  } else {
+    EXPECT_LE(under.mean, 1e-4 * top);
+    EXPECT_LE(under.max, 1e-2 * top);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Leak, TableTop, ::testing::Values("path", "pm", "ala"));
+
+// ---------------------------------------------------------------------------------------------
+// A closed sphere, the lamp outside, the camera inside: 0.
+// ---------------------------------------------------------------------------------------------
+
+class ClosedSphere : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClosedSphere, NoLightInsideAClosedSphereLitFromOutside) {
+  const std::string integrator = GetParam();
+  auto scene = load("leak-sphere-outside.json");
+  auto r = testutil::render(*scene, integrator, 32, 32, 4, 1);
+  const Region inside = whole(r.image);
+  const double top = 0.75 / 3.14159265 * 8.0 / (0.6 * 0.6);  // outside, at the top of the shell
+  std::cout << "[ sphere ] " << integrator << ": inside mean " << inside.mean << ", max " << inside.max
+            << " (outside top " << top << ")\n";
+  if (integrator == "path") {
+    EXPECT_EQ(inside.max, 0.0);
+  } else {
+    EXPECT_LE(inside.mean, 1e-4 * top);
+    EXPECT_LE(inside.max, 1e-2 * top);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Leak, ClosedSphere, ::testing::Values("path", "pm", "ala"));
+
+}  // namespace
