@@ -189,9 +189,11 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   for (const framework::GraphEdge& e : g.edges()) sum += e.weight;
   median_ =
       g.edgeCount() > 0 ? static_cast<float>(settings_.irradianceMedianFactor * sum / g.edgeCount()) : 0.0f;
+  probeSensors();
   // Refinement passes (see AlaOracleSettings::refinePasses); sensor s of pass k draws from
   // (seed, s, k), so the values do not depend on the threads.
   const std::uint64_t seed = swarm.simulation().seed();
+  std::vector<double> bounceTotals{totalLuminance(indirect_)};
   for (int pass = 0; pass < settings_.refinePasses; ++pass) {
     std::vector<Rgb> next(indirect_.size());
     tbb::parallel_for(std::size_t{0}, indirect_.size(), [&](std::size_t s) {
@@ -199,7 +201,45 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
       next[s] = gather(positions_[s], normals_[s], settings_.refineRays, rng, nullptr);
     });
     indirect_ = std::move(next);
+    bounceTotals.push_back(totalLuminance(indirect_));
   }
+  addBounceTail(bounceTotals);
+}
+
+// Every irradiance sensor's free disc (same_surface.h) out to twice the median distance: an
+// interpolation never reads a sensor from beyond a wall that stands between it and the query,
+// even when the two are coplanar and no sensor of the wall itself is among the nearest
+// (kProbeDirections rays per sensor, no random numbers: thread-independent).
+void AlaIrradianceOracle::probeSensors() {
+  probeRadius_ = 2.0f * median_;
+  free_.assign(positions_.size(), FreeDisc::open());
+  if (!(probeRadius_ > 0)) return;
+  tbb::parallel_for(std::size_t{0}, positions_.size(), [&](std::size_t s) {
+    free_[s] = probeFreeDisc(scene_, positions_[s], normals_[s], probeRadius_);
+  });
+}
+
+double AlaIrradianceOracle::totalLuminance(const std::vector<Rgb>& values) {
+  double sum = 0;
+  for (const Rgb& v : values) sum += luminance(v);
+  return sum;
+}
+
+// The bounces the refinement did not reach (issue 9: the furnace lost 2^-4 = 6.25% with two
+// passes). Each pass adds one bounce, so the totals T_k over all sensors grow like a
+// geometric series whose ratio rho = (T_K - T_K-1) / (T_K-1 - T_K-2) is the scene's mean
+// reflected fraction per bounce (0.5 in an albedo-0.5 furnace); the missing tail is
+// (T_K - T_K-1) rho / (1 - rho), spread over the sensors in proportion to their indirect
+// value (the higher bounces are the smoothest part of the light). No rays; the ratio is
+// clamped to [0, 0.9] so that noise cannot blow the tail up.
+void AlaIrradianceOracle::addBounceTail(const std::vector<double>& totals) {
+  const std::size_t K = totals.size();
+  if (K < 3 || !(totals[K - 1] > 0)) return;
+  const double last = totals[K - 1] - totals[K - 2], previous = totals[K - 2] - totals[K - 3];
+  if (!(last > 0) || !(previous > 0)) return;
+  const double rho = std::clamp(last / previous, 0.0, 0.9);
+  const float scale = static_cast<float>(1.0 + last * rho / (1.0 - rho) / totals[K - 1]);
+  for (Rgb& v : indirect_) v = v * scale;
 }
 
 bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const {
@@ -222,6 +262,10 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
     if (isObstacleEvidence(q, positions_[nb.index], normals_[nb.index])) return false;
   for (const auto& nb : near) {
     if (!onSameSurface(q, positions_[nb.index], normals_[nb.index])) continue;
+    if (!free_.empty() &&
+        (nb.distance2 > probeRadius_ * probeRadius_ ||
+         !free_[nb.index].allows(normals_[nb.index], p - positions_[nb.index], probeRadius_)))
+      continue;
     float d = std::sqrt(nb.distance2);
     float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
     sum += indirect_[nb.index] * w;
@@ -286,7 +330,8 @@ OracleAnswers AlaIrradianceOracle::answers() const {
 }
 
 std::size_t AlaIrradianceOracle::bytes() const {
-  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + index_.bytes();
+  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + free_.size() * sizeof(FreeDisc) +
+         index_.bytes();
 }
 
 }  // namespace lighting

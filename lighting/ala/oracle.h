@@ -31,6 +31,7 @@
 
 #include "framework/graph/spatial_index.h"
 #include "lighting/ala/swarm.h"
+#include "lighting/photon/same_surface.h"
 #include "lighting/render/direct_light.h"
 
 namespace lighting {
@@ -105,6 +106,14 @@ class AlaIrradianceOracle {
              std::uint64_t* rayCount) const;
 
  private:
+  // The bounces beyond the refinement passes, as the tail of a geometric series (oracle.cpp).
+  static double totalLuminance(const std::vector<Rgb>& values);
+  void addBounceTail(const std::vector<double>& totals);
+  // The sensors' free discs (same_surface.h), probed once before the refinement.
+  void probeSensors();
+  std::vector<FreeDisc> free_;
+  float probeRadius_ = 0;
+
   const Scene& scene_;
   AlaOracleSettings settings_;
   std::vector<Vec3> positions_, normals_;

@@ -62,8 +62,14 @@ TEST(Cli, RenderWritesExrPngAndStats) {
 TEST(Cli, CompareReportsMetricsAsJson) {
   auto dir = testutil::tempDir("cli-compare");
   std::string a = (dir / "a.exr").string(), b = (dir / "b.exr").string();
-  ASSERT_EQ(run("render " + cornell() + " --integrator path --spp 1 --width 16 --height 16 --seed 1 -q -o " + a).status, 0);
-  ASSERT_EQ(run("render " + cornell() + " --integrator path --spp 1 --width 16 --height 16 --seed 2 -q -o " + b).status, 0);
+  ASSERT_EQ(
+      run("render " + cornell() + " --integrator path --spp 1 --width 16 --height 16 --seed 1 -q -o " + a)
+          .status,
+      0);
+  ASSERT_EQ(
+      run("render " + cornell() + " --integrator path --spp 1 --width 16 --height 16 --seed 2 -q -o " + b)
+          .status,
+      0);
   CommandResult same = run("compare " + a + " " + a);
   ASSERT_EQ(same.status, 0) << same.output;
   auto js = nlohmann::json::parse(same.output);

@@ -1,7 +1,7 @@
 // Every class of scene error is reported with the file and the JSON path of the culprit.
 
-#include "lighting/app/registry.h"
 #include "framework/core/strict_json.h"
+#include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
 
 namespace {

@@ -57,8 +57,8 @@ CacheRecord IrradianceCache::makeRecord(const SurfaceHit& hit, const Vec3& n, fl
     Vec3 trans = settings_.gradients ? g.translationGradient[c] : Vec3(0.0f);
     const float E = std::max(0.0f, g.irradiance[c]);
     const float tl = length(trans) * R, rl = length(rot) * sinMax;
-    if (tl > E) trans = tl > 0 ? trans * (E / tl) : Vec3(0.0f);
-    if (rl > a * E) rot = rl > 0 ? rot * (a * E / rl) : Vec3(0.0f);
+    if (settings_.boundGradients && tl > E) trans = tl > 0 ? trans * (E / tl) : Vec3(0.0f);
+    if (settings_.boundGradients && rl > a * E) rot = rl > 0 ? rot * (a * E / rl) : Vec3(0.0f);
     r.rotationGradient[c] = rot;
     r.translationGradient[c] = trans;
   }

@@ -56,6 +56,7 @@ PmSettings PmSettings::fromJson(const framework::json::Node& object) {
   flag("shadow_photons", s.shadowPhotons);
   flag("irradiance_cache", s.irradianceCache);
   flag("gradients", s.gradients);
+  flag("bound_gradients", s.boundGradients);
   integer("shadow_photon_depth", s.shadowPhotonDepth, 1, 64);
   integer("caustic_photons", s.causticPhotons, 1, 10000);
   number("caustic_radius", s.causticRadius, 1e-6, 1.0);

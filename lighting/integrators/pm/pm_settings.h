@@ -43,6 +43,9 @@ struct PmSettings : PhotonMapSettings {
   float cacheMinPixels = 6.0f;   // record radius R clamped to [min, max] pixel footprints
   float cacheMaxPixels = 60.0f;  // (Tabellion and Lamourlette 2004)
   bool gradients = true;
+  // Gradients bounded after the radius clamp (Krivanek et al. 2006's limit applied to the
+  // gradient: the extrapolation stays within E (1 +- 2a)); off only to measure what it buys.
+  bool boundGradients = true;
 
   // --- Direct lighting ---
   int directSamples = 2;  // light samples per camera hit and per sample
