@@ -121,3 +121,53 @@ TEST_P(ClosedSphere, NoLightInsideAClosedSphereLitFromOutside) {
 INSTANTIATE_TEST_SUITE_P(Leak, ClosedSphere, ::testing::Values("path", "pm", "ala"));
 
 }  // namespace
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// A partition with a doorway: the camera in the room lit only through the door looks straight
+// at the partition, whose base projects onto row 40 of 64 (columns 16-25 and 39-47 are the
+// partition on either side of the doorway). A leak draws a bright line along the base.
+// ---------------------------------------------------------------------------------------------
+
+Region partitionBase(const lighting::Image& img) {
+  Region left = luminanceOf(img, 16, 37, 26, 44), right = luminanceOf(img, 39, 37, 48, 44);
+  return {(left.mean * 10 + right.mean * 9) / 19, std::max(left.max, right.max)};
+}
+
+class Doorway : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Doorway, PartitionBaseNoBrighterThanThePathTracer) {
+  const std::string integrator = GetParam();
+  auto scene = load("leak-doorway.json");
+  // The reference as two independent halves: its noise is |A - B| / 2 per band.
+  auto a = testutil::render(*scene, "path", 64, 64, 256, 11), b = testutil::render(*scene, "path", 64, 64, 256, 12);
+  const double refA = partitionBase(a.image).mean, refB = partitionBase(b.image).mean;
+  const double ref = 0.5 * (refA + refB), noise = 0.5 * std::fabs(refA - refB);
+  auto r = testutil::render(*scene, integrator, 64, 64, 4, 1);
+  const Region base = partitionBase(r.image);
+  std::cout << "[ doorway ] " << integrator << ": partition base mean " << base.mean << ", max " << base.max
+            << "; path " << ref << " +- " << noise << "\n";
+  EXPECT_LE(base.mean, 1.1 * ref + 3 * noise);
+}
+
+INSTANTIATE_TEST_SUITE_P(Leak, Doorway, ::testing::Values("pm", "ala"));
+
+// ---------------------------------------------------------------------------------------------
+// The camera close inside a box corner (camera at [1, 1, 1] in scenes/cornell-box.json): the
+// irradiance cache's gradients must not extrapolate beyond what the records saw.
+// ---------------------------------------------------------------------------------------------
+
+TEST(CacheGradients, CameraInABoxCornerStaysWithinThePathTracersRange) {
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
+  scene->camera = lighting::Camera({1, 1, 1}, {2.78f, 2.73f, 0.0f}, {0, 1, 0}, 39.3f);
+  auto path = testutil::render(*scene, "path", 64, 64, 64, 3);
+  auto pm = testutil::render(*scene, "pm", 64, 64, 4, 1);
+  const Region p = whole(path.image), q = whole(pm.image);
+  std::cout << "[ corner ] pm mean " << q.mean << ", max " << q.max << "; path mean " << p.mean << ", max "
+            << p.max << "\n";
+  EXPECT_LE(q.max, 1.5 * p.max);
+  EXPECT_NEAR(q.mean, p.mean, 0.05 * p.mean);
+}
+
+}  // namespace
