@@ -141,7 +141,8 @@ TEST_P(Doorway, PartitionBaseNoBrighterThanThePathTracer) {
   const std::string integrator = GetParam();
   auto scene = load("leak-doorway.json");
   // The reference as two independent halves: its noise is |A - B| / 2 per band.
-  auto a = testutil::render(*scene, "path", 64, 64, 256, 11), b = testutil::render(*scene, "path", 64, 64, 256, 12);
+  auto a = testutil::render(*scene, "path", 64, 64, 256, 11),
+       b = testutil::render(*scene, "path", 64, 64, 256, 12);
   const double refA = partitionBase(a.image).mean, refB = partitionBase(b.image).mean;
   const double ref = 0.5 * (refA + refB), noise = 0.5 * std::fabs(refA - refB);
   auto r = testutil::render(*scene, integrator, 64, 64, 4, 1);

@@ -1,0 +1,57 @@
+// Energy (issue 9): each integrator's mean image value against the path tracer's, per scene.
+// pm and ala lose light to bounded bounces (max depth, radiance photons, one-bounce sensors
+// plus their refinement) and to estimates refused near edges; these tests print the loss per
+// scene and bound it. The Cornell box uses the shipped 8192-spp reference
+// (tests/data/cornell-box-128-path-ref.exr); the test scenes a path-traced image rendered here.
+
+#include "lighting/app/registry.h"
+#include "lighting/film/image.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+struct Case {
+  const char* name;
+  double pmTolerance, alaTolerance;  // relative, on the mean luminance
+};
+
+double relativeLoss(double value, double reference) { return (value - reference) / reference; }
+
+TEST(Energy, CornellBoxMeanAgainstTheShippedReference) {
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
+  lighting::Image ref = lighting::readImage(testutil::sourcePath("tests/data/cornell-box-128-path-ref.exr"));
+  const double mr = testutil::meanLuminance(ref);
+  scene->defaults.agents = 50000;
+  auto pm = testutil::render(*scene, "pm", 128, 128, 4, 1);
+  auto ala = testutil::render(*scene, "ala", 128, 128, 4, 1);
+  const double lp = relativeLoss(testutil::meanLuminance(pm.image), mr),
+               la = relativeLoss(testutil::meanLuminance(ala.image), mr);
+  std::cout << "[ energy ] cornell-box: reference " << mr << ", pm " << 100 * lp << "%, ala " << 100 * la
+            << "%; relMSE pm " << lighting::compareImages(pm.image, ref).relmse << ", ala "
+            << lighting::compareImages(ala.image, ref).relmse << "\n";
+  EXPECT_LT(std::fabs(lp), 0.02);
+  EXPECT_LT(std::fabs(la), 0.02);
+}
+
+// Measured (64x64, 4 spp, shared machine): two rooms (lit view) pm +0.5%, ala -10.2%; doorway
+// pm -4.5%, ala -27.9%. ALA's loss in closed rooms is open (docs/ala.md): the bounds below
+// catch a regression, they do not meet the issue's 2%.
+TEST(Energy, TestScenesMeanAgainstThePathTracer) {
+  const Case cases[] = {{"leak-two-rooms.json", 0.02, 0.12}, {"leak-doorway.json", 0.06, 0.30}};
+  for (const Case& c : cases) {
+    auto scene = lighting::loadScene(testutil::sourcePath(std::string("tests/lighting/data/") + c.name));
+    if (std::string(c.name) == "leak-two-rooms.json")  // the lit room
+      scene->camera = lighting::Camera({-1.8f, 1.0f, 0.2f}, {0.0f, 0.6f, 1.6f}, {0, 1, 0}, 80.0f);
+    const double mr = testutil::meanLuminance(testutil::render(*scene, "path", 64, 64, 256, 21).image);
+    const double lp =
+        relativeLoss(testutil::meanLuminance(testutil::render(*scene, "pm", 64, 64, 4, 1).image), mr);
+    const double la =
+        relativeLoss(testutil::meanLuminance(testutil::render(*scene, "ala", 64, 64, 4, 1).image), mr);
+    std::cout << "[ energy ] " << c.name << ": path " << mr << ", pm " << 100 * lp << "%, ala " << 100 * la
+              << "%\n";
+    EXPECT_LT(std::fabs(lp), c.pmTolerance) << c.name;
+    EXPECT_LT(std::fabs(la), c.alaTolerance) << c.name;
+  }
+}
+
+}  // namespace
