@@ -251,15 +251,13 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   const float floor = 1e-4f * scene_.radius();
   // Sensors of the query's surface only: facing its way and within the disc of
   // same_surface.h (radius: the farthest of the nearest sensors), so neither a sensor behind
-  // the tangent plane nor one on a table top above a floor serves. A sensor that fails the
-  // test without lying behind the plane is evidence of another surface within the radius (a
-  // wall on this floor: the sensors beyond it are coplanar with the query and would pass):
-  // then refuse, and the caller recomputes with rays.
+  // the tangent plane nor one on a table top above a floor serves; and only sensors whose free
+  // disc reaches the query (a coplanar sensor beyond a wall standing on this floor would pass
+  // the other tests). Sensors near an edge still serve the points they see, so the indirect
+  // light near edges is not lost to refusals.
   if (near.empty()) return false;
   const SurfaceQuery q =
       surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
-  for (const auto& nb : near)
-    if (isObstacleEvidence(q, positions_[nb.index], normals_[nb.index])) return false;
   for (const auto& nb : near) {
     if (!onSameSurface(q, positions_[nb.index], normals_[nb.index])) continue;
     if (!free_.empty() &&
