@@ -8,6 +8,7 @@
 #include "lighting/ala/sensors.h"
 #include "lighting/ala/vec_bridge.h"
 #include "lighting/core/sampling.h"
+#include "lighting/photon/same_surface.h"
 
 namespace lighting {
 
@@ -117,11 +118,20 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   const float r2 = radius_ * radius_;
   int votes = 0, yes = 0;
   bool allLit = true, allShadowed = true;
+  // Voters on the query's surface only (normal, and the disc of same_surface.h); an agent of
+  // another surface within the radius that does not lie behind the query's plane is evidence
+  // of an obstacle (a wall on this floor, with lit agents coplanar beyond it): trace.
+  const SurfaceQuery q = surfaceQuery(hit.p, side, radius_, kSameSurfaceCos);
+  bool evidence = false;
   auto consider = [&](std::uint32_t i) {
     const Voter& v = voters_[i];
-    if (v.light != light || dot(v.normal, side) <= kSameSurfaceCos) return;
     Vec3 d = v.position - hit.p;
     if (dot(d, d) > r2) return;
+    if (!onSameSurface(q, v.position, v.normal)) {
+      evidence = evidence || isObstacleEvidence(q, v.position, v.normal);
+      return;
+    }
+    if (v.light != light) return;
     ++votes;
     if (v.yes) ++yes;
     if (!(v.crossings == 0 && v.state == 0)) allLit = false;
@@ -129,7 +139,7 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   };
   consider(closest);
   for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
-  if (votes < settings_.shadowMinAgents) return unknown();
+  if (evidence || votes < settings_.shadowMinAgents) return unknown();
   if (2 * yes >= votes) return unknown();  // the median answer is YES: trace
   if (allLit) {
     ++count.visible;
@@ -179,9 +189,11 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   for (const framework::GraphEdge& e : g.edges()) sum += e.weight;
   median_ =
       g.edgeCount() > 0 ? static_cast<float>(settings_.irradianceMedianFactor * sum / g.edgeCount()) : 0.0f;
+  probeSensors();
   // Refinement passes (see AlaOracleSettings::refinePasses); sensor s of pass k draws from
   // (seed, s, k), so the values do not depend on the threads.
   const std::uint64_t seed = swarm.simulation().seed();
+  std::vector<double> bounceTotals{totalLuminance(indirect_)};
   for (int pass = 0; pass < settings_.refinePasses; ++pass) {
     std::vector<Rgb> next(indirect_.size());
     tbb::parallel_for(std::size_t{0}, indirect_.size(), [&](std::size_t s) {
@@ -189,7 +201,45 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
       next[s] = gather(positions_[s], normals_[s], settings_.refineRays, rng, nullptr);
     });
     indirect_ = std::move(next);
+    bounceTotals.push_back(totalLuminance(indirect_));
   }
+  addBounceTail(bounceTotals);
+}
+
+// Every irradiance sensor's free disc (same_surface.h) out to twice the median distance: an
+// interpolation never reads a sensor from beyond a wall that stands between it and the query,
+// even when the two are coplanar and no sensor of the wall itself is among the nearest
+// (kProbeDirections rays per sensor, no random numbers: thread-independent).
+void AlaIrradianceOracle::probeSensors() {
+  probeRadius_ = 2.0f * median_;
+  free_.assign(positions_.size(), FreeDisc::open());
+  if (!(probeRadius_ > 0)) return;
+  tbb::parallel_for(std::size_t{0}, positions_.size(), [&](std::size_t s) {
+    free_[s] = probeFreeDisc(scene_, positions_[s], normals_[s], probeRadius_);
+  });
+}
+
+double AlaIrradianceOracle::totalLuminance(const std::vector<Rgb>& values) {
+  double sum = 0;
+  for (const Rgb& v : values) sum += luminance(v);
+  return sum;
+}
+
+// The bounces the refinement did not reach (issue 9: the furnace lost 2^-4 = 6.25% with two
+// passes). Each pass adds one bounce, so the totals T_k over all sensors grow like a
+// geometric series whose ratio rho = (T_K - T_K-1) / (T_K-1 - T_K-2) is the scene's mean
+// reflected fraction per bounce (0.5 in an albedo-0.5 furnace); the missing tail is
+// (T_K - T_K-1) rho / (1 - rho), spread over the sensors in proportion to their indirect
+// value (the higher bounces are the smoothest part of the light). No rays; the ratio is
+// clamped to [0, 0.9] so that noise cannot blow the tail up.
+void AlaIrradianceOracle::addBounceTail(const std::vector<double>& totals) {
+  const std::size_t K = totals.size();
+  if (K < 3 || !(totals[K - 1] > 0)) return;
+  const double last = totals[K - 1] - totals[K - 2], previous = totals[K - 2] - totals[K - 3];
+  if (!(last > 0) || !(previous > 0)) return;
+  const double rho = std::clamp(last / previous, 0.0, 0.9);
+  const float scale = static_cast<float>(1.0 + last * rho / (1.0 - rho) / totals[K - 1]);
+  for (Rgb& v : indirect_) v = v * scale;
 }
 
 bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const {
@@ -199,8 +249,21 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   double weights = 0, distances = 0;
   int used = 0;
   const float floor = 1e-4f * scene_.radius();
+  // Sensors of the query's surface only: facing its way and within the disc of
+  // same_surface.h (radius: the farthest of the nearest sensors), so neither a sensor behind
+  // the tangent plane nor one on a table top above a floor serves; and only sensors whose free
+  // disc reaches the query (a coplanar sensor beyond a wall standing on this floor would pass
+  // the other tests). Sensors near an edge still serve the points they see, so the indirect
+  // light near edges is not lost to refusals.
+  if (near.empty()) return false;
+  const SurfaceQuery q =
+      surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
   for (const auto& nb : near) {
-    if (dot(normals_[nb.index], n) < settings_.irradianceNormalCos) continue;
+    if (!onSameSurface(q, positions_[nb.index], normals_[nb.index])) continue;
+    if (!free_.empty() &&
+        (nb.distance2 > probeRadius_ * probeRadius_ ||
+         !free_[nb.index].allows(normals_[nb.index], p - positions_[nb.index], probeRadius_)))
+      continue;
     float d = std::sqrt(nb.distance2);
     float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
     sum += indirect_[nb.index] * w;
@@ -265,7 +328,8 @@ OracleAnswers AlaIrradianceOracle::answers() const {
 }
 
 std::size_t AlaIrradianceOracle::bytes() const {
-  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + index_.bytes();
+  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + free_.size() * sizeof(FreeDisc) +
+         index_.bytes();
 }
 
 }  // namespace lighting

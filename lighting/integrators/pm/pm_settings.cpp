@@ -54,6 +54,7 @@ void visitFields(Settings& s, Visitor&& v) {
   v.flag("shadow_photons", s.shadowPhotons);
   v.flag("irradiance_cache", s.irradianceCache);
   v.flag("gradients", s.gradients);
+  v.flag("bound_gradients", s.boundGradients);
   v.integer("shadow_photon_depth", s.shadowPhotonDepth, 1, 64);
   v.integer("caustic_photons", s.causticPhotons, 1, 10000);
   v.number("caustic_radius", s.causticRadius, 1e-6, 1.0);
