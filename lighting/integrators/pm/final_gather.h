@@ -11,6 +11,7 @@
 // whatever the allocation, and the per-stratum values feed the gradient formulas.
 
 #include "lighting/core/sampler.h"
+#include "lighting/integrators/pm/pm_settings.h"
 #include "lighting/photon/photon_maps.h"
 #include "lighting/render/integrator.h"
 
