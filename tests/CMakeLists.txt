@@ -17,3 +17,12 @@ foreach(module framework lighting)
                          DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The benchmarks' pieces (reference floor, curve reading, refusal): fast tests on synthetic
+# data; the benchmarks themselves stay out of the suite (ala-bench).
+file(GLOB BENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_test.cpp)
+if(BENCH_TEST_SOURCES)
+  add_executable(bench_tests ${BENCH_TEST_SOURCES})
+  target_link_libraries(bench_tests PRIVATE ala_bench_lib GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(bench_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,17 +1,17 @@
 // ala-bench ala SCENE: ALA against the photon mapper and the path tracer, each against a
 // converged path-traced reference, measured in one run.
 //
-// ALA runs first; its total time (casting + networks + deployment + caustic map + pixels) is
-// the budget. The path tracer gets exactly that budget (progressive passes, equal_time.h).
-// The photon mapper's time is set by its photon count, not by a budget: it runs once with the
-// given count, then once more with the count scaled by (budget / its time), clamped to
-// [1/20, 4], so that it lands near the budget; both runs are reported.
+// Every error is corrected for the reference's own (reference.h). ALA runs first; its total
+// time (casting + networks + deployment + caustic map + pixels) is the budget. The path tracer gets exactly
+// that budget (progressive passes, equal_time.h). The photon mapper's time is set by its photon count, not by
+// a budget: it runs once with the given count, then once more with the count scaled by (budget / its time),
+// clamped to [1/20, 4], so that it lands near the budget; both runs are reported.
 
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+
 #include "lighting/app/registry.h"
-#include "lighting/core/stopwatch.h"
 
 #include "lighting/ala/ala_integrator.h"
 #include "lighting/ala/ludd.h"
@@ -23,33 +23,31 @@
 #include "tests/bench/bench.h"
 #include "tests/bench/equal_time.h"
 #include "tests/bench/reference.h"
+#include "tests/bench/run.h"
 
 namespace bench {
 
-using lighting::secondsSince;
-
 namespace {
 struct AlaArgs {
-  std::string scene;
-  int threads = 2, width = 256, height = 256, spp = 4, referenceSpp = 4096;
+  CommonArgs common;
+  int spp = 4, referenceSpp = 4096;
   std::int64_t agents = 50000;
   std::int64_t photons = 0;         // pm's first run and ALA's caustic photons; 0: the scene's render.photons
   std::vector<std::int64_t> curve;  // further agent counts: (seconds, relMSE) points of ALA alone
 };
 
-nlohmann::json pmSummary(const lighting::RenderResult& r, double seconds, const lighting::ImageError& e,
-                         std::int64_t photons) {
+nlohmann::json pmSummary(const RunResult& r, const Score& score) {
   nlohmann::json maps = nlohmann::json::object();
   for (const auto& [name, map] : r.stats["photon_maps"].items()) maps[name + "_bytes"] = map["bytes"];
   maps["irradiance_cache_bytes"] = r.stats["memory"].value("irradiance_cache_bytes", 0);
-  return {{"photons", photons},
-          {"seconds", seconds},
-          {"relmse", e.relmse},
-          {"rmse", e.rmse},
-          {"cast_s", r.stats["time"]["cast_s"]},
-          {"memory", maps},
-          {"memory_total_bytes", r.stats["memory"]["total_bytes"]},
-          {"shadow_skipped_share", r.stats["shadow_rays"]["skipped_share"]}};
+  nlohmann::json out = {{"photons", r.budget["photons"]},
+                        {"seconds", r.seconds},
+                        {"cast_s", r.stats["time"]["cast_s"]},
+                        {"memory", maps},
+                        {"memory_total_bytes", r.memoryBytes},
+                        {"shadow_skipped_share", r.stats["shadow_rays"]["skipped_share"]}};
+  out.update(scoreJson(score));
+  return out;
 }
 }  // namespace
 
@@ -124,10 +122,7 @@ void registerAla(CLI::App& app) {
   auto args = std::make_shared<AlaArgs>();
   CLI::App* cmd =
       app.add_subcommand("ala", "ALA against the photon mapper and the path tracer, all against a reference");
-  cmd->add_option("scene", args->scene, "Scene file")->required();
-  cmd->add_option("--threads", args->threads, "Threads for every render")->check(CLI::Range(1, 4096));
-  cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1, 16384));
+  addCommonOptions(cmd, args->common);
   cmd->add_option("--agents", args->agents, "Agents cast (rays from the lights)")
       ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
   cmd->add_option("--photons", args->photons,
@@ -136,90 +131,97 @@ void registerAla(CLI::App& app) {
   cmd->add_option("--spp", args->spp, "Samples per pixel of ala and pm")->check(CLI::Range(1, 1 << 16));
   cmd->add_option("--curve", args->curve,
                   "Further agent counts, each rendered alone: a time-error curve for ALA")
-      ->delimiter(',');
-  cmd->add_option("--reference-spp", args->referenceSpp, "Samples per pixel of the cached reference")
-      ->check(CLI::Range(1, 1 << 20));
+      ->delimiter(',')
+      ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
+  cmd->add_option("--reference-spp", args->referenceSpp,
+                  "Samples per pixel of the cached reference, both halves together (even)")
+      ->check(CLI::Range(2, 1 << 22));
   cmd->callback([args] {
-    ReferenceInfo refInfo;
-    lighting::Image reference =
-        referenceImage(args->scene, args->width, args->height, args->referenceSpp, args->threads, &refInfo);
-    auto scene = lighting::loadScene(args->scene);
-    lighting::RenderOptions o =
-        benchOptions(*scene, args->width, args->height, args->spp, args->threads, args->photons);
-    o.agents = args->agents;
+    const CommonArgs& c = args->common;
+    Reference reference = loadReference(c.scene, c.width, c.height, args->referenceSpp, c.threads);
+    auto scene = lighting::loadScene(c.scene);
+    RunSettings settings;
+    settings.width = c.width;
+    settings.height = c.height;
+    settings.threads = c.threads;
+    settings.keepIntegrator = true;  // the LUDD figures read the agents and the radiance photons
+    Budget budget;
+    budget.spp = args->spp;
+    budget.photons = args->photons;
+    budget.agents = args->agents;
 
-    auto t0 = std::chrono::steady_clock::now();
-    auto alaIntegrator = lighting::makeIntegrator("ala", *scene);
-    lighting::RenderResult ala = alaIntegrator->render(*scene, o);
-    const double budget = secondsSince(t0);
+    RunResult ala = runIntegrator(*scene, "ala", budget, settings);
+    const double seconds = ala.seconds;
+    RunResult pm1 = runIntegrator(*scene, "pm", budget, settings);
+    nlohmann::json ludd = luddFigures(*scene, dynamic_cast<const lighting::AlaIntegrator&>(*ala.integrator),
+                                      dynamic_cast<const lighting::PhotonMapper&>(*pm1.integrator));
+    ala.integrator.reset();
+    pm1.integrator.reset();
+    settings.keepIntegrator = false;
+    Budget budget2 = budget;
+    const std::int64_t photons1 = pm1.budget["photons"].get<std::int64_t>();
+    budget2.photons = std::max<std::int64_t>(
+        1000, static_cast<std::int64_t>(photons1 * std::clamp(seconds / pm1.seconds, 0.05, 4.0)));
+    RunResult pm2 = runIntegrator(*scene, "pm", budget2, settings);
 
-    auto t1 = std::chrono::steady_clock::now();
-    auto pmIntegrator = lighting::makeIntegrator("pm", *scene);
-    lighting::RenderResult pm1 = pmIntegrator->render(*scene, o);
-    const double pm1Seconds = secondsSince(t1);
-    nlohmann::json ludd = luddFigures(*scene, dynamic_cast<const lighting::AlaIntegrator&>(*alaIntegrator),
-                                      dynamic_cast<const lighting::PhotonMapper&>(*pmIntegrator));
-    lighting::RenderOptions o2 = o;
-    o2.photons = std::max<std::int64_t>(
-        1000, static_cast<std::int64_t>(o.photons * std::clamp(budget / pm1Seconds, 0.05, 4.0)));
-    auto t2 = std::chrono::steady_clock::now();
-    lighting::RenderResult pm2 = lighting::makeIntegrator("pm", *scene)->render(*scene, o2);
-    const double pm2Seconds = secondsSince(t2);
+    PathRun path = pathAtEqualTime(*scene, settings, seconds);
 
-    PathRun path = pathAtEqualTime(*scene, o, budget);
-
+    std::vector<Score> scores;
     nlohmann::json curve = nlohmann::json::array();
     for (std::int64_t agents : args->curve) {
-      lighting::RenderOptions oc = o;
-      oc.agents = agents;
-      auto tc = std::chrono::steady_clock::now();
-      lighting::RenderResult rc = lighting::makeIntegrator("ala", *scene)->render(*scene, oc);
-      double seconds = secondsSince(tc);
-      curve.push_back({{"agents", agents},
-                       {"seconds", seconds},
-                       {"relmse", lighting::compareImages(rc.image, reference).relmse},
-                       {"memory_total_bytes", rc.stats["memory"]["total_bytes"]}});
+      Budget bc = budget;
+      bc.agents = agents;
+      RunResult rc = runIntegrator(*scene, "ala", bc, settings);
+      Score sc = scoreAgainst(rc.image, reference, describeBudget("ala", rc.budget));
+      nlohmann::json point = {
+          {"agents", agents}, {"seconds", rc.seconds}, {"memory_total_bytes", rc.memoryBytes}};
+      point.update(scoreJson(sc));
+      curve.push_back(point);
+      scores.push_back(sc);
     }
 
-    lighting::ImageError alaError = lighting::compareImages(ala.image, reference);
-    lighting::ImageError pm1Error = lighting::compareImages(pm1.image, reference);
-    lighting::ImageError pm2Error = lighting::compareImages(pm2.image, reference);
-    lighting::ImageError pathError = lighting::compareImages(path.image, reference);
+    Score alaScore = scoreAgainst(ala.image, reference, describeBudget("ala", ala.budget));
+    Score pm1Score = scoreAgainst(pm1.image, reference, describeBudget("pm", pm1.budget));
+    Score pm2Score = scoreAgainst(pm2.image, reference, describeBudget("pm", pm2.budget));
+    Score pathScore = scoreAgainst(path.image, reference, "path " + std::to_string(path.spp) + " spp");
     const auto& m = ala.stats["memory"];
-    nlohmann::json out = {
-        {"scene", args->scene},
-        {"width", args->width},
-        {"height", args->height},
-        {"threads", args->threads},
-        {"spp", args->spp},
-        {"agents", args->agents},
-        {"seconds", budget},
-        {"ala_relmse", alaError.relmse},
-        {"pm_relmse", pm2Error.relmse},
-        {"path_relmse", pathError.relmse},
-        {"cast_s", ala.stats["time"]["cast_s"]},
-        {"ala",
-         {{"seconds", budget},
-          {"rmse", alaError.rmse},
-          {"nonfinite_pixels", alaError.nonfinitePixels},
-          {"time", ala.stats["time"]},
-          {"memory",
-           {{"ala_agents_bytes", m["ala_agents_bytes"]},
-            {"ala_sensors_bytes", m["ala_sensors_bytes"]},
-            {"ala_network_bytes", m["ala_network_bytes"]},
-            {"caustic_map_bytes", m.value("caustic_map_bytes", 0)}}},
-          {"memory_total_bytes", m["total_bytes"]},
-          {"structures", ala.stats["ala"]},
-          {"oracle", ala.stats["oracle"]},
-          {"skipped", ala.stats["skipped"]}}},
-        {"pm_at_given_photons", pmSummary(pm1, pm1Seconds, pm1Error, o.photons)},
-        {"pm_near_equal_time", pmSummary(pm2, pm2Seconds, pm2Error, o2.photons)},
-        {"ludd", ludd},
-        {"ala_curve", curve},
-        {"path",
-         {{"seconds", path.seconds}, {"spp", path.spp}, {"passes", path.passes}, {"rmse", pathError.rmse}}},
-        {"reference", {{"path", refInfo.path}, {"spp", args->referenceSpp}, {"cached", refInfo.cached}}}};
+    nlohmann::json alaJson = {{"seconds", seconds},
+                              {"time", ala.stats["time"]},
+                              {"memory",
+                               {{"ala_agents_bytes", m["ala_agents_bytes"]},
+                                {"ala_sensors_bytes", m["ala_sensors_bytes"]},
+                                {"ala_network_bytes", m["ala_network_bytes"]},
+                                {"caustic_map_bytes", m.value("caustic_map_bytes", 0)}}},
+                              {"memory_total_bytes", ala.memoryBytes},
+                              {"structures", ala.stats["ala"]},
+                              {"oracle", ala.stats["oracle"]},
+                              {"skipped", ala.stats["skipped"]}};
+    alaJson.update(scoreJson(alaScore));
+    nlohmann::json pathJson = {{"seconds", path.seconds}, {"spp", path.spp}, {"passes", path.passes}};
+    pathJson.update(scoreJson(pathScore));
+    nlohmann::json out = {{"scene", c.scene},
+                          {"width", c.width},
+                          {"height", c.height},
+                          {"threads", c.threads},
+                          {"spp", args->spp},
+                          {"agents", args->agents},
+                          {"seconds", seconds},
+                          {"reference", referenceJson(reference)},
+                          {"ala_relmse", alaScore.relmse},
+                          {"pm_relmse", pm2Score.relmse},
+                          {"path_relmse", pathScore.relmse},
+                          {"cast_s", ala.stats["time"]["cast_s"]},
+                          {"ala", alaJson},
+                          {"pm_at_given_photons", pmSummary(pm1, pm1Score)},
+                          {"pm_near_equal_time", pmSummary(pm2, pm2Score)},
+                          {"ludd", ludd},
+                          {"ala_curve", curve},
+                          {"path", pathJson}};
     std::cout << out.dump(2) << "\n";
+    for (const Score* s : {&alaScore, &pm1Score, &pm2Score, &pathScore})
+      if (!s->judgement.judgeable) throw RefusedJudgement(s->judgement.message);
+    for (const Score& s : scores)
+      if (!s.judgement.judgeable) throw RefusedJudgement(s.judgement.message);
   });
 }
 

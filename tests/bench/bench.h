@@ -2,9 +2,30 @@
 // Each benchmark registers one subcommand of ala-bench and prints one JSON object on stdout.
 #include <CLI/CLI.hpp>
 
+#include <stdexcept>
+#include <string>
+
 namespace bench {
 void registerRays(CLI::App& app);       // ala-bench rays SCENE
 void registerFramework(CLI::App& app);  // ala-bench framework
 void registerPm(CLI::App& app);         // ala-bench pm SCENE
 void registerAla(CLI::App& app);        // ala-bench ala SCENE
+void registerErrorTime(CLI::App& app);  // ala-bench error-time SCENE
+void registerPaper(CLI::App& app);      // ala-bench paper SCENE
+void registerScaling(CLI::App& app);    // ala-bench scaling SCENE
+
+// Thrown after a benchmark has printed its JSON when it refuses to judge a result (an error
+// below 5 x the reference floor, reference_floor.h): ala-bench exits with kRefusedExitCode.
+class RefusedJudgement : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+constexpr int kRefusedExitCode = 3;
+
+// The options every rendering benchmark shares, checked the same way everywhere.
+struct CommonArgs {
+  std::string scene;
+  int width = 256, height = 256, threads = 2;
+};
+void addCommonOptions(CLI::App* cmd, CommonArgs& args);
 }  // namespace bench

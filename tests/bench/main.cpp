@@ -9,10 +9,16 @@ int main(int argc, char** argv) {
   bench::registerFramework(app);
   bench::registerPm(app);
   bench::registerAla(app);
+  bench::registerErrorTime(app);
+  bench::registerPaper(app);
+  bench::registerScaling(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const bench::RefusedJudgement& e) {
+    std::cerr << "ala-bench: refused: " << e.what() << "\n";
+    return bench::kRefusedExitCode;
   } catch (const std::exception& e) {
     std::cerr << "ala-bench: error: " << e.what() << "\n";
     return 1;

@@ -16,7 +16,7 @@
 #include "lighting/scene/accel.h"
 #include "lighting/scene/scene.h"
 #include "tests/bench/bench.h"
-#include "tests/bench/equal_time.h"
+#include "tests/bench/run.h"
 
 namespace bench {
 
@@ -77,16 +77,21 @@ void registerRays(CLI::App& app) {
       ->check(CLI::Range(int64_t{1000}, int64_t{1} << 40));
   cmd->callback([args] {
     auto scene = lighting::loadScene(args->scene);
-    lighting::RenderOptions o = benchOptions(*scene, args->width, args->height, args->spp, args->threads);
-    auto pt = lighting::makeIntegrator("path");
-    lighting::RenderResult r = pt->render(*scene, o);
-    double renderSeconds = r.stats["time"]["render_s"].get<double>();
-    double rendererRps = static_cast<double>(r.rays.total()) / renderSeconds;
+    RunSettings settings;
+    settings.width = args->width;
+    settings.height = args->height;
+    settings.threads = args->threads;
+    Budget budget;
+    budget.spp = args->spp;
+    RunResult r = runIntegrator(*scene, "path", budget, settings);
+    const double renderSeconds = r.renderSeconds;
+    const auto rendererRays = r.stats["rays"]["total"].get<std::uint64_t>();
+    double rendererRps = static_cast<double>(rendererRays) / renderSeconds;
     // Raw rtcIntersect1 on the same Embree scene and the same number of threads.
     double embreeRps = embreeRaysPerSecond(*scene, args->embreeRays, args->threads);
     nlohmann::json out = {{"scene", args->scene},
                           {"threads", args->threads},
-                          {"renderer_rays", r.rays.total()},
+                          {"renderer_rays", rendererRays},
                           {"renderer_seconds", renderSeconds},
                           {"renderer_rays_per_s", rendererRps},
                           {"embree_rays", args->embreeRays},

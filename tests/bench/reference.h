@@ -1,28 +1,55 @@
 #pragma once
-// Converged path-traced reference images for the benchmarks, cached as EXR files so that each
-// is rendered once per scene content, size and sample count. The cache key is the scene's
-// content fingerprint (its JSON without film/render, plus every mesh it names: see
+// Converged path-traced references that know their own error (DESIGN.md, Measuring). Each is
+// rendered as two halves A and B with independent seeds, each half cached as an EXR file so
+// that it is rendered once per scene content, size, samples and depth; the reference is
+// (A + B) / 2 and its floor relMSE-weighted |A - B|^2 / 4 (reference_floor.h). The cache key
+// is the scene's content fingerprint (its JSON without film/render, plus every mesh it names:
 // lighting/scene/scene_hash.h), so editing the scene or a mesh regenerates the reference.
 //
 // Cache folder: $ALA_REFERENCE_CACHE if set, else reference-cache/ beside the ala-bench binary.
 
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
 #include <string>
 
 #include "lighting/film/image.h"
+#include "tests/bench/reference_floor.h"
 
 namespace bench {
 
-struct ReferenceInfo {
-  std::string path;     // the cached EXR
-  bool cached = false;  // true if it was read from the cache, false if rendered now
-  double renderSeconds = 0;
+// Seeds of the two halves: distinct from each other and from every seed a benchmark renders
+// with (1, and the equal-time passes' multiples of 1000003), so that no test image shares
+// samples with its reference (the k-th sample of a pixel depends only on the seed and k).
+constexpr unsigned kReferenceSeedA = 7919;
+constexpr unsigned kReferenceSeedB = 104729;
+
+struct Reference {
+  lighting::Image image;  // (A + B) / 2
+  double floor = 0;       // its own relMSE share, referenceFloor(A, B)
+  int spp = 0;            // both halves together
+  std::string pathA, pathB;
+  bool cached = false;       // both halves read from the cache
+  double renderSeconds = 0;  // time spent rendering halves now (0 when cached)
 };
 
-// Seed of every reference render: distinct from the seeds the benchmarks render with.
-constexpr unsigned kReferenceSeed = 7919;
+// `totalSpp` is split evenly between the halves; it must be even and at least 2.
+Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads);
 
-lighting::Image referenceImage(const std::string& scenePath, int width, int height, int spp, int threads,
-                               ReferenceInfo* info = nullptr);
+// The "reference" object of every benchmark's JSON: spp, floor, spp_per_half, halves (paths),
+// cached, render_seconds.
+nlohmann::json referenceJson(const Reference& reference);
+
+// One result scored against a reference: the corrected and raw relMSE, RMSE, non-finite
+// pixels, and whether the error may be judged (>= 5 x floor).
+struct Score {
+  double relmse = 0, relmseRaw = 0, rmse = 0;
+  std::int64_t nonfinitePixels = 0;
+  FloorJudgement judgement;
+};
+Score scoreAgainst(const lighting::Image& test, const Reference& reference, const std::string& what);
+// relmse, relmse_raw, rmse, nonfinite_pixels, below_floor.
+nlohmann::json scoreJson(const Score& score);
 
 std::string referenceCacheDir();
 

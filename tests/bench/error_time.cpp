@@ -1,0 +1,147 @@
+#include "tests/bench/error_time.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+
+#include "lighting/app/registry.h"
+
+namespace bench {
+
+namespace {
+constexpr int kRungs = 7;
+
+std::int64_t scaled(std::int64_t base, int exponent) {
+  double v = std::ldexp(static_cast<double>(base), exponent);
+  return std::max<std::int64_t>(1, std::llround(v));
+}
+}  // namespace
+
+std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick) {
+  std::vector<Budget> budgets;
+  const int countOffset = quick ? -4 : -3;
+  for (int k = 0; k < kRungs; ++k) {
+    Budget b;
+    if (integrator == "path") {
+      int base = std::max(1, scene.defaults.spp / (quick ? 4 : 2));
+      b.spp = base << k;
+    } else if (integrator == "pm") {
+      b.spp = 1 << k;
+      b.photons = scaled(scene.defaults.photons, k + countOffset);
+    } else if (integrator == "ala") {
+      b.spp = 1 << k;
+      b.agents = scaled(scene.defaults.agents, k + countOffset);
+    } else {
+      throw std::invalid_argument("no ladder for integrator '" + integrator + "' (known: path, pm, ala)");
+    }
+    budgets.push_back(b);
+  }
+  return budgets;
+}
+
+std::vector<CurvePoint> Curves::curve(const std::string& integrator) const {
+  std::vector<CurvePoint> c;
+  for (const LadderPoint& p : points)
+    if (p.integrator == integrator && p.usable()) c.push_back({p.run.seconds, p.score.relmse});
+  return c;
+}
+
+double Curves::timeSpan(const std::string& integrator) const {
+  double lo = 0, hi = 0;
+  for (const LadderPoint& p : points)
+    if (p.integrator == integrator) {
+      lo = lo == 0 ? p.run.seconds : std::min(lo, p.run.seconds);
+      hi = std::max(hi, p.run.seconds);
+    }
+  return lo > 0 ? hi / lo : 0.0;
+}
+
+bool Curves::hasExcluded(const std::string& integrator) const {
+  for (const LadderPoint& p : points)
+    if (p.integrator == integrator && !p.usable()) return true;
+  return false;
+}
+
+Curves measureCurves(const CurveSettings& s) {
+  Curves curves;
+  curves.integrators = s.integrators;
+  curves.reference = loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads);
+  auto scene = lighting::loadScene(s.scenePath);
+  for (const std::string& name : s.integrators)
+    for (const Budget& budget : ladder(*scene, name, s.quick)) {
+      LadderPoint p;
+      p.integrator = name;
+      p.run = runIntegrator(*scene, name, budget, s.run);
+      const std::string what = describeBudget(name, p.run.budget);
+      p.score = scoreAgainst(p.run.image, curves.reference, what);
+      p.run.image = lighting::Image();  // the ladder keeps figures, not images
+      std::cerr << "ala-bench: " << what << ": " << p.run.seconds << " s, relMSE " << p.score.relmse
+                << (p.score.judgement.judgeable ? "" : " (below 5 x floor: not judged)") << "\n";
+      curves.points.push_back(std::move(p));
+    }
+  return curves;
+}
+
+nlohmann::json pointJson(const LadderPoint& p) {
+  nlohmann::json j = {{"integrator", p.integrator},
+                      {"budget", p.run.budget},
+                      {"seconds", p.run.seconds},
+                      {"memory_bytes", p.run.memoryBytes},
+                      {"time", p.run.stats["time"]}};
+  j.update(scoreJson(p.score));
+  return j;
+}
+
+const std::vector<RatioPair>& ratioPairs() {
+  static const std::vector<RatioPair> pairs = {
+      {"ala_over_pm", "ala", "pm"}, {"ala_over_path", "ala", "path"}, {"pm_over_path", "pm", "path"}};
+  return pairs;
+}
+
+namespace {
+bool ran(const Curves& c, const std::string& name) {
+  return std::find(c.integrators.begin(), c.integrators.end(), name) != c.integrators.end();
+}
+
+// Both ratio kinds: `read` takes the two curves, `levelKey` / `valueKey` name what the level
+// and the two readings are (relmse / seconds).
+template <typename Read>
+nlohmann::json ratios(const Curves& c, std::vector<std::string>& refusals, Read read, const char* levelKey,
+                      const char* valueKey) {
+  nlohmann::json out, at;
+  for (const RatioPair& pair : ratioPairs()) {
+    if (!ran(c, pair.x) || !ran(c, pair.y)) {
+      out[pair.key] = nullptr;
+      at[pair.key] = {{"reason", std::string("not run: ") + (ran(c, pair.x) ? pair.y : pair.x)}};
+      continue;
+    }
+    RatioReading r = read(c.curve(pair.x), c.curve(pair.y));
+    if (r.ratio) {
+      out[pair.key] = *r.ratio;
+      at[pair.key] = {{levelKey, r.level}, {valueKey, {{pair.x, r.x}, {pair.y, r.y}}}};
+    } else {
+      out[pair.key] = nullptr;
+      std::string reason = r.reason;
+      for (const char* name : {pair.x, pair.y})
+        if (c.hasExcluded(name))
+          reason += std::string("; ") + name + " lost points below 5 x the reference floor";
+      at[pair.key] = {{"reason", reason}};
+      if (c.hasExcluded(pair.x) || c.hasExcluded(pair.y))
+        refusals.push_back(std::string(pair.key) + ": " + reason);
+    }
+  }
+  out["read_at"] = at;
+  return out;
+}
+}  // namespace
+
+nlohmann::json equalErrorTimeRatios(const Curves& curves, std::vector<std::string>& refusals) {
+  return ratios(curves, refusals, equalErrorTimeRatio, "relmse", "seconds");
+}
+
+nlohmann::json equalTimeErrorRatios(const Curves& curves, std::vector<std::string>& refusals) {
+  return ratios(curves, refusals, equalTimeErrorRatio, "seconds", "relmse");
+}
+
+}  // namespace bench

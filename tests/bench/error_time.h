@@ -1,0 +1,73 @@
+#pragma once
+// Error against run time: each integrator at a ladder of budgets, every run scored against a
+// two-half reference (reference.h), and the ratios read off the curves (loglog.h). Shared by
+// `ala-bench error-time` and `ala-bench paper`.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "lighting/scene/scene.h"
+#include "tests/bench/loglog.h"
+#include "tests/bench/reference.h"
+#include "tests/bench/run.h"
+
+namespace bench {
+
+// The budgets of one integrator, each about twice the time of the one before, from the
+// scene's render defaults (docs/benchmarks.md, "Ladders"):
+//   path: spp = max(1, render.spp / 2) * 2^k (quick: half that), k = 0..6;
+//   pm:   photons = render.photons * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k, k = 0..6;
+//   ala:  agents = render.agents * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k, k = 0..6
+//         (ALA's caustic photons stay at render.photons).
+// Seven rungs, a nominal 64x in time; the measured span is printed (`time_span`).
+std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick);
+
+// One run of a ladder, scored.
+struct LadderPoint {
+  std::string integrator;
+  RunResult run;  // image dropped after scoring
+  Score score;
+  bool usable() const { return score.judgement.judgeable && score.nonfinitePixels == 0; }
+};
+
+struct Curves {
+  Reference reference;
+  std::vector<std::string> integrators;
+  std::vector<LadderPoint> points;
+  // The judged points of one integrator as (seconds, corrected relMSE).
+  std::vector<CurvePoint> curve(const std::string& integrator) const;
+  // The measured time span of one integrator's ladder: its slowest run over its fastest.
+  double timeSpan(const std::string& integrator) const;
+  bool hasExcluded(const std::string& integrator) const;
+};
+
+struct CurveSettings {
+  std::string scenePath;
+  std::vector<std::string> integrators;  // each of path, pm, ala at most once
+  RunSettings run;
+  int referenceSpp = 0;
+  bool quick = false;
+};
+Curves measureCurves(const CurveSettings& settings);
+
+// The JSON of one run: integrator, budget, seconds, relmse, relmse_raw, rmse, nonfinite_pixels,
+// memory_bytes, below_floor, time (the stats' phase times).
+nlohmann::json pointJson(const LadderPoint& p);
+
+// The ratio pairs every comparison prints, X over Y.
+struct RatioPair {
+  const char* key;  // "ala_over_pm"
+  const char* x;
+  const char* y;
+};
+const std::vector<RatioPair>& ratioPairs();  // ala_over_pm, ala_over_path, pm_over_path
+
+// {"ala_over_pm": ratio or null, ..., "read_at": {"ala_over_pm": {level and both readings, or
+// "reason"}}}. `refusals` collects, for each null ratio of two integrators that were run whose
+// curve lost points below the floor, the message of why.
+nlohmann::json equalErrorTimeRatios(const Curves& curves, std::vector<std::string>& refusals);
+nlohmann::json equalTimeErrorRatios(const Curves& curves, std::vector<std::string>& refusals);
+
+}  // namespace bench

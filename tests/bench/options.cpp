@@ -1,0 +1,11 @@
+// The options every rendering benchmark shares (bench.h).
+#include "tests/bench/bench.h"
+
+namespace bench {
+void addCommonOptions(CLI::App* cmd, CommonArgs& args) {
+  cmd->add_option("scene", args.scene, "Scene file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--threads", args.threads, "Threads for every render")->check(CLI::Range(1, 4096));
+  cmd->add_option("--width", args.width, "Image width")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args.height, "Image height")->check(CLI::Range(1, 16384));
+}
+}  // namespace bench

@@ -1,0 +1,138 @@
+// ala-bench paper SCENE: the paper's comparison (Herubel et al. 2009, section 5) on this machine:
+// the photon mapper against ALA at equal error, read off their error-against-time curves
+// (error_time.h), beside the paper's own figures.
+//
+// The level is the best error both curves reach (loglog.h). Each method's figures there are
+// interpolated between the two ladder runs that bracket the level, with the same log-log
+// weight that gives its time at that error: memory, preparation ("cast") and pixel ("render")
+// times are each geometric means of the bracketing runs' figures, weighted alike.
+
+#include <cmath>
+#include <iostream>
+
+#include "tests/bench/bench.h"
+#include "tests/bench/error_time.h"
+
+namespace bench {
+
+namespace {
+struct PaperArgs {
+  CommonArgs common;
+  bool quick = false;
+  int referenceSpp = 16384;
+};
+
+// Everything a method does before its pixel loop, from its statistics: pm traces photons,
+// builds its maps (kd-trees, radiance photons) and its irradiance cache; ALA casts agents,
+// builds its networks, deploys and refines sensors and traces its caustic photons.
+double castSeconds(const LadderPoint& p) {
+  const auto& t = p.run.stats["time"];
+  const char* pmKeys[] = {"cast_s", "maps_s", "cache_s"};
+  const char* alaKeys[] = {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "caustic_s"};
+  double sum = 0;
+  if (p.integrator == "pm")
+    for (const char* k : pmKeys) sum += t.value(k, 0.0);
+  else
+    for (const char* k : alaKeys) sum += t.value(k, 0.0);
+  return sum;
+}
+
+double interpolate(double a, double b, double t) {
+  return a > 0 && b > 0 ? logInterpolate(a, b, t) : (1 - t) * a + t * b;
+}
+
+// The method's figures at corrected relMSE `level`, or null if its curve does not reach it.
+nlohmann::json atLevel(const Curves& curves, const std::string& name, double level) {
+  auto envelope = lowerEnvelope(curves.curve(name));
+  auto at = positionAtError(envelope, level);
+  if (!at) return nullptr;
+  auto runAt = [&](std::size_t i) -> const LadderPoint& {
+    for (const LadderPoint& p : curves.points)
+      if (p.integrator == name && p.usable() && p.run.seconds == envelope[i].seconds &&
+          p.score.relmse == envelope[i].error)
+        return p;
+    throw std::logic_error("an envelope point that is no run");
+  };
+  const LadderPoint& a = runAt(at->lower);
+  const LadderPoint& b = at->lower + 1 < envelope.size() ? runAt(at->lower + 1) : a;
+  const double t = at->t;
+  return {{"relmse", level},
+          {"relmse_raw", level + curves.reference.floor},
+          {"seconds", interpolate(a.run.seconds, b.run.seconds, t)},
+          {"total_bytes",
+           interpolate(static_cast<double>(a.run.memoryBytes), static_cast<double>(b.run.memoryBytes), t)},
+          {"cast_s", interpolate(castSeconds(a), castSeconds(b), t)},
+          {"render_s", interpolate(a.run.renderSeconds, b.run.renderSeconds, t)},
+          {"between", {a.run.budget, b.run.budget}},
+          {"weight", t}};
+}
+
+nlohmann::json ratio(const nlohmann::json& ala, const nlohmann::json& pm, const char* key) {
+  double p = pm[key].get<double>();
+  return p > 0 ? nlohmann::json(ala[key].get<double>() / p) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+void registerPaper(CLI::App& app) {
+  auto args = std::make_shared<PaperArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "paper", "The paper's table (memory, casting, rendering) for pm against ala at equal error");
+  addCommonOptions(cmd, args->common);
+  cmd->add_flag("--quick", args->quick, "The error-time --quick ladders and 128x128 (unless given)");
+  cmd->add_option("--reference-spp", args->referenceSpp,
+                  "Samples per pixel of the cached reference, both halves together (even)")
+      ->check(CLI::Range(2, 1 << 22));
+  cmd->callback([args, cmd] {
+    CommonArgs c = args->common;
+    if (args->quick) {
+      if (cmd->count("--width") == 0) c.width = 128;
+      if (cmd->count("--height") == 0) c.height = 128;
+    }
+    CurveSettings settings;
+    settings.scenePath = c.scene;
+    settings.integrators = {"pm", "ala"};
+    settings.run.width = c.width;
+    settings.run.height = c.height;
+    settings.run.threads = c.threads;
+    settings.referenceSpp = args->referenceSpp;
+    settings.quick = args->quick;
+    Curves curves = measureCurves(settings);
+
+    RatioReading equal = equalErrorTimeRatio(curves.curve("ala"), curves.curve("pm"));
+    nlohmann::json points = nlohmann::json::array();
+    for (const LadderPoint& p : curves.points) points.push_back(pointJson(p));
+    nlohmann::json out = {
+        {"scene", c.scene},
+        {"width", c.width},
+        {"height", c.height},
+        {"threads", c.threads},
+        {"quick", args->quick},
+        {"reference", referenceJson(curves.reference)},
+        {"paper",
+         {{"setting", "1600x1200, 4 cores, 2009; 1M photons against 50,000 agents; MB as printed"},
+          {"pm", {{"total_mb", 32.3}, {"cast_s", 46.0}, {"render_s", 21570.0}}},
+          {"ala", {{"total_mb", 5.2}, {"cast_s", 27.0}, {"render_s", 16557.0}}},
+          {"ratios", {{"memory", 5.2 / 32.3}, {"cast", 27.0 / 46.0}, {"render", 16557.0 / 21570.0}}}}},
+        {"points", points}};
+    if (!equal.ratio) {
+      out["pm"] = out["ala"] = out["ratios"] = nullptr;
+      out["reason"] = equal.reason;
+      std::cout << out.dump(2) << "\n";
+      const std::string why = "pm and ala cannot be compared at equal error: " + equal.reason;
+      if (curves.hasExcluded("pm") || curves.hasExcluded("ala"))
+        throw RefusedJudgement(why +
+                               " (some points are below 5 x the reference floor: raise --reference-spp)");
+      throw std::runtime_error(why);
+    }
+    out["relmse_level"] = equal.level;
+    out["pm"] = atLevel(curves, "pm", equal.level);
+    out["ala"] = atLevel(curves, "ala", equal.level);
+    out["ratios"] = {{"memory", ratio(out["ala"], out["pm"], "total_bytes")},
+                     {"cast", ratio(out["ala"], out["pm"], "cast_s")},
+                     {"render", ratio(out["ala"], out["pm"], "render_s")},
+                     {"time_at_equal_error", *equal.ratio}};
+    std::cout << out.dump(2) << "\n";
+  });
+}
+
+}  // namespace bench
