@@ -4,6 +4,7 @@
 // visible, all shadow means it is blocked; a mix (a penumbra) or too few photons means "trace
 // the shadow ray".
 
+#include "lighting/integrators/pm/pm_settings.h"
 #include "lighting/photon/photon_maps.h"
 #include "lighting/render/direct_light.h"
 
