@@ -14,7 +14,7 @@ namespace lighting {
 
 std::string defaultAlaModelFile() {
   if (const char* env = std::getenv("ALA_MODEL_FILE")) return env;
-  return (std::filesystem::path(__FILE__).parent_path() / "ala_model.json").string();
+  return ALA_DEFAULT_MODEL_FILE;  // lighting/CMakeLists.txt
 }
 
 void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
