@@ -10,7 +10,8 @@
 namespace bench {
 
 namespace {
-constexpr int kRungs = 7;
+// Seven rungs (a nominal 64x in time); --quick six (32x), to stay within its few minutes.
+constexpr int kRungs = 7, kQuickRungs = 6;
 
 std::int64_t scaled(std::int64_t base, int exponent) {
   double v = std::ldexp(static_cast<double>(base), exponent);
@@ -21,7 +22,7 @@ std::int64_t scaled(std::int64_t base, int exponent) {
 std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick) {
   std::vector<Budget> budgets;
   const int countOffset = quick ? -4 : -3;
-  for (int k = 0; k < kRungs; ++k) {
+  for (int k = 0; k < (quick ? kQuickRungs : kRungs); ++k) {
     Budget b;
     if (integrator == "path") {
       int base = std::max(1, scene.defaults.spp / (quick ? 4 : 2));

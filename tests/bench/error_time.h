@@ -17,11 +17,12 @@ namespace bench {
 
 // The budgets of one integrator, each about twice the time of the one before, from the
 // scene's render defaults (docs/benchmarks.md, "Ladders"):
-//   path: spp = max(1, render.spp / 2) * 2^k (quick: half that), k = 0..6;
-//   pm:   photons = render.photons * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k, k = 0..6;
-//   ala:  agents = render.agents * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k, k = 0..6
-//         (ALA's caustic photons stay at render.photons).
-// Seven rungs, a nominal 64x in time; the measured span is printed (`time_span`).
+//   path: spp = max(1, render.spp / 2) * 2^k (quick: render.spp / 4);
+//   pm:   photons = render.photons * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k;
+//   ala:  agents = render.agents * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k
+//         (ALA's caustic photons stay at render.photons);
+// k = 0..6, a nominal 64x in time (quick: k = 0..5, 32x); the measured span is printed
+// (`time_span`).
 std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick);
 
 // One run of a ladder, scored.
