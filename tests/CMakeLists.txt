@@ -24,5 +24,6 @@ file(GLOB BENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench
 if(BENCH_TEST_SOURCES)
   add_executable(bench_tests ${BENCH_TEST_SOURCES})
   target_link_libraries(bench_tests PRIVATE ala_bench_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(bench_tests PRIVATE ALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(bench_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endif()

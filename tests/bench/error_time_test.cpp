@@ -1,0 +1,109 @@
+// error-time's ladders and its rule for points below the reference floor, on synthetic curves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lighting/app/registry.h"
+#include "tests/bench/error_time.h"
+
+namespace {
+
+using bench::Curves;
+using bench::LadderPoint;
+
+// A point of `integrator` at `seconds` with corrected relMSE `relmse`, judged against `floor`.
+LadderPoint point(const std::string& integrator, double seconds, double relmse, double floor) {
+  LadderPoint p;
+  p.integrator = integrator;
+  p.run.seconds = seconds;
+  p.run.budget = {{"spp", 1}};
+  p.score.relmse = relmse;
+  p.score.relmseRaw = relmse + floor;
+  p.score.judgement = bench::judgeAgainstFloor(relmse, floor, 1024, integrator);
+  return p;
+}
+
+// Power law c / t at the given times.
+void addCurve(Curves& c, const std::string& name, double coefficient, std::vector<double> times,
+              double floor) {
+  for (double t : times) c.points.push_back(point(name, t, coefficient / t, floor));
+}
+
+TEST(ErrorTime, LaddersDoubleFromTheSceneDefaults) {
+  auto scene = lighting::loadScene(std::string(ALA_SOURCE_DIR) + "/scenes/cornell-box.json");
+  auto path = bench::ladder(*scene, "path", false), pm = bench::ladder(*scene, "pm", false),
+       ala = bench::ladder(*scene, "ala", false), quickPm = bench::ladder(*scene, "pm", true);
+  ASSERT_EQ(path.size(), 7u);
+  ASSERT_EQ(pm.size(), 7u);
+  ASSERT_EQ(quickPm.size(), 6u);
+  EXPECT_EQ(path.front().spp, 16);
+  EXPECT_EQ(path.back().spp, 1024);
+  EXPECT_EQ(pm.front().photons, 62500);
+  EXPECT_EQ(pm.back().photons, 4000000);
+  EXPECT_EQ(pm.back().spp, 64);
+  EXPECT_EQ(ala.front().agents, 6250);
+  EXPECT_EQ(ala.back().agents, 400000);
+  EXPECT_EQ(quickPm.front().photons, 31250);
+  EXPECT_EQ(quickPm.back().spp, 32);
+  for (std::size_t k = 1; k < pm.size(); ++k) {
+    EXPECT_EQ(pm[k].photons, 2 * pm[k - 1].photons);
+    EXPECT_EQ(ala[k].spp, 2 * ala[k - 1].spp);
+  }
+  EXPECT_THROW(bench::ladder(*scene, "bdpt", false), std::invalid_argument);
+}
+
+TEST(ErrorTime, PointsBelowTheFloorAreLeftOutOfTheRatios) {
+  // Floor 0.01: errors below 0.05 are not judged. pm = 1/t at t = 1 .. 64 loses t = 32, 64
+  // (0.031, 0.016); ala = 2/t keeps all of t = 1 .. 32 (the last is 0.0625). Best error both
+  // reach among judged points: pm's 1/16 = 0.0625, which ala reaches at t = 32: ratio 2.
+  Curves c;
+  c.integrators = {"pm", "ala"};
+  c.reference.floor = 0.01;
+  addCurve(c, "pm", 1, {1, 2, 4, 8, 16, 32, 64}, 0.01);
+  addCurve(c, "ala", 2, {1, 2, 4, 8, 16, 32}, 0.01);
+  EXPECT_TRUE(c.hasExcluded("pm"));
+  EXPECT_FALSE(c.hasExcluded("ala"));
+  EXPECT_EQ(c.curve("pm").size(), 5u);
+  std::vector<std::string> refusals;
+  nlohmann::json r = bench::equalErrorTimeRatios(c, refusals);
+  EXPECT_NEAR(r["ala_over_pm"].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(r["read_at"]["ala_over_pm"]["relmse"].get<double>(), 1.0 / 16, 1e-12);
+  EXPECT_TRUE(r["ala_over_path"].is_null());
+  EXPECT_EQ(r["read_at"]["ala_over_path"]["reason"], "not run: path");
+  EXPECT_TRUE(refusals.empty());  // the missing path is not a refusal, and ala_over_pm was read
+}
+
+TEST(ErrorTime, ARatioLostToTheFloorIsARefusal) {
+  // Every ala point is below 5 x floor: no ala curve, so ala_over_pm cannot be judged.
+  Curves c;
+  c.integrators = {"pm", "ala"};
+  c.reference.floor = 0.1;
+  addCurve(c, "pm", 4, {1, 2, 4, 8}, 0.1);     // 4 .. 0.5: judged
+  addCurve(c, "ala", 0.4, {1, 2, 4, 8}, 0.1);  // 0.4 .. 0.05: all below 0.5
+  std::vector<std::string> refusals;
+  nlohmann::json r = bench::equalErrorTimeRatios(c, refusals);
+  EXPECT_TRUE(r["ala_over_pm"].is_null());
+  ASSERT_EQ(refusals.size(), 1u);
+  EXPECT_NE(refusals[0].find("ala_over_pm"), std::string::npos);
+  EXPECT_NE(refusals[0].find("ala lost points below 5 x the reference floor"), std::string::npos)
+      << refusals[0];
+}
+
+TEST(ErrorTime, CurvesThatDoNotOverlapAboveTheFloorAreAResultNotARefusal) {
+  // path never gets near pm's errors within its ladder: null ratio with a reason, no refusal.
+  Curves c;
+  c.integrators = {"path", "pm"};
+  c.reference.floor = 1e-4;
+  addCurve(c, "path", 100, {1, 2, 4}, 1e-4);  // 100 .. 25
+  addCurve(c, "pm", 1, {1, 2, 4}, 1e-4);      // 1 .. 0.25
+  std::vector<std::string> refusals;
+  nlohmann::json r = bench::equalErrorTimeRatios(c, refusals);
+  EXPECT_TRUE(r["pm_over_path"].is_null());
+  EXPECT_NE(r["read_at"]["pm_over_path"]["reason"].get<std::string>().find("do not overlap"),
+            std::string::npos);
+  nlohmann::json t = bench::equalTimeErrorRatios(c, refusals);
+  EXPECT_NEAR(t["pm_over_path"].get<double>(), 0.01, 1e-12);  // at t = 4: 0.25 / 25
+  EXPECT_TRUE(refusals.empty());
+}
+
+}  // namespace
