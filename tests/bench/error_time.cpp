@@ -29,10 +29,10 @@ std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& inte
       b.spp = base << k;
     } else if (integrator == "pm") {
       b.spp = 1 << k;
-      b.photons = scaled(scene.defaults.photons, k + countOffset);
+      b.photons = scaled(sceneCount(scene, "pm", "photons"), k + countOffset);
     } else if (integrator == "ala") {
       b.spp = 1 << k;
-      b.agents = scaled(scene.defaults.agents, k + countOffset);
+      b.agents = scaled(sceneCount(scene, "ala", "agents"), k + countOffset);
     } else {
       throw std::invalid_argument("no ladder for integrator '" + integrator + "' (known: path, pm, ala)");
     }

@@ -1,6 +1,7 @@
 #include "tests/bench/run.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "lighting/app/registry.h"
 #include "lighting/core/stopwatch.h"
@@ -35,6 +36,13 @@ RunResult runIntegrator(const lighting::Scene& scene, const std::string& name, c
   if (name == "ala") run.budget["agents"] = o.agents;
   if (settings.keepIntegrator) run.integrator = std::move(integrator);
   return run;
+}
+
+std::int64_t sceneCount(const lighting::Scene& scene, const std::string& integrator,
+                        const std::string& count) {
+  if (count == "photons") return scene.defaults.photons;
+  if (count == "agents") return scene.defaults.agents;
+  throw std::invalid_argument("no count '" + count + "' for " + integrator);
 }
 
 std::string describeBudget(const std::string& integrator, const nlohmann::json& budget) {

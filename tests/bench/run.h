@@ -48,6 +48,11 @@ struct RunResult {
 RunResult runIntegrator(const lighting::Scene& scene, const std::string& name, const Budget& budget,
                         const RunSettings& settings);
 
+// The count `count` ("photons", "agents") that `integrator` takes from `scene` when a budget
+// leaves it at 0: the centre of error-time's ladders.
+std::int64_t sceneCount(const lighting::Scene& scene, const std::string& integrator,
+                        const std::string& count);
+
 // A short description of a run's budget for messages and plots: "pm 500000 photons 4 spp".
 std::string describeBudget(const std::string& integrator, const nlohmann::json& budget);
 
