@@ -58,7 +58,8 @@ void registerErrorTime(CLI::App& app) {
     }
     std::set<std::string> seen;
     for (const std::string& name : args->integrators)
-      if (!seen.insert(name).second) throw std::invalid_argument("--integrators: '" + name + "' given twice");
+      if (!seen.insert(name).second)
+        throw std::invalid_argument(std::string("--integrators: '").append(name).append("' given twice"));
 
     CurveSettings settings;
     settings.scenePath = c.scene;
@@ -115,7 +116,7 @@ void registerErrorTime(CLI::App& app) {
                                " non-finite pixels in the runs (see nonfinite_pixels)");
     if (!refusals.empty()) {
       std::string message = "ratios that cannot be judged against this reference:";
-      for (const std::string& r : refusals) message += "\n  " + r;
+      for (const std::string& r : refusals) message.append("\n  ").append(r);
       if (std::int64_t spp = sppNeeded(curves); spp > 0)
         message += "\n  a reference of --reference-spp " + std::to_string(spp) + " would judge every point";
       throw RefusedJudgement(message);
