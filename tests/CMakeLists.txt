@@ -25,6 +25,17 @@ foreach(module framework lighting project)
   endif()
 endforeach()
 
+# The benchmarks' pieces (reference floor, curve reading, refusal): fast tests on synthetic
+# data; the benchmarks themselves stay out of the suite (ala-bench).
+file(GLOB BENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_test.cpp)
+if(BENCH_TEST_SOURCES)
+  add_executable(bench_tests ${BENCH_TEST_SOURCES})
+  target_link_libraries(bench_tests PRIVATE ala_bench_lib ala_build_options GTest::gtest GTest::gtest_main)
+  target_compile_options(bench_tests PRIVATE ${ALA_WARNINGS})
+  target_compile_definitions(bench_tests PRIVATE ALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(bench_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
 # Formatting: every C++ file of the tree as the project's .clang-format wants it.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
 if(CLANG_FORMAT)
