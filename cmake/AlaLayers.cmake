@@ -15,7 +15,12 @@ target_compile_options(ala_build_options INTERFACE -ffp-contract=off)
 target_compile_features(ala_build_options INTERFACE cxx_std_20)
 
 # Warnings are ours, not our users': PRIVATE to each target.
+# -Wno-restrict: GCC 12 reports std::string concatenations as overlapping memcpy
+# (a false positive, GCC bug 105329), which -Werror would turn into a failed build.
 set(ALA_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND ALA_WARNINGS -Wno-restrict)
+endif()
 option(ALA_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
 if(ALA_WERROR)
   list(APPEND ALA_WARNINGS -Werror)

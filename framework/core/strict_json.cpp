@@ -31,8 +31,7 @@ std::string formatNumber(double x) {
 }  // namespace
 
 InputError::InputError(std::string file, std::string path, std::string message)
-    : std::runtime_error(file + ": " + (path.empty() ? std::string("<root>") : path) + ": " +
-                         message),
+    : std::runtime_error(file + ": " + (path.empty() ? std::string("<root>") : path) + ": " + message),
       file_(std::move(file)),
       path_(std::move(path)),
       message_(std::move(message)) {}
@@ -87,8 +86,7 @@ std::size_t Node::size() const {
 Node Node::at(std::size_t index) const {
   requireArray();
   if (index >= value_->size())
-    fail("index " + std::to_string(index) + " out of range (size " +
-         std::to_string(value_->size()) + ")");
+    fail("index " + std::to_string(index) + " out of range (size " + std::to_string(value_->size()) + ")");
   return Node(&(*value_)[index], elementPath(path_, index), ctx_);
 }
 
@@ -110,8 +108,8 @@ double Node::number() const {
 double Node::numberInRange(double lo, double hi, const char* what) const {
   double x = number();
   if (!(x >= lo && x <= hi))
-    fail(std::string("expected ") + what + " in [" + formatNumber(lo) + ", " + formatNumber(hi) +
-         "], got " + formatNumber(x));
+    fail(std::string("expected ") + what + " in [" + formatNumber(lo) + ", " + formatNumber(hi) + "], got " +
+         formatNumber(x));
   return x;
 }
 
@@ -131,8 +129,7 @@ std::int64_t Node::integer() const {
   if (value_->is_number_integer()) return value_->get<std::int64_t>();
   if (value_->is_number_float()) {
     double x = value_->get<double>();
-    if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 9.0e15)
-      return static_cast<std::int64_t>(x);
+    if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 9.0e15) return static_cast<std::int64_t>(x);
     fail("expected an integer, got " + formatNumber(x));
   }
   fail("expected an integer, got " + describeType(*value_));
@@ -141,8 +138,8 @@ std::int64_t Node::integer() const {
 std::int64_t Node::integerInRange(std::int64_t lo, std::int64_t hi) const {
   std::int64_t x = integer();
   if (x < lo || x > hi)
-    fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-         "], got " + std::to_string(x));
+    fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+         std::to_string(x));
   return x;
 }
 
@@ -168,8 +165,8 @@ bool Node::boolean() const {
 std::vector<double> Node::numbers(std::size_t count) const {
   requireArray();
   if (value_->size() != count)
-    fail("expected an array of " + std::to_string(count) + " numbers, got " +
-         std::to_string(value_->size()) + " elements");
+    fail("expected an array of " + std::to_string(count) + " numbers, got " + std::to_string(value_->size()) +
+         " elements");
   std::vector<double> out;
   for (std::size_t i = 0; i < count; ++i) out.push_back(at(i).number());
   return out;
@@ -204,8 +201,7 @@ void Node::markSubtreeRead() const {
 }
 
 Document::Document(nlohmann::json value, std::string name)
-    : value_(std::make_shared<nlohmann::json>(std::move(value))),
-      ctx_(std::make_shared<detail::Context>()) {
+    : value_(std::make_shared<nlohmann::json>(std::move(value))), ctx_(std::make_shared<detail::Context>()) {
   ctx_->file = std::move(name);
 }
 
@@ -234,14 +230,12 @@ Document Document::fromString(const std::string& text, const std::string& name) 
     std::string what = e.what();
     auto pos = what.find("syntax error");
     throw InputError(name, "",
-                     "malformed JSON at line " + std::to_string(line) + ", column " +
-                         std::to_string(column) + ": " +
-                         (pos == std::string::npos ? what : what.substr(pos)));
+                     "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
+                         ": " + (pos == std::string::npos ? what : what.substr(pos)));
   }
 }
 
-Document Document::fromValue(nlohmann::json value, const std::string& name,
-                             const std::string& rootPath) {
+Document Document::fromValue(nlohmann::json value, const std::string& name, const std::string& rootPath) {
   Document d(std::move(value), name);
   d.rootPath_ = rootPath;
   return d;

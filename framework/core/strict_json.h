@@ -62,8 +62,8 @@ class Node {
   // Typed values. Each checks the JSON type and fails with the path on a mismatch.
   double number() const;
   double numberInRange(double lo, double hi, const char* what) const;  // lo <= x <= hi
-  double positive() const;                                            // x > 0
-  double nonNegative() const;                                         // x >= 0
+  double positive() const;                                             // x > 0
+  double nonNegative() const;                                          // x >= 0
   std::int64_t integer() const;
   std::int64_t integerInRange(std::int64_t lo, std::int64_t hi) const;
   std::string string() const;
@@ -99,8 +99,7 @@ class Document {
   static Document fromString(const std::string& text, const std::string& name);
   // A document over an already parsed value that sits at `rootPath` inside file `name` (e.g.
   // the parameters object of one behaviour), so errors name the full path in that file.
-  static Document fromValue(nlohmann::json value, const std::string& name,
-                            const std::string& rootPath);
+  static Document fromValue(nlohmann::json value, const std::string& name, const std::string& rootPath);
 
   Node root() const;
   const std::string& file() const { return ctx_->file; }

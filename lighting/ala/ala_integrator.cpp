@@ -10,6 +10,14 @@
 
 namespace lighting {
 
+namespace {
+// What one cast costs once deployed, for the memory guard: measured 1,016 B per cast on the
+// Cornell box at 50,000 casts (agents 8.2 MB, ~15 sensors each 29.0 MB, both networks 13.5 MB;
+// docs/ala.md). A scene whose rays escape stores less per cast, so the guard may refuse a count
+// that would just have fitted; it refuses only beyond 90% of the machine's memory.
+constexpr double kBytesPerCast = 1000.0;
+}  // namespace
+
 void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
   skipped_.clear();
@@ -21,9 +29,8 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   indirect_ = maxDepth_ >= 3;
   if (!indirect_) skipped_.emplace_back("indirect", "max_depth < 3 leaves no segment for indirect light");
 
-  // 50,000 casts measured 912 B per cast (agents, ~15 sensors each, network): refuse what
-  // cannot fit before casting.
-  requireMemory(static_cast<double>(settings_.agents) * 500.0,
+  // Refuse what cannot fit before casting (kBytesPerCast, above).
+  requireMemory(static_cast<double>(settings_.agents) * kBytesPerCast,
                 "--agents " + std::to_string(settings_.agents) + ": the agents and their sensors");
   swarm_ = std::make_unique<AlaSwarm>();
   AlaSwarmOptions so;

@@ -22,7 +22,6 @@
 
 namespace lighting {
 
-
 class AlaIntegrator : public TileIntegrator {
  public:
   explicit AlaIntegrator(AlaSettings settings = {}) : settings_(std::move(settings)) {}

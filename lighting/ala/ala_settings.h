@@ -20,12 +20,12 @@ class Node;
 namespace lighting {
 
 struct AlaSettings {
-  std::int64_t agents = 50000;     // agent rays cast from the lights (the paper's 50,000)
-  std::int64_t photons = 200000;   // photons of the caustic map (scenes with mirrors or glass)
-  std::string modelFile;           // empty: $ALA_MODEL_FILE if set, else the built-in model
+  std::int64_t agents = 50000;       // agent rays cast from the lights (the paper's 50,000)
+  std::int64_t photons = 200000;     // photons of the caustic map (scenes with mirrors or glass)
+  std::string modelFile;             // empty: $ALA_MODEL_FILE if set, else the built-in model
   int maxCrossings = kMaxCrossings;  // surfaces one agent ray is followed through (casting.h)
-  int directSamples = 2;           // light samples per camera hit and per sample
-  bool shadowOracle = true;        // off: trace every shadow ray (tests)
+  int directSamples = 2;             // light samples per camera hit and per sample
+  bool shadowOracle = true;          // off: trace every shadow ray (tests)
   AlaOracleSettings oracle;
 
   static AlaSettings fromJson(const framework::json::Node& object);

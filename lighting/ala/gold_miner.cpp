@@ -105,14 +105,14 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
     const Frame frame(agent.n);
     int total = 0;
     for (std::size_t k = 0; k < g.kinds.size(); ++k) {
-      framework::CounterRng rng = a.random(k);
+      Sampler rng(a.random(k));
       const Kind kind = g.kinds[k];
       double gamma = g.gamma0, distance = g.startDistance, sumSigma = 0, irradianceSum = 0;
       int attempts = 0, placed = 0;
       while (gamma > 0 && attempts < g.maxPerKind && total < g.maxSensors) {
         ++attempts;
         distance += g.epsilon;
-        float phi = 2.0f * kPi * rng.nextFloat();
+        float phi = 2.0f * kPi * rng.next1D();
         Vec3 tangent = frame.toWorld({std::cos(phi), std::sin(phi), 0.0f});
         SensorSite site;
         if (!placeSensor(scene, agent, tangent, static_cast<float>(distance) * radius, site)) {
@@ -141,7 +141,7 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
             break;
           }
           case Kind::Geometry:
-            value = measureGeometryGradient(scene, site, 2.0f * kPi * rng.nextFloat(),
+            value = measureGeometryGradient(scene, site, 2.0f * kPi * rng.next1D(),
                                             static_cast<float>(g.geometryMinDistance));
             median = static_cast<float>(g.geometryMedian);
             break;

@@ -13,14 +13,13 @@
 namespace lighting {
 
 namespace {
-constexpr float kSameSurfaceCos = 0.7f;
 
 // The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
 // function of the pixel sample.
-framework::CounterRng streamFrom(Sampler& sampler) {
+Sampler streamFrom(Sampler& sampler) {
   auto bits = [&] { return static_cast<std::uint64_t>(sampler.next1D() * 16777216.0f); };
   std::uint64_t a = bits(), b = bits(), c = bits();
-  return framework::CounterRng(a, b, c, 0xA1A);
+  return Sampler(framework::CounterRng(a, b, c, 0xA1A));
 }
 
 // Is the light on one side of the plane (p, ng)? Returns the unit normal facing it, or a zero
@@ -121,7 +120,7 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   // Voters on the query's surface only (normal, and the disc of same_surface.h); an agent of
   // another surface within the radius that does not lie behind the query's plane is evidence
   // of an obstacle (a wall on this floor, with lit agents coplanar beyond it): trace.
-  const SurfaceQuery q = surfaceQuery(hit.p, side, radius_, kSameSurfaceCos);
+  const SurfaceQuery q = surfaceQuery(hit.p, side, radius_, kShadowVoterCos);
   bool evidence = false;
   auto consider = [&](std::uint32_t i) {
     const Voter& v = voters_[i];
@@ -197,7 +196,7 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   for (int pass = 0; pass < settings_.refinePasses; ++pass) {
     std::vector<Rgb> next(indirect_.size());
     tbb::parallel_for(std::size_t{0}, indirect_.size(), [&](std::size_t s) {
-      framework::CounterRng rng(seed, 0xA1AF, s, static_cast<std::uint64_t>(pass));
+      Sampler rng(framework::CounterRng(seed, 0xA1AF, s, static_cast<std::uint64_t>(pass)));
       next[s] = gather(positions_[s], normals_[s], settings_.refineRays, rng, nullptr);
     });
     indirect_ = std::move(next);
@@ -277,7 +276,7 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   return true;
 }
 
-Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, framework::CounterRng& rng,
+Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, Sampler& rng,
                                 std::uint64_t* rayCount) const {
   Rgb sum(0.0f);
   if (rays <= 0) return sum;
@@ -286,7 +285,7 @@ Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, framewor
   from.p = p;
   from.ng = from.ns = n;
   for (int k = 0; k < rays; ++k) {
-    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    Vec2 u = rng.next2D();
     Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
     SurfaceHit hit;
     Vec3 nh;
@@ -314,7 +313,7 @@ Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler
     return E;
   }
   ++count.recomputed;
-  framework::CounterRng rng = streamFrom(sampler);
+  Sampler rng = streamFrom(sampler);
   std::uint64_t rays = 0;
   E = gather(p, n, settings_.recomputeRays, rng, &rays);
   counts.indirect += rays;

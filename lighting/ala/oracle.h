@@ -102,8 +102,7 @@ class AlaIrradianceOracle {
   bool interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const;
   // A cosine-distributed gather whose diffuse hits return albedo / pi x (their direct
   // irradiance, one light sample, + the interpolated indirect of the sensors).
-  Rgb gather(const Vec3& p, const Vec3& n, int rays, framework::CounterRng& rng,
-             std::uint64_t* rayCount) const;
+  Rgb gather(const Vec3& p, const Vec3& n, int rays, Sampler& rng, std::uint64_t* rayCount) const;
 
  private:
   // The bounces beyond the refinement passes, as the tail of a geometric series (oracle.cpp).

@@ -5,6 +5,7 @@
 
 #include "lighting/ala/vec_bridge.h"
 #include "lighting/core/sampling.h"
+#include "lighting/photon/camera_path.h"
 #include "lighting/photon/same_surface.h"
 #include "lighting/render/bsdf.h"
 
@@ -17,7 +18,6 @@ SurfaceHit asHit(const SensorSite& s) {
   h.ng = h.ns = s.n;
   return h;
 }
-constexpr float kSameSurfaceCos = 0.9f;
 }  // namespace
 
 bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangent, float distance,
@@ -47,7 +47,7 @@ bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangen
   SurfaceHit hit;
   if (!scene.intersect(down, hit) || hit.light >= 0) return false;
   Vec3 n = dot(hit.ng, agent.n) >= 0 ? hit.ns : -hit.ns;
-  if (dot(n, agent.n) < kSameSurfaceCos) return false;
+  if (dot(n, agent.n) < kSensorPlacementCos) return false;
   // And on the agent's surface: within the disc of same_surface.h around its tangent plane.
   if (std::fabs(dot(hit.p - agent.p, agent.n)) > kDiscThickness * distance + scene.offsetFor(agent.p))
     return false;
@@ -55,8 +55,8 @@ bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangen
   return true;
 }
 
-PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int light, int samples,
-                                framework::CounterRng& rng, int maxCrossings) {
+PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int light, int samples, Sampler& rng,
+                                int maxCrossings) {
   PenumbraReading r;
   const Light& l = scene.lights[static_cast<std::size_t>(light)];
   const float radius = scene.radius();
@@ -64,7 +64,7 @@ PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int lig
   const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<float>(samples))));
   for (int k = 0; k < samples; ++k) {
     // Stratified over a side x side grid (the remainder uniform).
-    float ux = rng.nextFloat(), uy = rng.nextFloat();
+    float ux = rng.next1D(), uy = rng.next1D();
     if (k < side * side) {
       ux = (static_cast<float>(k % side) + ux) / side;
       uy = (static_cast<float>(k / side) + uy) / side;
@@ -114,15 +114,15 @@ float measureGeometryGradient(const Scene& scene, const SensorSite& s, float rot
   return static_cast<float>(sum / 3.0);
 }
 
-Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, framework::CounterRng& rng,
+Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, Sampler& rng,
                      std::uint64_t* rays) {
   Rgb E(0.0f);
   if (lightSamples <= 0) return E;
   const SurfaceHit from = asHit(s);
   for (int k = 0; k < lightSamples; ++k) {
     float pmf = 0;
-    int light = scene.sampleLight(rng.nextFloat(), pmf);
-    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    int light = scene.sampleLight(rng.next1D(), pmf);
+    Vec2 u = rng.next2D();
     if (light < 0 || !(pmf > 0)) continue;
     LightSample ls;
     if (!scene.lights[static_cast<std::size_t>(light)].sampleLi(s.p, u, ls) || !(ls.pdf > 0)) continue;
@@ -135,36 +135,25 @@ Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, 
   return E / static_cast<float>(lightSamples);
 }
 
-bool traceToDiffuse(const Scene& scene, Ray ray, framework::CounterRng& rng, int maxSpecular, SurfaceHit& hit,
-                    Vec3& n, Rgb& weight, std::uint64_t* rays) {
-  weight = Rgb(1.0f);
-  for (int depth = 0; depth <= maxSpecular; ++depth) {
-    if (rays) ++*rays;
-    if (!scene.intersect(ray, hit) || hit.light >= 0) return false;
-    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
-    const Vec3 wo = -ray.direction;
-    if (m.isDiffuse()) {
-      n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
-      return true;
-    }
-    BsdfSample bs;
-    Vec2 u{rng.nextFloat(), rng.nextFloat()};
-    if (!bsdfSample(m, hit, wo, u, rng.nextFloat(), TransportMode::Radiance, bs)) return false;
-    weight *= bs.weight;
-    if (isBlack(weight)) return false;
-    ray = scene.spawnRay(hit, bs.wi);
-  }
-  return false;
+bool traceToDiffuse(const Scene& scene, Ray ray, Sampler& rng, int maxSpecular, SurfaceHit& hit, Vec3& n,
+                    Rgb& weight, std::uint64_t* rays) {
+  SpecularWalk walk;
+  const bool diffuse = walkToDiffuse(scene, ray, rng, maxSpecular + 1, walk);
+  if (rays) *rays += static_cast<std::uint64_t>(walk.segments);
+  hit = walk.hit;
+  n = walk.n;
+  weight = walk.weight;
+  return diffuse;
 }
 
-Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, framework::CounterRng& rng,
+Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, Sampler& rng,
                       std::uint64_t* rays) {
   Rgb sum(0.0f);
   if (gatherRays <= 0) return sum;
   const Frame f(s.n);
   const SurfaceHit from = asHit(s);
   for (int k = 0; k < gatherRays; ++k) {
-    Vec2 u{rng.nextFloat(), rng.nextFloat()};
+    Vec2 u = rng.next2D();
     Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
     SurfaceHit hit;
     Vec3 n;
@@ -179,7 +168,7 @@ Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, f
 }
 
 IrradianceReading measureIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, int gatherRays,
-                                    framework::CounterRng& rng) {
+                                    Sampler& rng) {
   IrradianceReading r;
   r.direct = directIrradiance(scene, s, lightSamples, rng);
   r.indirect = oneBounceIndirect(scene, s, gatherRays, rng);

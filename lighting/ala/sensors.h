@@ -44,8 +44,8 @@ struct PenumbraReading {
   float value = 0;
   int samples = 0, blocked = 0;  // light samples and how many met at least one surface
 };
-PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int light, int samples,
-                                framework::CounterRng& rng, int maxCrossings = kMaxCrossings);
+PenumbraReading measurePenumbra(const Scene& scene, const SensorSite& s, int light, int samples, Sampler& rng,
+                                int maxCrossings = kMaxCrossings);
 
 float measureGeometryGradient(const Scene& scene, const SensorSite& s, float rotation, float minDistance);
 
@@ -57,19 +57,19 @@ struct IrradianceReading {
 // the first diffuse surface: its hit, the unit normal on the arriving side and the specular
 // chain's weight. False when the ray leaves, meets an emitter (direct or caustic light,
 // estimated elsewhere) or the chain ends.
-bool traceToDiffuse(const Scene& scene, Ray ray, framework::CounterRng& rng, int maxSpecular, SurfaceHit& hit,
-                    Vec3& n, Rgb& weight, std::uint64_t* rays = nullptr);
+bool traceToDiffuse(const Scene& scene, Ray ray, Sampler& rng, int maxSpecular, SurfaceHit& hit, Vec3& n,
+                    Rgb& weight, std::uint64_t* rays = nullptr);
 constexpr int kGatherSpecularDepth = 6;  // as the photon mapper's gather rays
 
 // Direct irradiance by light sampling (`lightSamples` shadow rays).
-Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, framework::CounterRng& rng,
+Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, Sampler& rng,
                      std::uint64_t* rays = nullptr);
 // One-bounce indirect irradiance from `gatherRays` cosine-distributed rays (through mirrors
 // and glass to the first diffuse surface).
-Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, framework::CounterRng& rng,
+Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, Sampler& rng,
                       std::uint64_t* rays = nullptr);
 IrradianceReading measureIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, int gatherRays,
-                                    framework::CounterRng& rng);
+                                    Sampler& rng);
 
 float measureProximity(const framework::SpatialIndex& agents, const Vec3& p, float radius);
 

@@ -14,10 +14,12 @@ namespace lighting {
 namespace {
 // The model named by `modelFile`, else by $ALA_MODEL_FILE, else the built-in one; `name` says
 // which (for messages).
-framework::ModelDescription loadAlaModel(const std::string& modelFile, const framework::BehaviourRegistry& registry,
-                                         std::string& name) {
+framework::ModelDescription loadAlaModel(const std::string& modelFile,
+                                         const framework::BehaviourRegistry& registry, std::string& name) {
   const char* env = std::getenv("ALA_MODEL_FILE");
-  name = !modelFile.empty() ? modelFile : (env && *env) ? std::string(env) : std::string(kBuiltInAlaModelName);
+  name = !modelFile.empty() ? modelFile
+         : (env && *env)    ? std::string(env)
+                            : std::string(kBuiltInAlaModelName);
   if (!modelFile.empty() || (env && *env)) return framework::loadModelFile(name, registry);
   return framework::loadModelString(builtInAlaModel(), name, registry);
 }

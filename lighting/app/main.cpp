@@ -7,8 +7,8 @@
 #include <iostream>
 #include <optional>
 
-#include "lighting/app/registry.h"
 #include "framework/core/strict_json.h"
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
@@ -56,7 +56,8 @@ int runRender(const RenderArgs& a) {
   auto takes = [&](const char* key) { return std::find(counts.begin(), counts.end(), key) != counts.end(); };
   nlohmann::json overrides = nlohmann::json::object();
   if (a.photons) {
-    if (!takes("photons")) throw std::runtime_error("--photons: the " + name + " integrator traces no photons");
+    if (!takes("photons"))
+      throw std::runtime_error("--photons: the " + name + " integrator traces no photons");
     overrides["photons"] = *a.photons;
   }
   if (a.agents) {

@@ -29,7 +29,8 @@ const std::vector<Entry>& registry() {
        [](const Node& settings) -> std::unique_ptr<Integrator> {
          // The path tracer's only parameters (spp, max_depth, seed) live in "render" itself.
          if (!settings.keys().empty())
-           settings.at(settings.keys().front()).fail("unknown key (the path tracer has no settings of its own)");
+           settings.at(settings.keys().front())
+               .fail("unknown key (the path tracer has no settings of its own)");
          return std::make_unique<PathTracer>();
        }},
       {"pm",
@@ -52,8 +53,8 @@ const Entry& find(const std::string& name) {
   throw std::invalid_argument("unknown integrator '" + name + "' (known: " + knownIntegrators() + ")");
 }
 
-std::unique_ptr<Integrator> create(const Entry& entry, const nlohmann::json& settings, const std::string& file,
-                                   const std::string& path) {
+std::unique_ptr<Integrator> create(const Entry& entry, const nlohmann::json& settings,
+                                   const std::string& file, const std::string& path) {
   auto doc = framework::json::Document::fromValue(settings, file, path);
   Node root = doc.root();
   if (!root.isObject()) root.fail("expected an object of " + entry.name + " settings");
@@ -122,6 +123,8 @@ const RenderSettingsSchema& renderSettingsSchema() {
   return schema;
 }
 
-std::unique_ptr<Scene> loadScene(const std::string& path) { return Scene::load(path, renderSettingsSchema()); }
+std::unique_ptr<Scene> loadScene(const std::string& path) {
+  return Scene::load(path, renderSettingsSchema());
+}
 
 }  // namespace lighting

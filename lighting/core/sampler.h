@@ -1,6 +1,7 @@
 #pragma once
-// The renderer's random numbers: counter-based, keyed by (seed, domain, index, sample), so
-// a pixel's or a photon's numbers never depend on which thread computes it.
+// The renderer's random numbers, the one random-number type of lighting/: counter-based, keyed
+// by (seed, domain, index, sample), so a pixel's, a photon's or an agent's numbers never depend
+// on which thread computes it.
 
 #include "framework/core/random.h"
 #include "lighting/core/sampling.h"
@@ -14,6 +15,8 @@ class Sampler {
  public:
   Sampler(std::uint64_t seed, RandomDomain domain, std::uint64_t index, std::uint64_t sample = 0)
       : rng_(seed, static_cast<std::uint64_t>(domain), index, sample) {}
+  // A stream keyed elsewhere (an agent's stream from the framework, a derived key).
+  explicit Sampler(framework::CounterRng rng) : rng_(rng) {}
   float next1D() { return rng_.nextFloat(); }
   Vec2 next2D() {
     float a = rng_.nextFloat();

@@ -11,6 +11,24 @@ namespace lighting {
 
 class PhotonMaps;
 
+// The walk every photon-style estimate makes, written once: `ray` through mirrors and glass
+// (one lobe sampled per bounce: two numbers for the direction, then one for the lobe) to the
+// first diffuse surface, for at most `maxSegments` intersections. The camera path, the final
+// gather's rays and the ALA sensors' and oracle's gathers all walk with it.
+struct SpecularWalk {
+  SurfaceHit hit;                   // the last surface met: diffuse, or the emitter that ended the walk
+  Vec3 wo;                          // back along the last segment
+  Vec3 n;                           // at a diffuse end: the shading normal on wo's side
+  Rgb weight{1.0f};                 // the specular chain's throughput
+  float firstDistance = kInfinity;  // length of the first segment (infinite if it left the scene)
+  float distance = 0;               // length of the whole walk
+  int segments = 0;                 // intersections traced
+  bool metEmitter = false;          // the walk ended on an emitter (seen directly or through S*)
+};
+// True at a diffuse surface; false when the walk leaves the scene, meets an emitter, is absorbed
+// (a lobe with no weight) or runs out of segments.
+bool walkToDiffuse(const Scene& scene, Ray ray, Sampler& sampler, int maxSegments, SpecularWalk& walk);
+
 // The first diffuse surface a camera ray reaches through mirrors and glass (lobes chosen by
 // `sampler`); `wo` points back along the last segment, `throughput` is the specular chain's
 // weight and `distance` the path length. Emission met on the way is added to `emitted`.

@@ -2,13 +2,11 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include "lighting/photon/same_surface.h"
 
 namespace lighting {
 
 namespace {
-// Photons on a surface whose normal differs more than this from the query's do not count
-// (corners, the two sides of a thin wall).
-constexpr float kSameSurfaceCos = 0.5f;
 constexpr int kRadianceLookup = 8;
 
 thread_local std::vector<Neighbour> tlsNeighbours;
@@ -51,7 +49,7 @@ void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, const S
       // Only photons of this surface (disc, same side, arrived from this side) count; where
       // another surface shows within r, the free disc is probed and the photons beyond an
       // obstacle (the far side of a wall standing on this floor) are left out too.
-      const SurfaceQuery q = surfaceQuery(at.position, at.normal, r, kSameSurfaceCos);
+      const SurfaceQuery q = surfaceQuery(at.position, at.normal, r, kPhotonSurfaceCos);
       FreeDisc free = FreeDisc::open();
       for (const Neighbour& n : nb) {
         const Photon& p = photons[n.index];
@@ -91,7 +89,7 @@ Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo)
   const float k = settings_.coneFilterK;
   // Same surface, arrived from this side, and (where another surface shows within r) inside
   // the free disc probed here: a caustic on the other side of a thin wall stays there.
-  const SurfaceQuery sq = surfaceQuery(p, n, r, kSameSurfaceCos);
+  const SurfaceQuery sq = surfaceQuery(p, n, r, kPhotonSurfaceCos);
   bool evidence = false, any = false;
   for (const Neighbour& q : nb) {
     const Photon& ph = caustic_.records()[q.index];
@@ -137,7 +135,7 @@ bool PhotonMaps::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells
   bool any = false;
   // The guide only allocates rays (the estimate stays unbiased whatever it says), so the cheap
   // tests suffice: photons of this surface's disc that arrived from this side.
-  const SurfaceQuery sq = surfaceQuery(p, frame.n, guideRadius_, kSameSurfaceCos);
+  const SurfaceQuery sq = surfaceQuery(p, frame.n, guideRadius_, kPhotonSurfaceCos);
   for (const Neighbour& q : nb) {
     const Photon& ph = global_.records()[q.index];
     if (!onSameSurface(sq, ph.position, ph.normal)) continue;

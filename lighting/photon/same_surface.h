@@ -34,6 +34,16 @@ namespace lighting {
 // spheres of our scenes (the furnaces: Rc = 1, r < 0.15).
 constexpr float kDiscThickness = 0.1f;
 
+// The normal cosines above which a sample counts as "on the same surface", each named once by
+// what it tunes (docs/architecture.md lists them):
+//   density estimates of photons (caustic, radiance, guide): within 60 degrees, so curved
+//   surfaces keep enough photons;
+constexpr float kPhotonSurfaceCos = 0.5f;
+//   shadow voters, photons (pm) or agents (ALA), vote on visibility within ~45 degrees;
+constexpr float kShadowVoterCos = 0.7f;
+//   an ALA sensor continues its agent's surface within ~25 degrees (sensors.cpp placeSensor).
+constexpr float kSensorPlacementCos = 0.9f;
+
 struct SurfaceQuery {
   Vec3 p, n;        // the query point and its unit normal on the side being lit
   float thickness;  // disc half-thickness (world units)

@@ -36,7 +36,8 @@ RunResult runIntegrator(const lighting::Scene& scene, const std::string& name, c
   run.renderSeconds = run.stats["time"]["render_s"].get<double>();
   run.memoryBytes = run.stats["memory"]["total_bytes"].get<std::uint64_t>();
   run.budget = {{"spp", o.spp}};
-  for (const std::string& count : lighting::integratorCounts(name)) run.budget[count] = run.stats["settings"][count];
+  for (const std::string& count : lighting::integratorCounts(name))
+    run.budget[count] = run.stats["settings"][count];
   if (settings.keepIntegrator) run.integrator = std::move(integrator);
   return run;
 }

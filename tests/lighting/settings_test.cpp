@@ -52,7 +52,8 @@ TEST(Settings, UnknownKeysAndBadCountsAreRefusedAtTheirPath) {
     lighting::makeIntegrator("ala", {{"agentz", 5}});
     FAIL() << "an unknown key was accepted";
   } catch (const framework::json::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "settings: ala.agentz: unknown key (nothing reads it; check the spelling)");
+    EXPECT_EQ(std::string(e.what()),
+              "settings: ala.agentz: unknown key (nothing reads it; check the spelling)");
   }
   try {
     lighting::makeIntegrator("pm", {{"photons", 0}});
@@ -81,6 +82,7 @@ TEST(Settings, TheStatsRecordTheSettingsUsedWithSceneCountsAndOverrides) {
   EXPECT_EQ(ala.stats["settings"]["agents"], 300);  // the override wins
   EXPECT_EQ(ala.stats["settings"]["photons"], 3000);
   EXPECT_EQ(ala.stats["ala"]["agents_cast"], 300);
-  EXPECT_EQ(lighting::makeIntegrator("path", *scene)->render(*scene, o).stats["settings"], nlohmann::json::object());
+  EXPECT_EQ(lighting::makeIntegrator("path", *scene)->render(*scene, o).stats["settings"],
+            nlohmann::json::object());
   EXPECT_THROW(lighting::makeIntegrator("path", *scene, {{"photons", 10}}), std::invalid_argument);
 }

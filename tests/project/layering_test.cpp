@@ -29,11 +29,21 @@ struct Layer {
 // Lowest first. Equal ranks are siblings: neither may include the other.
 const std::vector<Layer>& layers() {
   static const std::vector<Layer> table = {
-      {"framework/core/", 0},           {"framework/model/", 1},         {"framework/storage/", 2},
-      {"framework/graph/", 3},          {"framework/sim/", 4},           {"framework/io/", 5},
-      {"framework/examples/", 6},       {"lighting/core/", 10},          {"lighting/scene/", 11},
-      {"lighting/film/", 11},           {"lighting/render/", 12},        {"lighting/photon/", 13},
-      {"lighting/integrators/path/", 14}, {"lighting/integrators/pm/", 14}, {"lighting/ala/", 14},
+      {"framework/core/", 0},
+      {"framework/model/", 1},
+      {"framework/storage/", 2},
+      {"framework/graph/", 3},
+      {"framework/sim/", 4},
+      {"framework/io/", 5},
+      {"framework/examples/", 6},
+      {"lighting/core/", 10},
+      {"lighting/scene/", 11},
+      {"lighting/film/", 11},
+      {"lighting/render/", 12},
+      {"lighting/photon/", 13},
+      {"lighting/integrators/path/", 14},
+      {"lighting/integrators/pm/", 14},
+      {"lighting/ala/", 14},
       {"lighting/app/", 15},
   };
   return table;
@@ -54,8 +64,8 @@ std::vector<std::string> violations(const fs::path& root, const std::vector<std:
     if (!fs::exists(root / folder)) continue;
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(root / folder))
-      if (e.is_regular_file() && (e.path().extension() == ".h" || e.path().extension() == ".cpp" ||
-                                  e.path().extension() == ".in"))
+      if (e.is_regular_file() &&
+          (e.path().extension() == ".h" || e.path().extension() == ".cpp" || e.path().extension() == ".in"))
         files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const fs::path& file : files) {
@@ -74,8 +84,9 @@ std::vector<std::string> violations(const fs::path& root, const std::vector<std:
         } else if (!to) {
           out.push_back(where + ", which is in no layer");
         } else if (to->prefix != from->prefix && to->rank >= from->rank) {
-          out.push_back(where + " (" + to->prefix + (to->rank == from->rank ? ", a sibling of " : ", a layer above ") +
-                        from->prefix + ")");
+          out.push_back(where + " (" + to->prefix +
+                        (to->rank == from->rank ? ", a sibling of " : ", a layer above ") + from->prefix +
+                        ")");
         }
       }
     }
@@ -121,12 +132,14 @@ TEST(Layering, EveryFolderOfTheTreeIsInALayer) {
 TEST(Layering, AnUpwardIncludeIsCaught) {
   fs::path root = scratchTree("upward");
   writeFile(root / "lighting/render/integrator.h", "#pragma once\n#include \"lighting/core/math.h\"\n");
-  writeFile(root / "lighting/scene/scene.cpp", "#include \"lighting/scene/scene.h\"\n#include \"lighting/render/integrator.h\"\n");
+  writeFile(root / "lighting/scene/scene.cpp",
+            "#include \"lighting/scene/scene.h\"\n#include \"lighting/render/integrator.h\"\n");
   auto v = violations(root, {"lighting"});
   ASSERT_EQ(v.size(), 1u) << joined(v);
-  EXPECT_EQ(v[0],
-            "lighting/scene/scene.cpp:2: includes lighting/render/integrator.h (lighting/render/, a layer above "
-            "lighting/scene/)");
+  EXPECT_EQ(
+      v[0],
+      "lighting/scene/scene.cpp:2: includes lighting/render/integrator.h (lighting/render/, a layer above "
+      "lighting/scene/)");
   fs::remove_all(root);
 }
 

@@ -1,5 +1,6 @@
 #include "lighting/integrators/pm/final_gather.h"
 
+#include "lighting/photon/camera_path.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {
@@ -36,29 +37,15 @@ void allocate(const std::vector<float>& weights, int extra, std::vector<int>& co
 }  // namespace
 
 Rgb FinalGather::traceGatherRay(Ray ray, Sampler& sampler, RayCounts& counts, float& distance) const {
-  Rgb beta(1.0f);
-  distance = kInfinity;
-  for (int depth = 0; depth <= settings_.gatherSpecularDepth; ++depth) {
-    SurfaceHit hit;
-    ++counts.indirect;
-    if (!scene_.intersect(ray, hit)) return Rgb(0.0f);
-    if (depth == 0) distance = hit.t;
-    // Emitters seen by a gather ray are direct light (depth 0) or caustics (after specular
-    // bounces): both are estimated elsewhere, so they count zero here.
-    if (hit.light >= 0) return Rgb(0.0f);
-    const Material& m = scene_.materials[static_cast<std::size_t>(hit.material)];
-    Vec3 wo = -ray.direction;
-    if (m.isDiffuse()) {
-      Vec3 n = dot(hit.ng, wo) >= 0 ? hit.ns : -hit.ns;
-      return beta * m.albedo * kInvPi * maps_.irradiance(hit.p, n);
-    }
-    BsdfSample bs;
-    Vec2 u = sampler.next2D();
-    if (!bsdfSample(m, hit, wo, u, sampler.next1D(), TransportMode::Radiance, bs)) return Rgb(0.0f);
-    beta *= bs.weight;
-    ray = scene_.spawnRay(hit, bs.wi);
-  }
-  return Rgb(0.0f);
+  SpecularWalk walk;
+  const bool diffuse = walkToDiffuse(scene_, ray, sampler, settings_.gatherSpecularDepth + 1, walk);
+  counts.indirect += static_cast<std::uint64_t>(walk.segments);
+  distance = walk.firstDistance;
+  // Emitters seen by a gather ray are direct light (first segment) or caustics (after specular
+  // bounces): both are estimated elsewhere, so they count zero here.
+  if (!diffuse) return Rgb(0.0f);
+  const Material& m = scene_.materials[static_cast<std::size_t>(walk.hit.material)];
+  return walk.weight * m.albedo * kInvPi * maps_.irradiance(walk.hit.p, walk.n);
 }
 
 GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& sampler,

@@ -9,6 +9,11 @@
 namespace lighting {
 
 namespace {
+// A lower bound of what one emitted photon costs, for the memory guard: every photon that
+// reaches a surface leaves at least a direct-map record and its tree entry (about 70 B); on the
+// Cornell box 500,000 photons measured 170 B each over all maps.
+constexpr double kBytesPerPhoton = 70.0;
+
 bool anyReflectingDiffuse(const Scene& scene) {
   for (const Shape& s : scene.shapes) {
     if (s.light >= 0 || s.material < 0) continue;
@@ -33,9 +38,8 @@ PhotonMapper::PhotonMapper(PmSettings settings) : settings_(settings) { settings
 
 void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
-  // Every emitted photon leaves at least one direct-map record and its tree entry (~70 B;
-  // 500k photons measured 170 B each over all maps): refuse what cannot fit.
-  requireMemory(static_cast<double>(settings_.photons) * 70.0,
+  // Refuse what cannot fit before tracing (kBytesPerPhoton, above).
+  requireMemory(static_cast<double>(settings_.photons) * kBytesPerPhoton,
                 "--photons " + std::to_string(settings_.photons) + ": the photon maps");
   lookups_.clear();
   plan_ = Plan();

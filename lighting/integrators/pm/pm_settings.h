@@ -28,7 +28,7 @@ struct PmSettings : PhotonMapSettings {
 
   // --- Photon tracing ---
   std::int64_t photons = 200000;  // photons emitted in all (`--photons`, the scene's render.photons)
-  int shadowPhotonDepth = 4;  // surfaces a first-hit ray is continued through (J&C 1995)
+  int shadowPhotonDepth = 4;      // surfaces a first-hit ray is continued through (J&C 1995)
 
   // --- Shadow-photon oracle (Jensen and Christensen 1995; its radius is in the base) ---
   int shadowLookup = 24;      // nearest direct + shadow photons examined

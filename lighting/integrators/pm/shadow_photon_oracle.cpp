@@ -1,13 +1,11 @@
 #include "lighting/integrators/pm/shadow_photon_oracle.h"
 
 #include <algorithm>
+#include "lighting/photon/same_surface.h"
 
 namespace lighting {
 
 namespace {
-// Photons on surfaces turned away from the query (a corner, the far side of a thin wall)
-// say nothing about its visibility.
-constexpr float kSameSurfaceCos = 0.7f;
 thread_local std::vector<Neighbour> tlsLit, tlsShadowed;
 }  // namespace
 
@@ -28,7 +26,7 @@ Visibility ShadowPhotonOracle::visibility(const SurfaceHit& hit, int light) cons
   // that does not lie behind the query's plane is evidence of an obstacle within the radius (a
   // wall standing on this floor, with lit floor on its other side, coplanar with this one):
   // the photons cannot tell which side of it the query is on, so the ray is traced.
-  const SurfaceQuery q = surfaceQuery(hit.p, side, maps_.shadowRadius(), kSameSurfaceCos);
+  const SurfaceQuery q = surfaceQuery(hit.p, side, maps_.shadowRadius(), kShadowVoterCos);
   std::size_t a = 0, b = 0;
   int litCount = 0, shadowCount = 0, examined = 0;
   bool evidence = false;

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <set>
 
-#include "lighting/app/registry.h"
 #include "lighting/ala/ala_integrator.h"
+#include "lighting/app/registry.h"
 #include "lighting/film/image.h"
 #include "tests/lighting/test_util.h"
 

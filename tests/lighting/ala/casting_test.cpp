@@ -7,9 +7,9 @@
 
 #include <map>
 
-#include "lighting/app/registry.h"
 #include "lighting/ala/casting.h"
 #include "lighting/ala/swarm.h"
+#include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
 
 namespace {

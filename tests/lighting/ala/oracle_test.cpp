@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lighting/app/registry.h"
 #include "lighting/ala/oracle.h"
+#include "lighting/app/registry.h"
 #include "lighting/core/sampler.h"
 #include "tests/lighting/test_util.h"
 

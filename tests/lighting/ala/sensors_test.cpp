@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "lighting/app/registry.h"
 #include "lighting/ala/gold_miner.h"
 #include "lighting/ala/sensors.h"
+#include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
 
 namespace {
@@ -33,7 +33,7 @@ std::string floorScene(bool blocker) {
 
 TEST(AlaSensors, IrradianceOnAFloorUnderAPointLightIsIOverDSquared) {
   auto scene = load("floor", floorScene(false));
-  framework::CounterRng rng(1, 2);
+  lighting::Sampler rng(framework::CounterRng(1, 2));
   // At (0, 0, 0): E = I / h^2 = 1; at (1, 0, 0): E = I cos / d^2 = 4 * (2 / sqrt 5) / 5.
   lighting::IrradianceReading a = lighting::measureIrradiance(*scene, {{0, 0, 0}, {0, 1, 0}}, 4, 16, rng);
   EXPECT_NEAR(a.direct.x, 1.0f, 0.01f);
@@ -47,7 +47,7 @@ TEST(AlaSensors, IrradianceIncludesOneBounceFromABlockerAbove) {
   // Under the blocker: direct 0; the blocker's underside is unlit too, so the indirect is 0.
   // Beside it (x = 3): the blocker's top is lit but faces away; indirect still 0.
   auto scene = load("floor-blocker", floorScene(true));
-  framework::CounterRng rng(1, 3);
+  lighting::Sampler rng(framework::CounterRng(1, 3));
   lighting::IrradianceReading r = lighting::measureIrradiance(*scene, {{0, 0, 0}, {0, 1, 0}}, 4, 32, rng);
   EXPECT_EQ(r.direct.x, 0.0f);
   EXPECT_EQ(r.indirect.x, 0.0f);
@@ -55,7 +55,7 @@ TEST(AlaSensors, IrradianceIncludesOneBounceFromABlockerAbove) {
 
 TEST(AlaSensors, PenumbraReadsZeroInOpenLightAndCrossingsOverDistanceInShadow) {
   auto scene = load("penumbra", floorScene(true));
-  framework::CounterRng rng(4, 5);
+  lighting::Sampler rng(framework::CounterRng(4, 5));
   lighting::PenumbraReading open = lighting::measurePenumbra(*scene, {{3, 0, 3}, {0, 1, 0}}, 0, 4, rng);
   EXPECT_EQ(open.value, 0.0f);
   EXPECT_EQ(open.blocked, 0);
