@@ -16,6 +16,7 @@ ala_layer(ala_framework_io io LINKS ala_framework_sim)
 add_library(ala_framework INTERFACE)
 target_link_libraries(ala_framework INTERFACE ala_framework_io)
 add_library(ala::framework ALIAS ala_framework)
+set_target_properties(ala_framework PROPERTIES EXPORT_NAME framework)
 set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ala_framework PARENT_SCOPE)
 
 # The SIR example model's behaviours: an example, not part of the runtime library.

@@ -21,6 +21,7 @@ ala_layer(ala_lighting_app app LINKS ala_lighting_integrators ala_lighting_ala)
 add_library(ala_lighting INTERFACE)
 target_link_libraries(ala_lighting INTERFACE ala_lighting_app)
 add_library(ala::lighting ALIAS ala_lighting)
+set_target_properties(ala_lighting PROPERTIES EXPORT_NAME lighting)
 set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ala_lighting PARENT_SCOPE)
 
 add_executable(ala app/main.cpp)
