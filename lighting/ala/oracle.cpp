@@ -278,29 +278,15 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
 
 Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, Sampler& rng,
                                 std::uint64_t* rayCount) const {
-  Rgb sum(0.0f);
-  if (rays <= 0) return sum;
-  const Frame f(n);
-  SurfaceHit from;
-  from.p = p;
-  from.ng = from.ns = n;
-  for (int k = 0; k < rays; ++k) {
-    Vec2 u = rng.next2D();
-    Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
-    SurfaceHit hit;
-    Vec3 nh;
-    Rgb weight;
-    if (!traceToDiffuse(scene_, scene_.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, nh, weight,
-                        rayCount))
-      continue;
-    const Material& m = scene_.materials[static_cast<std::size_t>(hit.material)];
-    Rgb E = directIrradiance(scene_, {hit.p, nh}, 1, rng, rayCount);
+  // The sensors' gather (sensors.h), whose hits add the interpolated indirect of the sensors
+  // near them to their direct light: one more bounce.
+  return cosineGather(scene_, {p, n}, rays, rng, rayCount, [&](const SensorSite& at, Sampler& r) {
+    Rgb E = directIrradiance(scene_, at, 1, r, rayCount);
     Rgb indirect(0.0f);
     float ignored = 0;
-    if (interpolate(hit.p, nh, indirect, ignored)) E += indirect;
-    sum += weight * m.albedo * kInvPi * E;
-  }
-  return sum * (kPi / static_cast<float>(rays));
+    if (interpolate(at.p, at.n, indirect, ignored)) E += indirect;
+    return E;
+  });
 }
 
 Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {

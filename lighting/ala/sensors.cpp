@@ -148,23 +148,9 @@ bool traceToDiffuse(const Scene& scene, Ray ray, Sampler& rng, int maxSpecular, 
 
 Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, Sampler& rng,
                       std::uint64_t* rays) {
-  Rgb sum(0.0f);
-  if (gatherRays <= 0) return sum;
-  const Frame f(s.n);
-  const SurfaceHit from = asHit(s);
-  for (int k = 0; k < gatherRays; ++k) {
-    Vec2 u = rng.next2D();
-    Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(u)));
-    SurfaceHit hit;
-    Vec3 n;
-    Rgb weight;
-    if (!traceToDiffuse(scene, scene.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight, rays))
-      continue;
-    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
-    sum += weight * m.albedo * kInvPi * directIrradiance(scene, {hit.p, n}, 1, rng, rays);
-  }
-  // Cosine-distributed rays: E = pi / N sum L.
-  return sum * (kPi / static_cast<float>(gatherRays));
+  return cosineGather(scene, s, gatherRays, rng, rays, [&](const SensorSite& at, Sampler& r) {
+    return directIrradiance(scene, at, 1, r, rays);
+  });
 }
 
 IrradianceReading measureIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, int gatherRays,

@@ -64,6 +64,33 @@ constexpr int kGatherSpecularDepth = 6;  // as the photon mapper's gather rays
 // Direct irradiance by light sampling (`lightSamples` shadow rays).
 Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, Sampler& rng,
                      std::uint64_t* rays = nullptr);
+// A cosine-distributed gather at `s`, written once for the sensors and the oracle: each of
+// `rays` rays walks through mirrors and glass to a diffuse surface (traceToDiffuse), where
+// `irradianceAt(site, rng)` gives the irradiance arriving there; the result is
+// pi / rays * sum of weight * albedo / pi * E (cosine-distributed rays).
+template <typename IrradianceAt>
+Rgb cosineGather(const Scene& scene, const SensorSite& s, int rays, Sampler& rng, std::uint64_t* rayCount,
+                 IrradianceAt&& irradianceAt) {
+  Rgb sum(0.0f);
+  if (rays <= 0) return sum;
+  const Frame f(s.n);
+  SurfaceHit from;
+  from.p = s.p;
+  from.ng = from.ns = s.n;
+  for (int k = 0; k < rays; ++k) {
+    Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(rng.next2D())));
+    SurfaceHit hit;
+    Vec3 n;
+    Rgb weight;
+    if (!traceToDiffuse(scene, scene.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight,
+                        rayCount))
+      continue;
+    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    sum += weight * m.albedo * kInvPi * irradianceAt(SensorSite{hit.p, n}, rng);
+  }
+  return sum * (kPi / static_cast<float>(rays));
+}
+
 // One-bounce indirect irradiance from `gatherRays` cosine-distributed rays (through mirrors
 // and glass to the first diffuse surface).
 Rgb oneBounceIndirect(const Scene& scene, const SensorSite& s, int gatherRays, Sampler& rng,
