@@ -1,13 +1,12 @@
 #include "lighting/ala/ala_settings.h"
 
 #include "framework/core/strict_json.h"
-#include "lighting/core/float_text.h"
+#include "lighting/core/settings_json.h"
 
 namespace lighting {
 
 namespace {
-// Every field once, by its JSON name and range: fromJson reads through this table and toJson
-// writes through it, so the two cannot disagree.
+// Every field once, by its JSON name and range (lighting/core/settings_json.h).
 template <typename Settings, typename Visitor>
 void visitFields(Settings& s, Visitor&& v) {
   v.count("agents", s.agents, 1, 2000000000);
@@ -29,45 +28,18 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("refine_rays", o.refineRays, 1, 65536);
 }
 
-struct Reader {
-  const framework::json::Node& object;
-  void flag(const char* key, bool& field) {
-    if (auto n = object.find(key)) field = n->boolean();
-  }
-  void integer(const char* key, int& field, int lo, int hi) {
-    if (auto n = object.find(key)) field = static_cast<int>(n->integerInRange(lo, hi));
-  }
-  void count(const char* key, std::int64_t& field, std::int64_t lo, std::int64_t hi) {
-    if (auto n = object.find(key)) field = n->integerInRange(lo, hi);
-  }
-  void number(const char* key, float& field, double lo, double hi) {
-    if (auto n = object.find(key)) field = static_cast<float>(n->numberInRange(lo, hi, "a number"));
-  }
-  void text(const char* key, std::string& field) {
-    if (auto n = object.find(key)) field = n->string();
-  }
-};
-
-struct Writer {
-  nlohmann::json& out;
-  void flag(const char* key, const bool& field) { out[key] = field; }
-  void integer(const char* key, const int& field, int, int) { out[key] = field; }
-  void count(const char* key, const std::int64_t& field, std::int64_t, std::int64_t) { out[key] = field; }
-  void number(const char* key, const float& field, double, double) { out[key] = shortestDouble(field); }
-  void text(const char* key, const std::string& field) { out[key] = field; }
-};
 }  // namespace
 
 AlaSettings AlaSettings::fromJson(const framework::json::Node& object) {
   AlaSettings s;
   if (!object.isObject()) object.fail("expected an object of ALA settings");
-  visitFields(s, Reader{object});
+  visitFields(s, SettingsReader{object});
   return s;
 }
 
 nlohmann::json AlaSettings::toJson() const {
   nlohmann::json out = nlohmann::json::object();
-  visitFields(*this, Writer{out});
+  visitFields(*this, SettingsWriter{out});
   return out;
 }
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "framework/core/strict_json.h"
-#include "lighting/core/float_text.h"
+#include "lighting/core/settings_json.h"
 
 namespace lighting {
 
@@ -44,8 +44,7 @@ void PmSettings::validate() const {
 }
 
 namespace {
-// Every field once, by its JSON name and range: fromJson reads through this table, toJson writes
-// through it, so the two can never disagree.
+// Every field once, by its JSON name and range (lighting/core/settings_json.h).
 template <typename Settings, typename Visitor>
 void visitFields(Settings& s, Visitor&& v) {
   v.count("photons", s.photons, 1, 2000000000);
@@ -80,35 +79,12 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("direct_samples", s.directSamples, 1, 1024);
 }
 
-struct Reader {
-  const framework::json::Node& object;
-  void flag(const char* key, bool& field) {
-    if (auto n = object.find(key)) field = n->boolean();
-  }
-  void integer(const char* key, int& field, int lo, int hi) {
-    if (auto n = object.find(key)) field = static_cast<int>(n->integerInRange(lo, hi));
-  }
-  void count(const char* key, std::int64_t& field, std::int64_t lo, std::int64_t hi) {
-    if (auto n = object.find(key)) field = n->integerInRange(lo, hi);
-  }
-  void number(const char* key, float& field, double lo, double hi) {
-    if (auto n = object.find(key)) field = static_cast<float>(n->numberInRange(lo, hi, "a number"));
-  }
-};
-
-struct Writer {
-  nlohmann::json& out;
-  void flag(const char* key, const bool& field) { out[key] = field; }
-  void integer(const char* key, const int& field, int, int) { out[key] = field; }
-  void count(const char* key, const std::int64_t& field, std::int64_t, std::int64_t) { out[key] = field; }
-  void number(const char* key, const float& field, double, double) { out[key] = shortestDouble(field); }
-};
 }  // namespace
 
 PmSettings PmSettings::fromJson(const framework::json::Node& object) {
   PmSettings s;
   if (!object.isObject()) object.fail("expected an object of photon-mapper settings");
-  visitFields(s, Reader{object});
+  visitFields(s, SettingsReader{object});
   try {
     s.validate();
   } catch (const std::invalid_argument& e) {
@@ -119,7 +95,7 @@ PmSettings PmSettings::fromJson(const framework::json::Node& object) {
 
 nlohmann::json PmSettings::toJson() const {
   nlohmann::json out = nlohmann::json::object();
-  visitFields(*this, Writer{out});
+  visitFields(*this, SettingsWriter{out});
   return out;
 }
 
