@@ -13,6 +13,9 @@
 namespace lighting {
 
 namespace {
+// Inverse-distance weights use at least this distance (scene radii): a query on a sensor does not
+// divide by zero.
+constexpr float kInterpolationDistanceFloor = 1e-4f;
 
 // The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
 // function of the pixel sample.
@@ -247,7 +250,7 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   Rgb sum(0.0f);
   double weights = 0, distances = 0;
   int used = 0;
-  const float floor = 1e-4f * scene_.radius();
+  const float floor = kInterpolationDistanceFloor * scene_.radius();
   // Sensors of the query's surface only: facing its way and within the disc of
   // same_surface.h (radius: the farthest of the nearest sensors), so neither a sensor behind
   // the tangent plane nor one on a table top above a floor serves; and only sensors whose free

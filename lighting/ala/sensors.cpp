@@ -12,6 +12,11 @@
 namespace lighting {
 
 namespace {
+// A sensor is placed by walking above the surface at this fraction of its distance, then
+// looking down: low enough to stay under a table top, high enough to clear the surface's bumps.
+constexpr float kPlacementLift = 0.25f;
+// The proximity sensor's k-nearest density estimate uses this many agents.
+constexpr std::size_t kProximityNeighbours = 16;
 SurfaceHit asHit(const SensorSite& s) {
   SurfaceHit h;
   h.p = s.p;
@@ -27,7 +32,7 @@ bool placeSensor(const Scene& scene, const SensorSite& agent, const Vec3& tangen
     return true;
   }
   // Lift above the surface, walk along it, then look down: the surface must continue there.
-  const float lift = 0.25f * distance + scene.offsetFor(agent.p);
+  const float lift = kPlacementLift * distance + scene.offsetFor(agent.p);
   // The lift itself must be free: under a table top lower than the lift, the walk would start
   // above it and the sensor land on the lit top face, serving the floor below it.
   Ray up;
@@ -166,7 +171,7 @@ float measureProximity(const framework::SpatialIndex& agents, const Vec3& p, flo
   // A k-nearest density estimate (k = 16) of the agents around p, scaled to the expected number
   // of agents in a disc of `radius`: k r^2 / r_k^2. Counting every agent in the disc would cost
   // as many visits as the median (hundreds); this is the same quantity at a fixed cost.
-  constexpr std::size_t kK = 16;
+  constexpr std::size_t kK = kProximityNeighbours;
   if (agents.size() == 0 || !(radius > 0)) return 0.0f;
   auto near = agents.kNearest(toFramework(p), kK);
   if (near.empty()) return 0.0f;

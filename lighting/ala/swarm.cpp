@@ -12,6 +12,9 @@
 namespace lighting {
 
 namespace {
+// The proximity sensors' radius never exceeds this fraction of the scene radius (few agents on
+// a large scene would otherwise make it span the scene).
+constexpr float kMaxProximityRadius = 0.25f;
 // The model named by `modelFile`, else by $ALA_MODEL_FILE, else the built-in one; `name` says
 // which (for messages).
 framework::ModelDescription loadAlaModel(const std::string& modelFile,
@@ -79,7 +82,7 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   float proximityRadius = n > 0 && area > 0
                               ? static_cast<float>(std::sqrt(median * area / (kPi * static_cast<double>(n))))
                               : 0.0f;
-  env.set<float>("proximity_radius", std::min(proximityRadius, 0.25f * scene.radius()));
+  env.set<float>("proximity_radius", std::min(proximityRadius, kMaxProximityRadius * scene.radius()));
   castSeconds_ = secondsSince(t0);
 
   auto t1 = std::chrono::steady_clock::now();

@@ -7,6 +7,9 @@
 namespace lighting {
 
 namespace {
+// Ward's "in front" test refuses a record lying more than this fraction of its radius in front of
+// the query (it sees a different neighbourhood).
+constexpr float kInFrontTolerance = 0.05f;
 thread_local std::vector<Neighbour> tlsRecords;
 
 // Ward's weight: 1 / (d / R_i + sqrt(1 - n . n_i)); the record serves when that sum < a.
@@ -147,7 +150,7 @@ bool IrradianceCache::interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance)
     if (!(error < a)) continue;
     // Ward's test against records "in front" of p: they see a different neighbourhood.
     Vec3 d = p - r.position;
-    if (dot(d, normalize(n + r.normal)) < -0.05f * r.radius) continue;
+    if (dot(d, normalize(n + r.normal)) < -kInFrontTolerance * r.radius) continue;
     // Nor beyond an obstacle its gather rays met along the surface (a wall, a corner).
     if (!r.free.allows(r.normal, d, r.radius)) continue;
     double w = 1.0 / std::max(error, 1e-4f);
