@@ -133,17 +133,12 @@ void registerAla(CLI::App& app) {
                   "Further agent counts, each rendered alone: a time-error curve for ALA")
       ->delimiter(',')
       ->check(CLI::Range(int64_t{1}, int64_t{100000000}));
-  cmd->add_option("--reference-spp", args->referenceSpp,
-                  "Samples per pixel of the cached reference, both halves together (even)")
-      ->check(CLI::Range(2, 1 << 22));
+  addReferenceSppOption(cmd, args->referenceSpp);
   cmd->callback([args] {
     const CommonArgs& c = args->common;
     Reference reference = loadReference(c.scene, c.width, c.height, args->referenceSpp, c.threads);
     auto scene = lighting::loadScene(c.scene);
-    RunSettings settings;
-    settings.width = c.width;
-    settings.height = c.height;
-    settings.threads = c.threads;
+    RunSettings settings = runSettings(c);
     settings.keepIntegrator = true;  // the LUDD figures read the agents and the radiance photons
     Budget budget;
     budget.spp = args->spp;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/bench/run.h"
+
 namespace bench {
 void registerRays(CLI::App& app);       // ala-bench rays SCENE
 void registerFramework(CLI::App& app);  // ala-bench framework
@@ -28,4 +30,8 @@ struct CommonArgs {
   int width = 256, height = 256, threads = 2;
 };
 void addCommonOptions(CLI::App* cmd, CommonArgs& args);
+// --reference-spp, the same flag, range and text in every benchmark that judges images.
+void addReferenceSppOption(CLI::App* cmd, int& referenceSpp);
+// The run settings of those options (size and threads; the rest RunSettings' defaults).
+RunSettings runSettings(const CommonArgs& args);
 }  // namespace bench

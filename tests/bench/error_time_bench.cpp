@@ -46,9 +46,7 @@ void registerErrorTime(CLI::App& app) {
   cmd->add_option("--integrators", args->integrators, "Integrators to run, comma-separated (path,pm,ala)")
       ->delimiter(',')
       ->check(CLI::IsMember({"path", "pm", "ala"}));
-  cmd->add_option("--reference-spp", args->referenceSpp,
-                  "Samples per pixel of the cached reference, both halves together (even)")
-      ->check(CLI::Range(2, 1 << 22));
+  addReferenceSppOption(cmd, args->referenceSpp);
   cmd->add_option("--out", args->out, "Folder for the CSV, JSON and PNG files (created if missing)");
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;
@@ -64,9 +62,7 @@ void registerErrorTime(CLI::App& app) {
     CurveSettings settings;
     settings.scenePath = c.scene;
     settings.integrators = args->integrators;
-    settings.run.width = c.width;
-    settings.run.height = c.height;
-    settings.run.threads = c.threads;
+    settings.run = runSettings(c);
     settings.referenceSpp = args->referenceSpp;
     settings.quick = args->quick;
     Curves curves = measureCurves(settings);

@@ -8,4 +8,18 @@ void addCommonOptions(CLI::App* cmd, CommonArgs& args) {
   cmd->add_option("--width", args.width, "Image width")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", args.height, "Image height")->check(CLI::Range(1, 16384));
 }
+
+void addReferenceSppOption(CLI::App* cmd, int& referenceSpp) {
+  cmd->add_option("--reference-spp", referenceSpp,
+                  "Samples per pixel of the cached reference, both halves together (even)")
+      ->check(CLI::Range(2, 1 << 22));
+}
+
+RunSettings runSettings(const CommonArgs& args) {
+  RunSettings settings;
+  settings.width = args.width;
+  settings.height = args.height;
+  settings.threads = args.threads;
+  return settings;
+}
 }  // namespace bench

@@ -79,9 +79,7 @@ void registerPaper(CLI::App& app) {
       "paper", "The paper's table (memory, casting, rendering) for pm against ala at equal error");
   addCommonOptions(cmd, args->common);
   cmd->add_flag("--quick", args->quick, "The error-time --quick ladders and 128x128 (unless given)");
-  cmd->add_option("--reference-spp", args->referenceSpp,
-                  "Samples per pixel of the cached reference, both halves together (even)")
-      ->check(CLI::Range(2, 1 << 22));
+  addReferenceSppOption(cmd, args->referenceSpp);
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;
     if (args->quick) {
@@ -91,9 +89,7 @@ void registerPaper(CLI::App& app) {
     CurveSettings settings;
     settings.scenePath = c.scene;
     settings.integrators = {"pm", "ala"};
-    settings.run.width = c.width;
-    settings.run.height = c.height;
-    settings.run.threads = c.threads;
+    settings.run = runSettings(c);
     settings.referenceSpp = args->referenceSpp;
     settings.quick = args->quick;
     Curves curves = measureCurves(settings);

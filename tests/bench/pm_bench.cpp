@@ -34,17 +34,12 @@ void registerPm(CLI::App& app) {
   cmd->add_option("--seconds", args->seconds,
                   "Path tracer budget in seconds (default: the photon mapper's time)")
       ->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--reference-spp", args->referenceSpp,
-                  "Samples per pixel of the cached reference, both halves together (even)")
-      ->check(CLI::Range(2, 1 << 22));
+  addReferenceSppOption(cmd, args->referenceSpp);
   cmd->callback([args] {
     const CommonArgs& c = args->common;
     Reference reference = loadReference(c.scene, c.width, c.height, args->referenceSpp, c.threads);
     auto scene = lighting::loadScene(c.scene);
-    RunSettings settings;
-    settings.width = c.width;
-    settings.height = c.height;
-    settings.threads = c.threads;
+    RunSettings settings = runSettings(c);
     Budget budget;
     budget.spp = args->spp;
     budget.photons = args->photons;
