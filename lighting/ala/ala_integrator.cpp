@@ -25,7 +25,8 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
                         "ALA: direct light by light sampling, shadow rays decided by the agents");
   skipped_.emplace_back("global_map", "ALA: indirect light from the agents' irradiance sensors");
   skipped_.emplace_back("shadow_photons", "ALA: the agents' penumbra sensors replace them");
-  skipped_.emplace_back("irradiance_cache", "ALA: the agents' irradiance oracle replaces it");
+  if (settings_.irradianceMode == "sensors")
+    skipped_.emplace_back("irradiance_cache", "ALA: the agents' irradiance oracle replaces it");
   indirect_ = maxDepth_ >= 3;
   if (!indirect_) skipped_.emplace_back("indirect", "max_depth < 3 leaves no segment for indirect light");
 
@@ -38,6 +39,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   so.seed = options.seed;
   so.threads = options.threads;
   so.maxCrossings = settings_.maxCrossings;
+  so.maxBounces = settings_.maxBounces;
   so.modelFile = settings_.modelFile;
   swarm_->build(scene, so);
   shadow_.reset();
@@ -48,6 +50,17 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   auto tr = std::chrono::steady_clock::now();
   irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracle);
   refineSeconds_ = secondsSince(tr);
+  gather_.reset();
+  cache_.reset();
+  cacheSeconds_ = 0;
+  lookups_.clear();
+  if (indirect_ && settings_.irradianceMode == "cache") {
+    auto tc = std::chrono::steady_clock::now();
+    gather_ = std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather);
+    cache_ = std::make_unique<IrradianceCache>(settings_.gather);
+    cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_);
+    cacheSeconds_ = secondsSince(tc);
+  }
 
   caustic_ = std::make_unique<PhotonMaps>();
   caustics_ = false;
@@ -84,7 +97,20 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
 
   L += throughput * directAndCaustics(scene, hit, wo, n, sampler, counts, shadow_.get(),
                                       settings_.directSamples, caustics_ ? caustic_.get() : nullptr);
-  if (indirect_) L += throughput * m.albedo * kInvPi * irradiance_->indirect(hit.p, n, sampler, counts);
+  if (!indirect_) return L;
+  Rgb E(0.0f);
+  if (cache_) {
+    LookupCounts& lc = lookups_.local();
+    if (cache_->interpolate(hit.p, n, E)) {
+      ++lc.interpolated;
+    } else {
+      E = gather_->gather(hit, n, sampler, counts).irradiance;
+      ++lc.uncached;
+    }
+  } else {
+    E = irradiance_->indirect(hit.p, n, sampler, counts);
+  }
+  L += throughput * m.albedo * kInvPi * E;
   return L;
 }
 
@@ -110,6 +136,24 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
                   {"caustic_photons_emitted", causticEmitted_}};
   OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{};
   OracleAnswers i = irradiance_->answers();
+  if (cache_) {
+    LookupCounts lc;
+    lookups_.combine_each([&](const LookupCounts& c) {
+      lc.interpolated += c.interpolated;
+      lc.uncached += c.uncached;
+    });
+    i.interpolated = lc.interpolated;
+    i.recomputed = lc.uncached;
+    stats["irradiance_cache"] = {{"records_computed", cache_->buildStats().records},
+                                 {"candidates", cache_->buildStats().candidates},
+                                 {"levels", cache_->buildStats().levels},
+                                 {"gather_rays", cache_->buildStats().gatherRays},
+                                 {"lookups_interpolated", lc.interpolated},
+                                 {"lookups_uncached", lc.uncached},
+                                 {"record_bytes", sizeof(CacheRecord)}};
+    stats["memory"]["irradiance_cache_bytes"] = cache_->bytes();
+    stats["time"]["cache_s"] = cacheSeconds_;
+  }
   const std::uint64_t asked = s.traced + s.visible + s.occluded;
   stats["oracle"] = {
       {"shadow",
@@ -117,7 +161,8 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
         {"visible", s.visible},
         {"occluded", s.occluded},
         {"answered_share", asked > 0 ? static_cast<double>(s.visible + s.occluded) / asked : 0.0}}},
-      {"irradiance", {{"recomputed", i.recomputed}, {"interpolated", i.interpolated}}}};
+      {"irradiance",
+       {{"mode", settings_.irradianceMode}, {"recomputed", i.recomputed}, {"interpolated", i.interpolated}}}};
   // Counted by the containers themselves (capacities): the framework's stores and graphs, the
   // agents' kd-tree and the oracles' own tables.
   const framework::Simulation& sim = swarm_->simulation();

@@ -7,8 +7,10 @@
 //            specular tracing); at the first diffuse hit:
 //              direct     light sampling, the ALA shadow oracle instead of shadow photons
 //              caustics   the caustic map's density estimate (as pm)
-//              indirect   albedo / pi x the ALA irradiance oracle (interpolated sensors or
-//                         a one-bounce gather), instead of the irradiance cache
+//              indirect   albedo / pi x the irradiance the ALA irradiance oracle answers:
+//                         "cache" mode, the irradiance cache or a final gather, both reading
+//                         the agents' sensors where the gather rays land; "sensors" mode,
+//                         the sensors interpolated or a gather (oracle.h)
 //   No direct, global or shadow photon map is built: listed under `skipped` with the reason.
 // See docs/ala.md.
 
@@ -17,6 +19,7 @@
 #include "lighting/ala/ala_settings.h"
 #include "lighting/ala/oracle.h"
 #include "lighting/ala/swarm.h"
+#include "lighting/photon/irradiance_cache.h"
 #include "lighting/photon/photon_maps.h"
 #include "lighting/render/integrator.h"
 
@@ -45,8 +48,14 @@ class AlaIntegrator : public TileIntegrator {
   std::unique_ptr<AlaSwarm> swarm_;
   std::unique_ptr<AlaShadowOracle> shadow_;
   std::unique_ptr<AlaIrradianceOracle> irradiance_;
+  std::unique_ptr<FinalGather> gather_;     // "cache" mode
+  std::unique_ptr<IrradianceCache> cache_;  // "cache" mode
+  struct LookupCounts {
+    std::uint64_t interpolated = 0, uncached = 0;
+  };
+  mutable tbb::enumerable_thread_specific<LookupCounts> lookups_;
   std::unique_ptr<PhotonMaps> caustic_;
-  double causticSeconds_ = 0, refineSeconds_ = 0;
+  double causticSeconds_ = 0, refineSeconds_ = 0, cacheSeconds_ = 0;
   std::uint64_t causticEmitted_ = 0;
 };
 

@@ -3,6 +3,8 @@
 #include "framework/core/strict_json.h"
 #include "lighting/core/settings_json.h"
 
+#include <stdexcept>
+
 namespace lighting {
 
 namespace {
@@ -13,6 +15,7 @@ void visitFields(Settings& s, Visitor&& v) {
   v.count("photons", s.photons, 1, 2000000000);
   v.text("model_file", s.modelFile);
   v.integer("max_crossings", s.maxCrossings, 1, 1024);
+  v.integer("max_bounces", s.maxBounces, 0, 64);
   v.integer("direct_samples", s.directSamples, 1, 1024);
   v.flag("shadow_oracle", s.shadowOracle);
   auto& o = s.oracle;
@@ -26,6 +29,9 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("recompute_rays", o.recomputeRays, 1, 65536);
   v.integer("refine_passes", o.refinePasses, 0, 64);
   v.integer("refine_rays", o.refineRays, 1, 65536);
+  v.integer("source_lookup", o.sourceLookup, 1, 1024);
+  v.text("irradiance", s.irradianceMode);
+  visitGatherCacheFields(s.gather, v);
 }
 
 }  // namespace
@@ -34,6 +40,13 @@ AlaSettings AlaSettings::fromJson(const framework::json::Node& object) {
   AlaSettings s;
   if (!object.isObject()) object.fail("expected an object of ALA settings");
   visitFields(s, SettingsReader{object});
+  if (s.irradianceMode != "cache" && s.irradianceMode != "sensors")
+    object.at("irradiance").fail("expected \"cache\" or \"sensors\", got \"" + s.irradianceMode + "\"");
+  try {
+    s.gather.validate("ala settings");
+  } catch (const std::invalid_argument& e) {
+    object.fail(e.what());
+  }
   return s;
 }
 

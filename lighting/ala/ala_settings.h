@@ -12,6 +12,7 @@
 #include <string>
 
 #include "lighting/ala/oracle.h"
+#include "lighting/photon/gather_settings.h"
 
 namespace framework::json {
 class Node;
@@ -20,13 +21,27 @@ class Node;
 namespace lighting {
 
 struct AlaSettings {
-  std::int64_t agents = 50000;       // agent rays cast from the lights (the paper's 50,000)
-  std::int64_t photons = 200000;     // photons of the caustic map (scenes with mirrors or glass)
-  std::string modelFile;             // empty: $ALA_MODEL_FILE if set, else the built-in model
-  int maxCrossings = kMaxCrossings;  // surfaces one agent ray is followed through (casting.h)
-  int directSamples = 2;             // light samples per camera hit and per sample
-  bool shadowOracle = true;          // off: trace every shadow ray (tests)
+  std::int64_t agents = 50000;        // agent rays cast from the lights (the paper's 50,000)
+  std::int64_t photons = 200000;      // photons of the caustic map (scenes with mirrors or glass)
+  std::string modelFile;              // empty: $ALA_MODEL_FILE if set, else the built-in model
+  int maxCrossings = kMaxCrossings;   // surfaces one agent ray is followed through (casting.h)
+  int maxBounces = kMaxAgentBounces;  // reflections of an agent, as a photon (casting.h; 0: none)
+  int directSamples = 2;              // light samples per camera hit and per sample
+  bool shadowOracle = true;           // off: trace every shadow ray (tests)
   AlaOracleSettings oracle;
+  // How the irradiance question is answered (oracle.h): "cache" (the sensors feed a final
+  // gather and an irradiance cache) or "sensors" (the paper's rule: interpolate the sensors).
+  std::string irradianceMode = "cache";
+  // The final gather and the cache of the "cache" mode (keys as under render.pm). Without
+  // photon-flux importance the extra rays would only favour the first strata, so ALA's
+  // default spends its 192 rays on 8 x 24 strata instead.
+  GatherCacheSettings gather = [] {
+    GatherCacheSettings g;
+    g.gatherTheta = 8;
+    g.gatherPhi = 24;
+    g.gatherExtra = 0;
+    return g;
+  }();
 
   static AlaSettings fromJson(const framework::json::Node& object);
   nlohmann::json toJson() const;

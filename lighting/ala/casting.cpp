@@ -3,6 +3,8 @@
 #include <tbb/parallel_for.h>
 
 #include "lighting/core/sampler.h"
+#include "lighting/core/sampling.h"
+#include "lighting/photon/camera_path.h"
 #include "lighting/photon/emission.h"
 
 namespace lighting {
@@ -16,6 +18,31 @@ struct Part {
   std::vector<std::uint64_t> perLight;
 };
 
+// The agent stored at `hit` reflected as a photon (casting.h): Russian roulette on the
+// albedo, a cosine direction on the arriving side, stored at the next diffuse surface it lands
+// on, for up to maxBounces reflections.
+void reflect(const Scene& scene, const CastOptions& o, std::int64_t index, int light, SurfaceHit hit, Vec3 n,
+             float travelled, Sampler& sampler, Part& out) {
+  const std::int64_t casts = o.agents;
+  for (int bounce = 1; bounce <= o.maxBounces; ++bounce) {
+    const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    const float survive = std::min(1.0f, maxComponent(m.albedo));
+    const Vec2 u = sampler.next2D();
+    if (!(sampler.next1D() < survive)) return;
+    const Vec3 dir = normalize(Frame(n).toWorld(sampleCosineHemisphere(u)));
+    // Through mirrors and glass as a photon would go; an emitter or the outside ends it.
+    SpecularWalk walk;
+    const bool diffuse = walkToDiffuse(scene, scene.spawnRay(hit, dir), sampler, o.maxCrossings + 1, walk);
+    out.rays += static_cast<std::uint64_t>(walk.segments);
+    if (!diffuse) return;
+    travelled += walk.distance;
+    n = walk.n;
+    const SurfaceHit next = walk.hit;
+    out.agents.push_back({next.p, n, light, index + bounce * casts, 0, travelled, bounce});
+    hit = next;
+  }
+}
+
 void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part& out) {
   Sampler sampler(o.seed, RandomDomain::Agent, static_cast<std::uint64_t>(index));
   float pmf = 0;
@@ -28,21 +55,35 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
   const Vec3 direction = ray.direction;
   float travelled = 0;
   int crossings = 0;
+  // The first surface's agent, reflected once the straight clones are stored, so that the
+  // agents stay in (path, crossings) order with the reflected ones after them.
+  bool reflectFirst = false;
+  SurfaceHit first;
+  Vec3 firstNormal;
+  float firstDistance = 0;
   while (crossings < o.maxCrossings) {
     SurfaceHit hit;
     ++out.rays;
-    if (!scene.intersect(ray, hit) || hit.light >= 0) return;  // left the scene, or an emitter
+    if (!scene.intersect(ray, hit) || hit.light >= 0) break;  // left the scene, or an emitter
     travelled += length(hit.p - ray.origin);
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
     if (m.isDiffuse()) {
       Vec3 n = dot(hit.ns, direction) < 0 ? hit.ns : -hit.ns;
-      out.agents.push_back({hit.p, n, light, index, crossings, travelled});
+      out.agents.push_back({hit.p, n, light, index, crossings, travelled, 0});
+      if (crossings == 0) {
+        reflectFirst = true;
+        first = hit;
+        firstNormal = n;
+        firstDistance = travelled;
+      }
     }
     ++crossings;
     // The clone passes through the surface (paper 4.2: "like shadow photon").
     ray = scene.spawnRay(hit, direction);
     travelled += scene.offsetFor(hit.p);
   }
+  if (reflectFirst && o.maxBounces > 0)
+    reflect(scene, o, index, light, first, firstNormal, firstDistance, sampler, out);
 }
 }  // namespace
 

@@ -6,6 +6,16 @@
 // light (`crossings`, 0 for the first hit). The agents of one ray form its light path, a chain
 // ordered by crossings (the `light_path` chain graph of the model, grouped by `path`).
 //
+// "When hitting a surface an ALA acts like both a photon and a shadow photon": besides the
+// clone that passes through, the agent that a light ray stores at its first surface is also
+// reflected as a photon would be (Russian roulette on the albedo's largest component, a
+// cosine-distributed direction on the side it arrived from), and the reflected agent is
+// stored where it lands, and so on for up to `maxBounces` reflections. So agents reach the
+// surfaces that only indirect light reaches (a ceiling above a downward lamp, a room lit
+// through a doorway), where the renderer's gather rays will ask them. A reflected agent has
+// `bounces` > 0, starts a light path of its own (`path` = index + bounces x casts) and has no
+// clones (it knows nothing of what lies between it and the light).
+//
 // Agents are stored on diffuse surfaces only (the oracle is asked at diffuse points); mirror
 // and glass surfaces still count as crossings, as they block shadow rays. A ray stops at an
 // emitter, when it leaves the scene, or after `maxCrossings` surfaces.
@@ -26,16 +36,20 @@ struct CastAgent {
   std::int64_t path = -1;      // cast index: the agents of one ray share it
   std::int32_t crossings = 0;  // surfaces crossed between the light and this agent
   float lightDistance = 0;     // length of the ray from the light to here
+  std::int32_t bounces = 0;    // reflections between the light and this agent (0: cast directly)
 };
 
 // Surfaces one agent ray is followed through (casting) and one penumbra ray counts (sensors):
 // the one default of both, named here.
 constexpr int kMaxCrossings = 8;
+// Reflections an agent is followed through (Russian roulette usually ends it sooner).
+constexpr int kMaxAgentBounces = 3;
 
 struct CastOptions {
   std::int64_t agents = 50000;  // rays cast in all (the paper's 50,000)
   std::uint64_t seed = 0;
-  int maxCrossings = kMaxCrossings;  // surfaces one ray is followed through
+  int maxCrossings = kMaxCrossings;   // surfaces one ray is followed through
+  int maxBounces = kMaxAgentBounces;  // reflections of the first-hit agent (0: none)
 };
 
 struct CastResult {

@@ -19,8 +19,8 @@ enum class Kind { Penumbra, Irradiance, Geometry, Proximity };
 struct KindFields {
   framework::SensorKindRef kind;
   framework::SensorField<float> value;
-  framework::SensorField<framework::Vec3> indirect, normal;  // irradiance
-  framework::SensorField<std::uint8_t> blocked, samples;     // penumbra
+  framework::SensorField<framework::Vec3> direct, indirect, normal;  // irradiance
+  framework::SensorField<std::uint8_t> blocked, samples;             // penumbra
 };
 
 // What the deployment reads from the model's environment.
@@ -36,7 +36,8 @@ struct GoldMinerParameters {
   std::vector<Kind> kinds;
   std::vector<KindFields> fields;
   double gamma0, epsilon, startDistance, cost, sigmaMax;
-  int maxPerKind, maxSensors;
+  std::vector<int> maxPerKind;  // by position in `kinds`
+  int maxSensors;
   double penumbraMedian, geometryMedian;
   int penumbraSamples, irradianceLightSamples, irradianceGatherRays;
   double geometryMinDistance;
@@ -63,6 +64,7 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
     f.kind = s.writeSensors(name);
     f.value = s.field<float>(f.kind, "value");
     if (g.kinds.back() == Kind::Irradiance) {
+      f.direct = s.field<framework::Vec3>(f.kind, "direct");
       f.indirect = s.field<framework::Vec3>(f.kind, "indirect");
       f.normal = s.field<framework::Vec3>(f.kind, "normal");
     }
@@ -78,7 +80,12 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
   g.startDistance = p.at("start_distance").nonNegative();
   g.cost = p.at("cost").nonNegative();
   g.sigmaMax = p.at("sigma_max").positive();
-  g.maxPerKind = static_cast<int>(p.at("max_sensors_per_kind").integerInRange(1, 64));
+  // One bound for every kind, or an object with one bound per listed kind.
+  fj::Node perKind = p.at("max_sensors_per_kind");
+  for (const fj::Node& k : kinds.elements()) {
+    const fj::Node bound = perKind.isObject() ? perKind.at(k.string()) : perKind;
+    g.maxPerKind.push_back(static_cast<int>(bound.integerInRange(1, 64)));
+  }
   g.maxSensors = static_cast<int>(p.at("max_sensors").integerInRange(1, 256));
   fj::Node median = p.at("median");
   g.penumbraMedian = median.at("penumbra").positive();
@@ -109,7 +116,7 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
       const Kind kind = g.kinds[k];
       double gamma = g.gamma0, distance = g.startDistance, sumSigma = 0, irradianceSum = 0;
       int attempts = 0, placed = 0;
-      while (gamma > 0 && attempts < g.maxPerKind && total < g.maxSensors) {
+      while (gamma > 0 && attempts < g.maxPerKind[k] && total < g.maxSensors) {
         ++attempts;
         distance += g.epsilon;
         float phi = 2.0f * kPi * rng.next1D();
@@ -137,7 +144,9 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
             value = r.value;
             median = placed > 0 ? static_cast<float>(irradianceSum / placed) : value;
             irradianceSum += value;
-            sensor.set(fields.indirect, toFramework(r.indirect)).set(fields.normal, toFramework(site.n));
+            sensor.set(fields.direct, toFramework(r.direct))
+                .set(fields.indirect, toFramework(r.indirect))
+                .set(fields.normal, toFramework(site.n));
             break;
           }
           case Kind::Geometry:

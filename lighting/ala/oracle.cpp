@@ -16,6 +16,8 @@ namespace {
 // Inverse-distance weights use at least this distance (scene radii): a query on a sensor does not
 // divide by zero.
 constexpr float kInterpolationDistanceFloor = 1e-4f;
+// A sensor's free disc reaches at least twice the distance to this neighbour (probeSensors).
+constexpr int kSparseNeighbour = 3;
 
 // The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
 // function of the pixel sample.
@@ -66,6 +68,7 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
   auto normal = pop.column<framework::Vec3>("normal");
   auto light = pop.column<std::int32_t>("light");
   auto crossings = pop.column<std::int32_t>("crossings");
+  auto bounces = pop.column<std::int32_t>("bounces");
   voters_.resize(pop.size());
   for (std::size_t i = 0; i < pop.size(); ++i) {
     Voter& v = voters_[i];
@@ -73,6 +76,7 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
     v.normal = fromFramework(normal[i]);
     v.light = light[i];
     v.crossings = crossings[i];
+    v.reflected = bounces[i] > 0;
     double sum = 0;
     int ordinal = 0, unblocked = 0, blocked = 0;
     for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
@@ -136,8 +140,10 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
     if (v.light != light) return;
     ++votes;
     if (v.yes) ++yes;
-    if (!(v.crossings == 0 && v.state == 0)) allLit = false;
-    if (!(v.crossings > 0 && v.state == 2)) allShadowed = false;
+    // A reflected agent (casting.h) has no crossings towards the light: its penumbra sensors
+    // are its only evidence.
+    if (!((v.reflected || v.crossings == 0) && v.state == 0)) allLit = false;
+    if (!((v.reflected || v.crossings > 0) && v.state == 2)) allShadowed = false;
   };
   consider(closest);
   for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
@@ -169,21 +175,21 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
     : scene_(scene), settings_(settings) {
   const framework::AgentPopulation& pop = swarm.agents();
   const framework::SensorStore& sensors = pop.sensors();
+  const auto direct = sensors.field<framework::Vec3>("irradiance", "direct");
   const auto indirect = sensors.field<framework::Vec3>("irradiance", "indirect");
   const auto normal = sensors.field<framework::Vec3>("irradiance", "normal");
-  std::vector<framework::Vec3> points;
-  std::vector<framework::AgentId> ids;
+  std::vector<SensorPoint> points;
   for (std::size_t i = 0; i < pop.size(); ++i) {
     for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
       if (sensors.kinds()[s] != indirect.kind) continue;
       positions_.push_back(fromFramework(sensors.positions()[s]));
       normals_.push_back(fromFramework(sensors.get(normal, s)));
+      direct_.push_back(fromFramework(sensors.get(direct, s)));
       indirect_.push_back(fromFramework(sensors.get(indirect, s)));
-      points.push_back(sensors.positions()[s]);
-      ids.push_back(framework::AgentId(s));  // sensor index: a stable tie-break
+      points.push_back({positions_.back()});
     }
   }
-  index_.build(points, ids);
+  index_.build(std::move(points));
   // Table 1: the median for irradiance is "the mean distance between objects": the mean edge
   // length of the proximity network.
   const framework::MessageGraph& g = swarm.simulation().graph("proximity");
@@ -215,10 +221,21 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
 void AlaIrradianceOracle::probeSensors() {
   probeRadius_ = 2.0f * median_;
   free_.assign(positions_.size(), FreeDisc::open());
+  reach_.assign(positions_.size(), probeRadius_);
   if (!(probeRadius_ > 0)) return;
+  // Where sensors are sparse (a room that only reflected agents reach), twice the distance
+  // to the kSparseNeighbour-th nearest sensor, so that a gather ray landing there still finds
+  // a sensor that may serve it instead of returning direct light alone.
   tbb::parallel_for(std::size_t{0}, positions_.size(), [&](std::size_t s) {
-    free_[s] = probeFreeDisc(scene_, positions_[s], normals_[s], probeRadius_);
+    thread_local std::vector<Neighbour> near;
+    index_.knn(positions_[s], kSparseNeighbour + 1, kInfinity, near);
+    float r = probeRadius_;
+    if (!near.empty()) r = std::max(r, 2.0f * std::sqrt(near.back().distance2));
+    reach_[s] = r;
+    free_[s] = probeFreeDisc(scene_, positions_[s], normals_[s], r);
   });
+  maxReach_ = probeRadius_;
+  for (float r : reach_) maxReach_ = std::max(maxReach_, r);
 }
 
 double AlaIrradianceOracle::totalLuminance(const std::vector<Rgb>& values) {
@@ -233,7 +250,10 @@ double AlaIrradianceOracle::totalLuminance(const std::vector<Rgb>& values) {
 // reflected fraction per bounce (0.5 in an albedo-0.5 furnace); the missing tail is
 // (T_K - T_K-1) rho / (1 - rho), spread over the sensors in proportion to their indirect
 // value (the higher bounces are the smoothest part of the light). No rays; the ratio is
-// clamped to [0, 0.9] so that noise cannot blow the tail up.
+// clamped to [0, 0.9] so that noise cannot blow the tail up. A ratio read per neighbourhood
+// of sensors instead was tried and dropped: where light arrives late (a room lit through a
+// doorway) the increments still grow after three passes, the ratio hits its clamp and the
+// tail overshoots (+21% in the doorway scene, +7% in the Cornell box; docs/ala.md).
 void AlaIrradianceOracle::addBounceTail(const std::vector<double>& totals) {
   const std::size_t K = totals.size();
   if (K < 3 || !(totals[K - 1] > 0)) return;
@@ -244,9 +264,14 @@ void AlaIrradianceOracle::addBounceTail(const std::vector<double>& totals) {
   for (Rgb& v : indirect_) v = v * scale;
 }
 
+float AlaIrradianceOracle::searchRadius2() const {
+  return free_.empty() || !(probeRadius_ > 0) ? kInfinity : maxReach_ * maxReach_;
+}
+
 bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const {
   if (index_.size() == 0) return false;
-  auto near = index_.kNearest(toFramework(p), static_cast<std::size_t>(settings_.irradianceLookup));
+  thread_local std::vector<Neighbour> near;
+  index_.knn(p, settings_.irradianceLookup, searchRadius2(), near);
   Rgb sum(0.0f);
   double weights = 0, distances = 0;
   int used = 0;
@@ -261,11 +286,7 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   const SurfaceQuery q =
       surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
   for (const auto& nb : near) {
-    if (!onSameSurface(q, positions_[nb.index], normals_[nb.index])) continue;
-    if (!free_.empty() &&
-        (nb.distance2 > probeRadius_ * probeRadius_ ||
-         !free_[nb.index].allows(normals_[nb.index], p - positions_[nb.index], probeRadius_)))
-      continue;
+    if (!serves(q, p, nb.index, nb.distance2)) continue;
     float d = std::sqrt(nb.distance2);
     float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
     sum += indirect_[nb.index] * w;
@@ -279,16 +300,50 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
   return true;
 }
 
+bool AlaIrradianceOracle::serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const {
+  if (!onSameSurface(q, positions_[s], normals_[s])) return false;
+  return free_.empty() ||
+         (d2 <= reach_[s] * reach_[s] && free_[s].allows(normals_[s], p - positions_[s], reach_[s]));
+}
+
+bool AlaIrradianceOracle::total(const Vec3& p, const Vec3& n, Rgb& out) const {
+  if (index_.size() == 0) return false;
+  thread_local std::vector<Neighbour> near;
+  index_.knn(p, settings_.sourceLookup, searchRadius2(), near);
+  if (near.empty()) return false;
+  const float floor = kInterpolationDistanceFloor * scene_.radius();
+  const SurfaceQuery q =
+      surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
+  Rgb sum(0.0f);
+  double weights = 0;
+  for (const auto& nb : near) {
+    if (!serves(q, p, nb.index, nb.distance2)) continue;
+    float w = 1.0f / std::max(std::sqrt(nb.distance2), floor);
+    sum += (direct_[nb.index] + indirect_[nb.index]) * w;
+    weights += w;
+  }
+  if (!(weights > 0)) return false;
+  out = sum / static_cast<float>(weights);
+  return true;
+}
+
+Rgb AlaIrradianceOracle::irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
+  Rgb E(0.0f);
+  if (total(p, n, E)) return E;
+  std::uint64_t rays = 0;
+  E = directIrradiance(scene_, SensorSite{p, n}, 1, sampler, &rays);
+  counts.indirect += rays;
+  return E;
+}
+
 Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, Sampler& rng,
                                 std::uint64_t* rayCount) const {
-  // The sensors' gather (sensors.h), whose hits add the interpolated indirect of the sensors
-  // near them to their direct light: one more bounce.
+  // The sensors' gather (sensors.h), whose hits read the sensors' total irradiance where they
+  // land (or one light sample where no sensor serves): one more bounce.
   return cosineGather(scene_, {p, n}, rays, rng, rayCount, [&](const SensorSite& at, Sampler& r) {
-    Rgb E = directIrradiance(scene_, at, 1, r, rayCount);
-    Rgb indirect(0.0f);
-    float ignored = 0;
-    if (interpolate(at.p, at.n, indirect, ignored)) E += indirect;
-    return E;
+    Rgb E(0.0f);
+    if (total(at.p, at.n, E)) return E;
+    return directIrradiance(scene_, at, 1, r, rayCount);
   });
 }
 
@@ -317,7 +372,7 @@ OracleAnswers AlaIrradianceOracle::answers() const {
 
 std::size_t AlaIrradianceOracle::bytes() const {
   return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + free_.size() * sizeof(FreeDisc) +
-         index_.bytes();
+         reach_.size() * sizeof(float) + index_.bytes();
 }
 
 }  // namespace lighting

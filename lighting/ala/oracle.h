@@ -17,12 +17,21 @@
 //   An area light that straddles the plane of the point (both sides see it): Unknown.
 //
 // Irradiance question, "should I recompute the indirect irradiance here?"
-// (AlaIrradianceOracle): the mean distance from the point to its closest irradiance sensors
-// (kd-tree over the sensors, those with a normal within ~25 degrees) against the median
-// distance, which Table 1 gives as "the mean distance between objects": we take the mean edge
-// length of the proximity network (times `irradianceMedianFactor`). Farther, or too few
-// sensors: YES, recompute (a one-bounce gather, like the sensors'); else interpolate the
-// sensors' indirect irradiance with inverse-distance weights.
+// (AlaIrradianceOracle), answered in one of two ways (AlaSettings::irradianceMode):
+//   "cache" (default)  the agents' irradiance sensors are the radiance store of a final
+//            gather (they replace the photon mapper's direct and global maps and radiance
+//            photons, as the paper's section 5 says the agents do): a camera hit is answered
+//            by the irradiance cache (photon/irradiance_cache.h) when a record covers it, and
+//            recomputed by a final gather otherwise; every gather ray reads, where it lands,
+//            the total irradiance (direct + indirect) of the sensors there (GatherSource).
+//   "sensors"  the paper's rule as printed: the mean distance from the point to its closest
+//            irradiance sensors (those with a normal within ~25 degrees) against the median
+//            distance, which Table 1 gives as "the mean distance between objects": we take
+//            the mean edge length of the proximity network (times `irradianceMedianFactor`).
+//            Farther, or too few sensors: YES, recompute (a gather reading the sensors); else
+//            interpolate the sensors' indirect irradiance with inverse-distance weights.
+// Either way the sensors' values are first refined: each pass re-gathers at every sensor,
+// the rays reading the sensors where they land, one more bounce per pass.
 
 #include <tbb/enumerable_thread_specific.h>
 
@@ -31,6 +40,8 @@
 
 #include "framework/graph/spatial_index.h"
 #include "lighting/ala/swarm.h"
+#include "lighting/photon/final_gather.h"
+#include "lighting/photon/point_kd_tree.h"
 #include "lighting/photon/same_surface.h"
 #include "lighting/render/direct_light.h"
 
@@ -46,10 +57,13 @@ struct AlaOracleSettings {
   float irradianceMedianFactor = 2.0f;
   int recomputeRays = 32;
   // After deployment, the irradiance sensors' indirect values are refined this many times:
-  // each pass re-gathers at every sensor, and a gather hit adds the interpolated indirect of
-  // the sensors near it to its direct light, so each pass adds one bounce.
-  int refinePasses = 2;
-  int refineRays = 16;
+  // each pass re-gathers at every sensor, and a gather ray reads the total irradiance of the
+  // sensors where it lands, so each pass adds one bounce.
+  int refinePasses = 4;
+  int refineRays = 8;
+  // Sensors looked at where a gather ray lands (the source of the final gather and of the
+  // refinement): the closest ones on that surface, inverse-distance weighted.
+  int sourceLookup = 4;
 };
 
 struct OracleAnswers {
@@ -77,6 +91,7 @@ class AlaShadowOracle : public ShadowOracle {
     std::int32_t light, crossings;
     bool yes;            // the paper's answer: sum of penumbra sensors - median > 0
     std::uint8_t state;  // 0: every penumbra sample unblocked, 2: every one blocked, 1: mixed or none
+    bool reflected;      // cast by a reflection (casting.h): its penumbra sensors are its evidence
   };
   const Scene& scene_;
   AlaOracleSettings settings_;
@@ -87,7 +102,7 @@ class AlaShadowOracle : public ShadowOracle {
   mutable tbb::enumerable_thread_specific<OracleAnswers> answers_;
 };
 
-class AlaIrradianceOracle {
+class AlaIrradianceOracle : public GatherSource {
  public:
   AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
   // Indirect irradiance at (p, n): interpolated from sensors or recomputed with `sampler`.
@@ -100,24 +115,40 @@ class AlaIrradianceOracle {
   // Inverse-distance interpolation of the closest sensors facing n; false if fewer than
   // irradianceMinSensors. `meanDistance` receives their mean distance.
   bool interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const;
-  // A cosine-distributed gather whose diffuse hits return albedo / pi x (their direct
-  // irradiance, one light sample, + the interpolated indirect of the sensors).
+  // A cosine-distributed gather whose diffuse hits return albedo / pi x the sensors' total
+  // irradiance there (irradiance(), below).
   Rgb gather(const Vec3& p, const Vec3& n, int rays, Sampler& rng, std::uint64_t* rayCount) const;
 
+  // GatherSource: the total irradiance (direct + indirect) of the closest `sourceLookup`
+  // sensors of the surface at (p, n), inverse-distance weighted; where no sensor serves, the
+  // direct irradiance by one light sample (a shadow ray, counted in `counts.indirect`).
+  Rgb irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const override;
+  // The same without the fallback; false where no sensor serves.
+  bool total(const Vec3& p, const Vec3& n, Rgb& out) const;
+
  private:
+  // Does sensor `s` (at squared distance d2) serve the point p on the surface query q?
+  bool serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const;
   // The bounces beyond the refinement passes, as the tail of a geometric series (oracle.cpp).
   static double totalLuminance(const std::vector<Rgb>& values);
   void addBounceTail(const std::vector<double>& totals);
   // The sensors' free discs (same_surface.h), probed once before the refinement.
   void probeSensors();
   std::vector<FreeDisc> free_;
-  float probeRadius_ = 0;
+  std::vector<float> reach_;  // each sensor's free-disc radius: how far it may serve
+  float probeRadius_ = 0, maxReach_ = 0;
 
   const Scene& scene_;
   AlaOracleSettings settings_;
   std::vector<Vec3> positions_, normals_;
-  std::vector<Rgb> indirect_;
-  framework::SpatialIndex index_;
+  std::vector<Rgb> direct_, indirect_;
+  struct SensorPoint {
+    Vec3 position;
+  };
+  // Over positions_, in the same order; searches are bounded by the probe radius (a farther
+  // sensor never serves), which keeps a query far from every sensor cheap.
+  PointKdTree<SensorPoint> index_;
+  float searchRadius2() const;
   float median_ = 0;
   mutable tbb::enumerable_thread_specific<OracleAnswers> answers_;
 };

@@ -34,6 +34,7 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   co.agents = o.agents;
   co.seed = o.seed;
   co.maxCrossings = o.maxCrossings;
+  co.maxBounces = o.maxBounces;
   cast_ = castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
 
@@ -50,6 +51,7 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   auto path = pop.column<std::int64_t>("path");
   auto crossings = pop.column<std::int32_t>("crossings");
   auto distance = pop.column<float>("light_distance");
+  auto bounces = pop.column<std::int32_t>("bounces");
   for (std::size_t i = 0; i < n; ++i) {
     const CastAgent& a = cast_.agents[i];
     position[i] = toFramework(a.position);
@@ -58,6 +60,7 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
     path[i] = a.path;
     crossings[i] = a.crossings;
     distance[i] = a.lightDistance;
+    bounces[i] = a.bounces;
   }
   // What the gold miner senses, through the model's environment. The scene outlives the
   // swarm (the caller owns it), so the environment holds it without owning it.

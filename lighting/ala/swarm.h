@@ -23,6 +23,7 @@ struct AlaSwarmOptions {
   std::uint64_t seed = 0;
   int threads = 0;
   int maxCrossings = kMaxCrossings;
+  int maxBounces = kMaxAgentBounces;
   std::string modelFile;  // empty: $ALA_MODEL_FILE if set, else the built-in model
 };
 

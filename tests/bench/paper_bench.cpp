@@ -24,11 +24,12 @@ struct PaperArgs {
 
 // Everything a method does before its pixel loop, from its statistics: pm traces photons,
 // builds its maps (kd-trees, radiance photons) and its irradiance cache; ALA casts agents,
-// builds its networks, deploys and refines sensors and traces its caustic photons.
+// builds its networks, deploys and refines sensors, traces its caustic photons and fills its
+// irradiance cache (the "cache" mode).
 double castSeconds(const LadderPoint& p) {
   const auto& t = p.run.stats["time"];
   const char* pmKeys[] = {"cast_s", "maps_s", "cache_s"};
-  const char* alaKeys[] = {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "caustic_s"};
+  const char* alaKeys[] = {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "caustic_s", "cache_s"};
   double sum = 0;
   if (p.integrator == "pm")
     for (const char* k : pmKeys) sum += t.value(k, 0.0);

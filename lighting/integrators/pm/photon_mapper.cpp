@@ -98,7 +98,8 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   cache_.reset();
   cacheSeconds_ = 0;
   if (plan_.indirect) {
-    gather_ = std::make_unique<FinalGather>(scene, maps_, settings_);
+    source_ = std::make_unique<PhotonMapSource>(maps_);
+    gather_ = std::make_unique<FinalGather>(scene, *source_, settings_);
     if (settings_.irradianceCache) {
       auto t2 = std::chrono::steady_clock::now();
       cache_ = std::make_unique<IrradianceCache>(settings_);

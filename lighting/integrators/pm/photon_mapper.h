@@ -13,10 +13,10 @@
 
 #include <memory>
 
-#include "lighting/integrators/pm/final_gather.h"
-#include "lighting/integrators/pm/irradiance_cache.h"
 #include "lighting/integrators/pm/pm_settings.h"
 #include "lighting/integrators/pm/shadow_photon_oracle.h"
+#include "lighting/photon/final_gather.h"
+#include "lighting/photon/irradiance_cache.h"
 #include "lighting/photon/photon_maps.h"
 #include "lighting/render/integrator.h"
 
@@ -50,6 +50,7 @@ class PhotonMapper : public TileIntegrator {
   Plan plan_;
   int maxDepth_ = 32;
   PhotonMaps maps_;
+  std::unique_ptr<PhotonMapSource> source_;
   std::unique_ptr<FinalGather> gather_;
   std::unique_ptr<IrradianceCache> cache_;
   std::unique_ptr<ShadowPhotonOracle> oracle_;

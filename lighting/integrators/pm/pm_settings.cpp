@@ -29,17 +29,9 @@ void PmSettings::validate() const {
   require(shadowMinPhotons >= 1 && shadowMinPhotons <= shadowLookup, "shadow_min_photons",
           "an integer in [1, shadow_lookup]");
   require(shadowRadius > 0, "shadow_radius", "a number > 0");
-  require(gatherTheta >= 2, "gather_theta", "an integer >= 2");
-  require(gatherPhi >= 3, "gather_phi", "an integer >= 3");
-  require(gatherExtra >= 0, "gather_extra", "an integer >= 0");
   require(guidePhotons >= 1, "guide_photons", "an integer >= 1");
   require(guideRadius > 0, "guide_radius", "a number > 0");
-  require(gatherSpecularDepth >= 0, "gather_specular_depth", "an integer >= 0");
-  require(cacheError > 0 && cacheError < 2, "cache_error", "a number in (0, 2)");
-  require(cacheCoarseSpacing >= cacheFineSpacing && cacheFineSpacing >= 1, "cache_coarse_spacing",
-          "integers with coarse >= fine >= 1");
-  require(cacheMinPixels > 0 && cacheMaxPixels >= cacheMinPixels, "cache_min_pixels",
-          "numbers with 0 < min <= max");
+  GatherCacheSettings::validate("pm settings");
   require(directSamples >= 1, "direct_samples", "an integer >= 1");
 }
 
@@ -52,8 +44,6 @@ void visitFields(Settings& s, Visitor&& v) {
   v.flag("indirect", s.indirect);
   v.flag("shadow_photons", s.shadowPhotons);
   v.flag("irradiance_cache", s.irradianceCache);
-  v.flag("gradients", s.gradients);
-  v.flag("bound_gradients", s.boundGradients);
   v.integer("shadow_photon_depth", s.shadowPhotonDepth, 1, 64);
   v.integer("caustic_photons", s.causticPhotons, 1, 10000);
   v.number("caustic_radius", s.causticRadius, 1e-6, 1.0);
@@ -65,18 +55,10 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("shadow_lookup", s.shadowLookup, 1, 10000);
   v.integer("shadow_min_photons", s.shadowMinPhotons, 1, 10000);
   v.number("shadow_radius", s.shadowRadius, 1e-6, 1.0);
-  v.integer("gather_theta", s.gatherTheta, 2, 1024);
-  v.integer("gather_phi", s.gatherPhi, 3, 1024);
-  v.integer("gather_extra", s.gatherExtra, 0, 65536);
   v.integer("guide_photons", s.guidePhotons, 1, 10000);
   v.number("guide_radius", s.guideRadius, 1e-6, 1.0);
-  v.integer("gather_specular_depth", s.gatherSpecularDepth, 0, 64);
-  v.number("cache_error", s.cacheError, 1e-3, 1.999);
-  v.integer("cache_coarse_spacing", s.cacheCoarseSpacing, 1, 4096);
-  v.integer("cache_fine_spacing", s.cacheFineSpacing, 1, 4096);
-  v.number("cache_min_pixels", s.cacheMinPixels, 1e-3, 1e5);
-  v.number("cache_max_pixels", s.cacheMaxPixels, 1e-3, 1e5);
   v.integer("direct_samples", s.directSamples, 1, 1024);
+  visitGatherCacheFields(s, v);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "lighting/photon/gather_settings.h"
 #include "lighting/photon/photon_map_settings.h"
 
 namespace framework::json {
@@ -17,9 +18,10 @@ class Node;
 
 namespace lighting {
 
-// The density-estimation settings (PhotonMapSettings, shared with ALA's caustic map) are the
-// base; the rest belongs to the photon mapper alone.
-struct PmSettings : PhotonMapSettings {
+// The density-estimation settings (PhotonMapSettings, shared with ALA's caustic map) and the
+// final gather's and irradiance cache's (GatherCacheSettings, shared with ALA's gather) are the
+// bases; the rest belongs to the photon mapper alone.
+struct PmSettings : PhotonMapSettings, GatherCacheSettings {
   // --- Stages (the skip rules of docs/photon-mapping.md switch them off automatically) ---
   bool caustics = true;         // caustic map, density estimation at camera hits
   bool indirect = true;         // global map, radiance photons, final gather, irradiance cache
@@ -33,23 +35,6 @@ struct PmSettings : PhotonMapSettings {
   // --- Shadow-photon oracle (Jensen and Christensen 1995; its radius is in the base) ---
   int shadowLookup = 24;      // nearest direct + shadow photons examined
   int shadowMinPhotons = 12;  // fewer of this light's photons nearby: trace the ray
-
-  // --- Final gather (Jensen 1996; Ward and Heckbert 1992 strata) ---
-  int gatherTheta = 6;          // strata in sin^2(theta) (cosine-uniform)
-  int gatherPhi = 18;           // strata in phi
-  int gatherExtra = 84;         // extra rays given to strata in proportion to photon flux
-  int gatherSpecularDepth = 6;  // specular bounces a gather ray may follow to a diffuse hit
-
-  // --- Irradiance cache (Ward et al. 1988, gradients Ward and Heckbert 1992) ---
-  float cacheError = 0.3f;       // Ward's a: a record serves x when d/R + sqrt(1 - n.n_i) < a
-  int cacheCoarseSpacing = 16;   // pixel spacing of the first candidate grid, halved per level
-  int cacheFineSpacing = 2;      // the finest candidate grid
-  float cacheMinPixels = 6.0f;   // record radius R clamped to [min, max] pixel footprints
-  float cacheMaxPixels = 60.0f;  // (Tabellion and Lamourlette 2004)
-  bool gradients = true;
-  // Gradients bounded after the radius clamp (Krivanek et al. 2006's limit applied to the
-  // gradient: the extrapolation stays within E (1 +- 2a)); off only to measure what it buys.
-  bool boundGradients = true;
 
   // --- Direct lighting ---
   int directSamples = 2;  // light samples per camera hit and per sample

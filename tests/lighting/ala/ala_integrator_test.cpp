@@ -88,8 +88,13 @@ TEST(AlaIntegrator, ReportsItsStructuresAndSkipsThePhotonMaps) {
   EXPECT_GT(s["ala"]["network_edges"].get<std::uint64_t>(), s["ala"]["agents"].get<std::uint64_t>());
   std::set<std::string> skipped;
   for (const auto& e : s["skipped"]) skipped.insert(e["stage"].get<std::string>());
-  for (const char* stage : {"direct_map", "global_map", "shadow_photons", "irradiance_cache"})
+  for (const char* stage : {"direct_map", "global_map", "shadow_photons"})
     EXPECT_TRUE(skipped.count(stage)) << stage;
+  // The default "cache" mode fills an irradiance cache whose gathers read the sensors.
+  EXPECT_FALSE(skipped.count("irradiance_cache"));
+  EXPECT_EQ(s["oracle"]["irradiance"]["mode"], "cache");
+  EXPECT_GT(s["irradiance_cache"]["records_computed"].get<std::uint64_t>(), 0u);
+  EXPECT_TRUE(s["time"].contains("cache_s"));
   EXPECT_FALSE(skipped.count("caustic_map"));  // the glass ball
   // The memory figure of the agents is what the columns hold.
   std::uint64_t agents = s["ala"]["agents"];

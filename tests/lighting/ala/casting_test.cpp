@@ -5,6 +5,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <map>
 
 #include "lighting/ala/casting.h"
@@ -37,6 +38,7 @@ TEST(AlaCasting, CrossingCountsMatchTheGeometryOfTwoParallelQuads) {
   lighting::CastOptions o;
   o.agents = 20000;
   o.seed = 3;
+  o.maxBounces = 0;  // the straight clones only (reflected agents: below)
   lighting::CastResult r = lighting::castAgents(*scene, o);
   EXPECT_EQ(r.cast, 20000u);
   ASSERT_EQ(r.castPerLight.size(), 1u);
@@ -118,3 +120,47 @@ TEST(AlaCasting, AgentsDoNotDependOnThreadCountAndAreCappedInCrossings) {
 }
 
 }  // namespace
+
+// "An ALA acts like both a photon and a shadow photon": the first-hit agent is also reflected.
+// Under a downward quad lamp the ceiling gets no agent from straight rays and their clones
+// (they go down and leave through the floor), only from reflections; each reflected agent
+// starts its own path (index + bounces x casts) with no clone.
+TEST(AlaCasting, ReflectedAgentsReachTheSurfacesOnlyIndirectLightReaches) {
+  auto scene = lighting::loadScene(testutil::sourcePath("scenes/diffuse-room.json"));
+  auto onCeiling = [](const lighting::CastAgent& a) { return a.position.y > 2.999f && a.normal.y < -0.99f; };
+  lighting::CastOptions o;
+  o.agents = 4000;
+  o.seed = 5;
+  o.maxBounces = 0;
+  lighting::CastResult straight = lighting::castAgents(*scene, o);
+  for (const lighting::CastAgent& a : straight.agents) {
+    ASSERT_EQ(a.bounces, 0);
+    ASSERT_FALSE(onCeiling(a));
+  }
+  o.maxBounces = 3;
+  lighting::CastResult all = lighting::castAgents(*scene, o);
+  int ceiling = 0, deepest = 0;
+  for (const lighting::CastAgent& a : all.agents) {
+    ASSERT_GE(a.bounces, 0);
+    ASSERT_LE(a.bounces, 3);
+    deepest = std::max(deepest, a.bounces);
+    if (a.bounces > 0) {
+      ASSERT_EQ(a.crossings, 0);
+      ASSERT_EQ(a.path / o.agents, a.bounces);  // index + bounces x casts
+      ASSERT_GT(a.lightDistance, 0.0f);
+    }
+    ceiling += onCeiling(a);
+  }
+  EXPECT_GT(ceiling, 100);
+  EXPECT_EQ(deepest, 3);
+  EXPECT_GT(all.agents.size(), straight.agents.size() * 3 / 2);
+  // The straight agents are the same with or without reflections (same random numbers first).
+  std::size_t k = 0;
+  for (const lighting::CastAgent& a : all.agents)
+    if (a.bounces == 0) {
+      ASSERT_LT(k, straight.agents.size());
+      EXPECT_EQ(a.position, straight.agents[k].position);
+      ++k;
+    }
+  EXPECT_EQ(k, straight.agents.size());
+}

@@ -87,6 +87,7 @@ TEST(AlaGoldMiner, SensorFieldsHoldWhatTheOraclesRead) {
   const auto samples = sensors.field<std::uint8_t>("penumbra", "samples");
   const auto irradiance = sensors.field<float>("irradiance", "value");
   const auto indirect = sensors.field<framework::Vec3>("irradiance", "indirect");
+  const auto direct = sensors.field<framework::Vec3>("irradiance", "direct");
   const auto normal = sensors.field<framework::Vec3>("irradiance", "normal");
   std::size_t penumbra = 0, open = 0, shut = 0, lit = 0;
   for (std::uint32_t s = 0; s < sensors.size(); ++s) {
@@ -102,16 +103,21 @@ TEST(AlaGoldMiner, SensorFieldsHoldWhatTheOraclesRead) {
       lighting::Vec3 n = lighting::fromFramework(sensors.get(normal, s));
       ASSERT_NEAR(lighting::length(n), 1.0f, 1e-5f);
       lighting::Rgb e = lighting::fromFramework(sensors.get(indirect, s));
+      lighting::Rgb d = lighting::fromFramework(sensors.get(direct, s));
       ASSERT_TRUE(lighting::isFinite(e));
-      // value = luminance(direct + indirect), the direct part >= 0.
-      ASSERT_LE(lighting::luminance(e), sensors.get(irradiance, s) * (1 + 1e-5f) + 1e-6f);
-      lit += lighting::luminance(e) > 0;
+      ASSERT_TRUE(lighting::isFinite(d));
+      // value = luminance(direct + indirect); the built-in model gathers no rays at deployment
+      // (the oracle's refinement computes the indirect part), so indirect is 0 here.
+      ASSERT_NEAR(lighting::luminance(d + e), sensors.get(irradiance, s),
+                  1e-5f * sensors.get(irradiance, s) + 1e-6f);
+      ASSERT_EQ(lighting::luminance(e), 0.0f);
+      lit += lighting::luminance(d) > 0;
     }
   }
   EXPECT_EQ(penumbra, sensors.sizeOfKind(value.kind));
-  EXPECT_GT(open, penumbra / 2);  // most of the box is lit
-  EXPECT_GT(shut, 0u);            // under the blocks, fully shadowed sensors
-  EXPECT_GT(lit, sensors.sizeOfKind(indirect.kind) * 9 / 10);
+  EXPECT_GT(open, penumbra / 2);                          // most of the box is lit
+  EXPECT_GT(shut, 0u);                                    // under the blocks, fully shadowed sensors
+  EXPECT_GT(lit, sensors.sizeOfKind(indirect.kind) / 2);  // most of the box is lit
   // The environment the deployment read: the radius the swarm computed, shared index.
   const auto& env = swarm.simulation().environment();
   EXPECT_GT(env.get<float>("proximity_radius"), 0.0f);
@@ -163,9 +169,11 @@ TEST(AlaGoldMiner, ABadValueIsAnErrorNamingItsPath) {
 
 TEST(AlaGoldMiner, RetunedWithoutRecompilingOneSensorPerKind) {
   std::string text = modelText();
-  auto at = text.find("\"max_sensors_per_kind\": 6");
+  const std::string perKind =
+      "\"max_sensors_per_kind\": {\"penumbra\": 6, \"irradiance\": 1, \"geometry\": 6, \"proximity\": 6}";
+  auto at = text.find(perKind);
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, 25, "\"max_sensors_per_kind\": 1");
+  text.replace(at, perKind.size(), "\"max_sensors_per_kind\": 1");
   auto dir = testutil::tempDir("ala-gold-miner-retune");
   lighting::AlaSwarm swarm;
   lighting::AlaSwarmOptions o;

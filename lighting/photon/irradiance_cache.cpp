@@ -1,4 +1,4 @@
-#include "lighting/integrators/pm/irradiance_cache.h"
+#include "lighting/photon/irradiance_cache.h"
 
 #include <tbb/parallel_for.h>
 

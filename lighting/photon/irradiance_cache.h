@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/integrators/pm/final_gather.h"
 #include "lighting/photon/camera_path.h"
+#include "lighting/photon/final_gather.h"
 
 namespace lighting {
 
@@ -30,7 +30,7 @@ struct CacheBuildStats {
 
 class IrradianceCache {
  public:
-  explicit IrradianceCache(const PmSettings& settings) : settings_(settings) {}
+  explicit IrradianceCache(const GatherCacheSettings& settings) : settings_(settings) {}
 
   // Places and computes the records for an image of width x height (runs in the caller's
   // arena). Candidates are the first diffuse camera hits through pixel centres.
@@ -48,7 +48,7 @@ class IrradianceCache {
  private:
   CacheRecord makeRecord(const SurfaceHit& hit, const Vec3& n, float footprint, const GatherResult& g) const;
 
-  PmSettings settings_;
+  GatherCacheSettings settings_;
   PointKdTree<CacheRecord> tree_;
   float maxRadius_ = 0;
   CacheBuildStats stats_;

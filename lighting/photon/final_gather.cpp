@@ -1,4 +1,4 @@
-#include "lighting/integrators/pm/final_gather.h"
+#include "lighting/photon/final_gather.h"
 
 #include "lighting/photon/camera_path.h"
 #include "lighting/render/bsdf.h"
@@ -36,6 +36,12 @@ void allocate(const std::vector<float>& weights, int extra, std::vector<int>& co
 }
 }  // namespace
 
+bool GatherSource::fluxHistogram(const Vec3&, const Frame&, int thetaCells, int phiCells,
+                                 std::vector<float>& cells) const {
+  cells.assign(static_cast<std::size_t>(thetaCells * phiCells), 0.0f);
+  return false;
+}
+
 Rgb FinalGather::traceGatherRay(Ray ray, Sampler& sampler, RayCounts& counts, float& distance) const {
   SpecularWalk walk;
   const bool diffuse = walkToDiffuse(scene_, ray, sampler, settings_.gatherSpecularDepth + 1, walk);
@@ -45,7 +51,7 @@ Rgb FinalGather::traceGatherRay(Ray ray, Sampler& sampler, RayCounts& counts, fl
   // bounces): both are estimated elsewhere, so they count zero here.
   if (!diffuse) return Rgb(0.0f);
   const Material& m = scene_.materials[static_cast<std::size_t>(walk.hit.material)];
-  return walk.weight * m.albedo * kInvPi * maps_.irradiance(walk.hit.p, walk.n);
+  return walk.weight * m.albedo * kInvPi * source_.irradiance(walk.hit.p, walk.n, sampler, counts);
 }
 
 GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& sampler,
@@ -57,7 +63,7 @@ GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& 
   std::vector<int>& count = tlsCount;
   std::vector<Rgb>& radiance = tlsRadiance;
   std::vector<float>& invDistance = tlsInvDistance;
-  maps_.fluxHistogram(hit.p, frame, M, N, flux);
+  source_.fluxHistogram(hit.p, frame, M, N, flux);
   count.assign(cells, 1);
   allocate(flux, settings_.gatherExtra, count);
   radiance.assign(cells, Rgb(0.0f));

@@ -1,0 +1,23 @@
+#include "lighting/photon/gather_settings.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace lighting {
+
+void GatherCacheSettings::validate(const char* owner) const {
+  auto require = [&](bool ok, const char* field, const char* expected) {
+    if (!ok) throw std::invalid_argument(std::string(owner) + ": " + field + ": expected " + expected);
+  };
+  require(gatherTheta >= 2, "gather_theta", "an integer >= 2");
+  require(gatherPhi >= 3, "gather_phi", "an integer >= 3");
+  require(gatherExtra >= 0, "gather_extra", "an integer >= 0");
+  require(gatherSpecularDepth >= 0, "gather_specular_depth", "an integer >= 0");
+  require(cacheError > 0 && cacheError < 2, "cache_error", "a number in (0, 2)");
+  require(cacheCoarseSpacing >= cacheFineSpacing && cacheFineSpacing >= 1, "cache_coarse_spacing",
+          "integers with coarse >= fine >= 1");
+  require(cacheMinPixels > 0 && cacheMaxPixels >= cacheMinPixels, "cache_min_pixels",
+          "numbers with 0 < min <= max");
+}
+
+}  // namespace lighting
