@@ -1,7 +1,12 @@
 #include "framework/core/strict_json.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace framework::json {
@@ -41,7 +46,7 @@ Node::Node(const nlohmann::json* value, std::string path, std::shared_ptr<detail
   markRead();
 }
 
-void Node::markRead() const { ctx_->readPaths.insert(path_); }
+void Node::markRead() const { ctx_->read.insert(value_); }
 
 void Node::fail(const std::string& message) const { throw InputError(ctx_->file, path_, message); }
 
@@ -126,6 +131,9 @@ double Node::nonNegative() const {
 }
 
 std::int64_t Node::integer() const {
+  if (value_->is_number_unsigned() && value_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    fail("expected an integer, got " + std::to_string(value_->get<std::uint64_t>()) +
+         ", which is > 2^63 - 1");
   if (value_->is_number_integer()) return value_->get<std::int64_t>();
   if (value_->is_number_float()) {
     double x = value_->get<double>();
@@ -190,13 +198,15 @@ std::string Node::stringOr(const std::string& key, const std::string& fallback) 
 }
 
 void Node::markSubtreeRead() const {
-  markRead();
-  if (value_->is_object()) {
-    for (auto it = value_->begin(); it != value_->end(); ++it)
-      Node(&*it, childPath(path_, it.key()), ctx_).markSubtreeRead();
-  } else if (value_->is_array()) {
-    for (std::size_t i = 0; i < value_->size(); ++i)
-      Node(&(*value_)[i], elementPath(path_, i), ctx_).markSubtreeRead();
+  // Iterative and by address: linear in the size of the subtree (a path string per value
+  // made it quadratic in the depth).
+  std::vector<const nlohmann::json*> pending{value_};
+  while (!pending.empty()) {
+    const nlohmann::json* v = pending.back();
+    pending.pop_back();
+    ctx_->read.insert(v);
+    if (v->is_structured())
+      for (const auto& child : *v) pending.push_back(&child);
   }
 }
 
@@ -206,33 +216,151 @@ Document::Document(nlohmann::json value, std::string name)
 }
 
 Document Document::fromFile(const std::string& filePath) {
-  std::ifstream in(filePath, std::ios::binary);
-  if (!in) throw InputError(filePath, "", "cannot open file for reading");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return fromString(buffer.str(), filePath);
+  if (filePath.empty()) throw InputError("\"\"", "", "an empty file name");
+  // Opened without blocking (a FIFO would wait for a writer) and checked on the descriptor, so
+  // that what is checked is what is read.
+  int fd = ::open(filePath.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError(filePath, "", "cannot open file for reading");
+  std::unique_ptr<int, void (*)(int*)> owner(&fd, [](int* f) { ::close(*f); });
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+    throw InputError(filePath, "",
+                     S_ISDIR(st.st_mode) ? "is a directory, not a JSON file" : "is not a regular file");
+  if (static_cast<std::uintmax_t>(st.st_size) > kMaxFileBytes)
+    throw InputError(filePath, "",
+                     "the file has " + std::to_string(st.st_size) + " bytes, more than the " +
+                         std::to_string(kMaxFileBytes >> 20) + " MiB a JSON file may have");
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  if (got != text.size()) throw InputError(filePath, "", "cannot read the file");
+  return fromString(text, filePath);
 }
 
-Document Document::fromString(const std::string& text, const std::string& name) {
-  try {
-    return Document(nlohmann::json::parse(text), name);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Turn the byte offset into line:column, which is what an editor shows.
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
+namespace {
+// "line L, column C" of byte `offset` of `text` (what an editor shows).
+std::string lineAndColumn(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
     }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Builds the document as nlohmann's own DOM parser does, and checks on the way what the DOM
+// cannot tell afterwards: duplicate keys (the last one would silently win) and the depth of
+// the nesting (refused before it costs memory or stack). It keeps the JSON path of the value
+// being parsed, so that both errors name it.
+class CheckingSax {
+ public:
+  using Json = nlohmann::json;
+  CheckingSax(Json& root, const std::string& file) : dom_(root, true), file_(file) {}
+
+  bool null() { return value() && dom_.null(); }
+  bool boolean(bool v) { return value() && dom_.boolean(v); }
+  bool number_integer(Json::number_integer_t v) { return value() && dom_.number_integer(v); }
+  bool number_unsigned(Json::number_unsigned_t v) { return value() && dom_.number_unsigned(v); }
+  bool number_float(Json::number_float_t v, const Json::string_t& s) {
+    return value() && dom_.number_float(v, s);
+  }
+  bool string(Json::string_t& v) { return value() && dom_.string(v); }
+  bool binary(Json::binary_t& v) { return value() && dom_.binary(v); }
+  bool start_object(std::size_t n) { return open(true) && dom_.start_object(n); }
+  bool start_array(std::size_t n) { return open(false) && dom_.start_array(n); }
+  bool end_object() {
+    frames_.pop_back();
+    return dom_.end_object();
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return dom_.end_array();
+  }
+  bool key(Json::string_t& k) {
+    Frame& f = frames_.back();
+    if (!f.keys.insert(k).second) throw InputError(file_, path(k), "duplicate key (a key may appear once)");
+    f.key = k;
+    return dom_.key(k);
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string&, const Exception& e) {
+    error_ = position;
+    throw e;  // its own type (parse_error, out_of_range), which fromString tells apart
+  }
+  std::size_t errorPosition() const { return error_; }
+
+ private:
+  struct Frame {
+    bool object;
+    std::size_t index = 0;  // the next element of an array
+    std::string key;        // the current key of an object
+    std::unordered_set<std::string> keys;
+  };
+
+  // Called before every value: counts the elements of the enclosing array.
+  bool value() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    return true;
+  }
+  bool open(bool object) {
+    value();
+    if (frames_.size() >= kMaxDepth)
+      throw InputError(file_, path(""),
+                       "nested deeper than " + std::to_string(kMaxDepth) + " objects and arrays");
+    frames_.push_back(Frame{object, 0, {}, {}});
+    return true;
+  }
+  // The path of the current value (plus `key` inside the innermost object, if given).
+  std::string path(const std::string& key) const {
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.object)
+        p = childPath(p, i + 1 == frames_.size() && !key.empty() ? key : f.key);
+      else
+        p = elementPath(p, f.index - 1);
+    }
+    return p;
+  }
+
+  nlohmann::detail::json_sax_dom_parser<Json> dom_;
+  const std::string& file_;
+  std::vector<Frame> frames_;
+  std::size_t error_ = 0;
+};
+}  // namespace
+
+Document Document::fromString(const std::string& text, const std::string& name) {
+  nlohmann::json value;
+  CheckingSax sax(value, name);
+  try {
+    nlohmann::json::sax_parse(text, &sax);
+  } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     auto pos = what.find("syntax error");
     throw InputError(name, "",
-                     "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
-                         ": " + (pos == std::string::npos ? what : what.substr(pos)));
+                     "malformed JSON at " + lineAndColumn(text, e.byte) + ": " +
+                         (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number that overflows a double (1e400): nlohmann reports it as out_of_range.406.
+    std::string what = e.what();
+    auto pos = what.find("number overflow");
+    throw InputError(name, "",
+                     "malformed JSON at " + lineAndColumn(text, sax.errorPosition()) + ": " +
+                         (pos == std::string::npos ? what : what.substr(pos)) + " (not a finite double)");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(name, "", std::string("malformed JSON: ") + e.what());
   }
+  return Document(std::move(value), name);
 }
 
 Document Document::fromValue(nlohmann::json value, const std::string& name, const std::string& rootPath) {
@@ -250,7 +378,7 @@ void findUnread(const nlohmann::json& v, const std::string& path, const detail::
   if (v.is_object()) {
     for (auto it = v.begin(); it != v.end() && !first; ++it) {
       std::string p = childPath(path, it.key());
-      if (!ctx.readPaths.count(p)) {
+      if (!ctx.read.count(&*it)) {
         first = p;
         return;
       }
@@ -259,7 +387,7 @@ void findUnread(const nlohmann::json& v, const std::string& path, const detail::
   } else if (v.is_array()) {
     for (std::size_t i = 0; i < v.size() && !first; ++i) {
       std::string p = elementPath(path, i);
-      if (!ctx.readPaths.count(p)) {
+      if (!ctx.read.count(&v[i])) {
         first = p;
         return;
       }

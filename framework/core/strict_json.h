@@ -28,10 +28,17 @@ class InputError : public std::runtime_error {
   std::string file_, path_, message_;
 };
 
+// Limits every document is held to, checked while parsing, before the document is built
+// (docs/reliability.md): a deeper nesting or a larger file is refused with the file's name.
+inline constexpr std::size_t kMaxDepth = 256;                 // nested objects and arrays
+inline constexpr std::uintmax_t kMaxFileBytes = 64ull << 20;  // 64 MiB
+
 namespace detail {
 struct Context {
   std::string file;
-  std::unordered_set<std::string> readPaths;
+  // The values read, by address inside the document (stable: a document is never modified),
+  // so that recording a read costs O(1) whatever the depth of the value.
+  std::unordered_set<const nlohmann::json*> read;
 };
 }  // namespace detail
 
@@ -95,7 +102,11 @@ class Node {
 // Owns a parsed document and the record of what was read.
 class Document {
  public:
-  static Document fromFile(const std::string& filePath);  // throws InputError
+  // Throws InputError when the file cannot be opened, is not a regular file (a directory, a
+  // FIFO, /dev/zero) or is larger than kMaxFileBytes, and for every parse error below.
+  static Document fromFile(const std::string& filePath);
+  // Throws InputError on malformed JSON (with line and column), on a number that overflows a
+  // double, on a duplicate key and on nesting deeper than kMaxDepth (with the JSON path).
   static Document fromString(const std::string& text, const std::string& name);
   // A document over an already parsed value that sits at `rootPath` inside file `name` (e.g.
   // the parameters object of one behaviour), so errors name the full path in that file.
