@@ -4,17 +4,42 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
 
 #include "framework/sim/behaviour_binding.h"
 #include "framework/sim/scratch_pool.h"
 
 namespace framework {
 
+namespace {
+// A population whose columns cannot fit is refused before they are allocated (a model file's
+// "population": 4294967296 ended in a bare std::bad_alloc).
+void requirePopulationFits(const AgentDescription& a) {
+  double perAgent = sizeof(AgentId);
+  for (const VariableDescription& v : a.variables()) perAgent += static_cast<double>(storageSize(v.type));
+  double need = perAgent * static_cast<double>(a.initialCount());
+  long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  double physical =
+      pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize) : 0;
+  if (physical > 0 && need > 0.9 * physical) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "agents '%s': a population of %zu needs at least %.1f GiB, this machine has %.1f GiB",
+                  a.name().c_str(), a.initialCount(), need / 1073741824.0, physical / 1073741824.0);
+    throw std::runtime_error(buf);
+  }
+}
+}  // namespace
+
 Simulation::Simulation(const ModelDescription& model, SimulationConfig config)
     : model_(std::make_unique<ModelDescription>(model)), config_(config) {
   model_->validate();
   environment_ = std::make_unique<Environment>(model_->environment());
   setThreadCount(config.threads);
+  for (const auto& a : model_->agents()) requirePopulationFits(a);
   for (const auto& a : model_->agents()) {
     populations_.emplace_back(a);
     dead_.emplace_back();

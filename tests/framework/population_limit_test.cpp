@@ -1,0 +1,27 @@
+// A population that cannot fit in memory is refused, by name, before its columns are
+// allocated (issue 12, item 5: "population": 4294967296 ended in a bare std::bad_alloc).
+#include <gtest/gtest.h>
+
+#include "framework/model/model_description.h"
+#include "framework/sim/simulation.h"
+
+namespace framework {
+namespace {
+
+TEST(PopulationLimit, AbsurdPopulationIsRefusedBeforeAllocation) {
+  ModelDescription m("huge");
+  auto& a = m.newAgent("P");
+  for (int i = 0; i < 10; ++i) a.newVariable<Vec3>("v" + std::to_string(i));  // 128 bytes per agent
+  a.setInitialCount(std::size_t{1} << 32);                                    // over 512 GiB
+  try {
+    Simulation sim(m);
+    FAIL() << "a population of 2^32 was allocated";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("agents 'P': a population of 4294967296 needs at least 5"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace framework
