@@ -3,9 +3,13 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "framework/core/strict_json.h"
 #include "lighting/scene/scene.h"
@@ -21,19 +25,37 @@ constexpr int kMaxFilmSize = 16384;
 constexpr std::int64_t kMaxSpp = 1 << 20;
 constexpr std::int64_t kMaxPhotons = 2000000000;
 
-Vec3 readVec3(const Node& n) {
+// The ranges that keep every later float computation finite and meaningful (docs/scene-format.md,
+// "Ranges"). Values are read as doubles and checked here, before they are narrowed to float:
+// a coordinate of 1e39 is finite as a double but infinite as a float, and Embree aborts on it.
+// Coordinates (after a mesh transform) stay within kMaxCoordinate, so that squared distances and
+// Embree's ray bounds (|x| < 1.8e18) are far away; lengths stay above kMinLength, so that a
+// radius or an edge never rounds to 0; emitted radiance and intensity stay below kMaxEmission,
+// so that flux, pixel sums and the agents' squared irradiance stay finite.
+constexpr double kMaxCoordinate = 1e6;
+constexpr double kMinLength = 1e-6;
+constexpr double kMaxEmission = 1e12;
+constexpr double kMaxRotation = 360;
+constexpr std::uintmax_t kMaxMeshBytes = 1ull << 30;
+
+// Three finite numbers, each in [-bound, bound], as floats.
+Vec3 readVec3(const Node& n, double bound, const char* what) {
   auto v = n.numbers(3);
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!(std::fabs(v[i]) <= bound)) n.at(i).numberInRange(-bound, bound, what);
   return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
 
+Vec3 readPoint(const Node& n) { return readVec3(n, kMaxCoordinate, "a coordinate"); }
+
 Vec3 readDirection(const Node& n) {
-  Vec3 v = readVec3(n);
-  if (!(lengthSquared(v) > 0)) n.fail("expected a non-zero vector");
+  Vec3 v = readPoint(n);
+  if (!(length(v) >= kMinLength)) n.fail("expected a vector of length >= 1e-06");
   return v;
 }
 
 Rgb readColor(const Node& n, float maxValue) {
-  Vec3 c = readVec3(n);
+  Vec3 c = readVec3(n, 1e30, "a colour component");
   for (int i = 0; i < 3; ++i)
     if (!(c[i] >= 0 && c[i] <= maxValue))
       n.at(static_cast<std::size_t>(i))
@@ -42,16 +64,24 @@ Rgb readColor(const Node& n, float maxValue) {
 }
 
 Rgb readRadiance(const Node& n) {
-  Vec3 c = readVec3(n);
-  for (int i = 0; i < 3; ++i)
-    if (!(c[i] >= 0)) n.at(static_cast<std::size_t>(i)).fail("expected a radiance component >= 0");
-  return c;
+  auto v = n.numbers(3);
+  for (std::size_t i = 0; i < 3; ++i) n.at(i).numberInRange(0, kMaxEmission, "a radiance component");
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
 
-float readPositive(const Node& n) {
-  double x = n.positive();
-  if (x > 1e30) n.fail("expected a number <= 1e30");
-  return static_cast<float>(x);
+// A radius or a scale factor.
+float readLength(const Node& n, const char* what) {
+  return static_cast<float>(n.numberInRange(kMinLength, kMaxCoordinate, what));
+}
+
+// A parallelogram's edges: each of length >= kMinLength, not parallel, and an area that a
+// float still resolves.
+void readEdges(const Node& parent, Vec3& u, Vec3& v) {
+  Node ev = parent.at("edge_v");
+  u = readDirection(parent.at("edge_u"));
+  v = readDirection(ev);
+  if (!(length(cross(u, v)) > 1e-6f * length(u) * length(v)))
+    ev.fail("edge_v must not be parallel to edge_u");
 }
 
 struct ParsedScene {
@@ -77,9 +107,9 @@ int resolveMaterial(const ParsedScene& ps, const Node& ref) {
 }
 
 void readCamera(Scene& scene, const Node& cam) {
-  Vec3 position = readVec3(cam.at("position"));
+  Vec3 position = readPoint(cam.at("position"));
   Node lookAtNode = cam.at("look_at");
-  Vec3 lookAt = readVec3(lookAtNode);
+  Vec3 lookAt = readPoint(lookAtNode);
   std::optional<Node> upNode = cam.find("up");
   Vec3 up = upNode ? readDirection(*upNode) : Vec3(0, 1, 0);
   float fov = static_cast<float>(cam.at("fov").numberInRange(1e-3, 179.0, "a field of view in degrees"));
@@ -140,15 +170,14 @@ MeshTransform readTransform(const Node& t) {
   MeshTransform x;
   if (auto s = t.find("scale")) {
     if (s->isNumber()) {
-      x.scale = Vec3(readPositive(*s));
+      x.scale = Vec3(readLength(*s, "a scale"));
     } else {
-      x.scale = readVec3(*s);
-      for (int i = 0; i < 3; ++i)
-        if (!(x.scale[i] > 0)) s->at(static_cast<std::size_t>(i)).fail("expected a scale > 0");
+      s->numbers(3);
+      for (int i = 0; i < 3; ++i) x.scale[i] = readLength(s->at(static_cast<std::size_t>(i)), "a scale");
     }
   }
-  if (auto r = t.find("rotate")) x.rotateDeg = readVec3(*r);
-  if (auto tr = t.find("translate")) x.translate = readVec3(*tr);
+  if (auto r = t.find("rotate")) x.rotateDeg = readVec3(*r, kMaxRotation, "an angle in degrees");
+  if (auto tr = t.find("translate")) x.translate = readPoint(*tr);
   return x;
 }
 
@@ -165,12 +194,51 @@ void computeSmoothNormals(Shape& s) {
   }
 }
 
+// What tinyobjloader reads leniently, checked first: a vertex line needs three finite numbers
+// ("v nan 0 0" read as 0, "v 1 2" as (1, 2, 0)) and a face at least three vertices (a truncated
+// "f 1 2" was dropped). Returns "" or the first problem, with its line number.
+std::string checkObjLines(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag != "v" && tag != "f") continue;
+    std::vector<std::string> args;
+    for (std::string w; words >> w;) args.push_back(w);
+    const std::string where = "line " + std::to_string(number) + ": ";
+    if (tag == "f") {
+      if (args.size() < 3)
+        return where + "a face needs at least 3 vertices, got " + std::to_string(args.size());
+      continue;
+    }
+    if (args.size() < 3) return where + "a vertex needs 3 coordinates, got " + std::to_string(args.size());
+    for (std::size_t i = 0; i < 3; ++i) {
+      char* end = nullptr;
+      double x = std::strtod(args[i].c_str(), &end);
+      if (end != args[i].c_str() + args[i].size() || !std::isfinite(x))
+        return where + "vertex coordinate '" + args[i] + "' is not a finite number";
+    }
+  }
+  return "";
+}
+
 void loadMesh(const ParsedScene& ps, const Node& fileNode, Shape& shape) {
   std::filesystem::path rel = fileNode.string();
   std::filesystem::path full = rel.is_absolute() ? rel : ps.baseDir / rel;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(full, ec))
+  auto status = std::filesystem::status(full, ec);
+  if (!std::filesystem::exists(status))
     fileNode.fail("cannot read mesh '" + full.string() + "': no such file");
+  if (std::filesystem::is_directory(status))
+    fileNode.fail("cannot read mesh '" + full.string() + "': a directory, not an OBJ file");
+  if (!std::filesystem::is_regular_file(status))
+    fileNode.fail("cannot read mesh '" + full.string() + "': not a regular file");
+  if (std::filesystem::file_size(full, ec) > kMaxMeshBytes)
+    fileNode.fail("cannot read mesh '" + full.string() + "': larger than the 1 GiB a mesh file may be");
+  if (std::string problem = checkObjLines(full.string()); !problem.empty())
+    fileNode.fail("mesh '" + full.string() + "': " + problem);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -208,22 +276,32 @@ void readShape(ParsedScene& ps, const Node& s) {
                  "' can only be used by a light (declare the emitter under \"lights\")");
   if (type == "sphere") {
     shape.kind = ShapeKind::Sphere;
-    shape.center = readVec3(s.at("center"));
-    shape.radius = readPositive(s.at("radius"));
+    shape.center = readPoint(s.at("center"));
+    shape.radius = readLength(s.at("radius"), "a radius");
   } else if (type == "quad") {
     shape.kind = ShapeKind::Quad;
-    Vec3 corner = readVec3(s.at("corner"));
-    Node eu = s.at("edge_u"), ev = s.at("edge_v");
-    Vec3 u = readDirection(eu), v = readDirection(ev);
-    if (!(length(cross(u, v)) > 0)) ev.fail("edge_v must not be parallel to edge_u");
+    Vec3 corner = readPoint(s.at("corner")), u, v;
+    readEdges(s, u, v);
     shape.positions = {corner, corner + u, corner + u + v, corner + v};
     shape.indices = {0, 1, 2, 3};
   } else {
     shape.kind = ShapeKind::Mesh;
-    loadMesh(ps, s.at("file"), shape);
-    if (auto t = s.find("transform")) {
+    Node fileNode = s.at("file");
+    loadMesh(ps, fileNode, shape);
+    std::optional<Node> t = s.find("transform");
+    if (t) {
       MeshTransform x = readTransform(*t);
       for (Vec3& p : shape.positions) p = x.apply(p);
+    }
+    // Checked after the transform: a scale of 1e5 on a vertex at 1e10 is as bad as a vertex at 1e15.
+    for (std::size_t i = 0; i < shape.positions.size(); ++i) {
+      const Vec3& p = shape.positions[i];
+      if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate &&
+            std::fabs(p.z) <= kMaxCoordinate))
+        (t ? *t : fileNode)
+            .fail("vertex " + std::to_string(i) + " of mesh '" + fileNode.string() + "' is at (" +
+                  std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")" +
+                  (t ? " after the transform" : "") + ", outside [-1e6, 1e6]");
     }
     if (s.booleanOr("smooth_normals", false)) computeSmoothNormals(shape);
   }
@@ -236,7 +314,7 @@ void readLight(ParsedScene& ps, const Node& l) {
   int lightIndex = static_cast<int>(ps.scene.lights.size());
   if (type == "point") {
     ps.scene.lights.push_back(
-        Light::point(name, readVec3(l.at("position")), readRadiance(l.at("intensity"))));
+        Light::point(name, readPoint(l.at("position")), readRadiance(l.at("intensity"))));
     return;
   }
   Node matNode = l.at("material");
@@ -249,17 +327,15 @@ void readLight(ParsedScene& ps, const Node& l) {
   shape.material = material;
   shape.light = lightIndex;
   if (type == "sphere") {
-    Vec3 c = readVec3(l.at("center"));
-    float r = readPositive(l.at("radius"));
+    Vec3 c = readPoint(l.at("center"));
+    float r = readLength(l.at("radius"), "a radius");
     ps.scene.lights.push_back(Light::sphere(name, c, r, mat.radiance));
     shape.kind = ShapeKind::Sphere;
     shape.center = c;
     shape.radius = r;
   } else {
-    Vec3 corner = readVec3(l.at("corner"));
-    Node ev = l.at("edge_v");
-    Vec3 u = readDirection(l.at("edge_u")), v = readDirection(ev);
-    if (!(length(cross(u, v)) > 0)) ev.fail("edge_v must not be parallel to edge_u");
+    Vec3 corner = readPoint(l.at("corner")), u, v;
+    readEdges(l, u, v);
     bool twoSided = l.booleanOr("two_sided", false);
     ps.scene.lights.push_back(Light::quad(name, corner, u, v, mat.radiance, twoSided));
     shape.kind = ShapeKind::Quad;

@@ -1,5 +1,5 @@
-// Scale invariance: the Cornell box scaled by 1e-3 and by 1e3 renders the same image within
-// noise, with no non-finite value and no light leaking into a closed box.
+// Scale invariance: the Cornell box scaled by 1e-5 to 1e5 (the ends of the loader's ranges) renders the same
+// image within noise, with no non-finite value and no light leaking into a closed box.
 
 #include "lighting/app/registry.h"
 #include "lighting/film/image.h"
@@ -52,7 +52,9 @@ TEST(Scale, CornellBoxScaledByThousandAndThousandthMatchesWithinNoise) {
   auto otherSeed = testutil::render(*unit, "path", w, h, spp, 12);
   double noise = lighting::compareImages(otherSeed.image, ref.image).relmse;  // independent noise
   double meanRef = testutil::meanLuminance(ref.image);
-  for (double s : {1e-3, 1e3}) {
+  // 1e-5 and 1e5 are the ends of the documented ranges (coordinates up to 1e6, the light's radius
+  // 3e-6 at 1e-5); beyond them the loader refuses the scene (SceneRanges.*).
+  for (double s : {1e-5, 1e-3, 1e3, 1e5}) {
     auto scene = loadScaled(s, std::to_string(s));
     auto r = testutil::render(*scene, "path", w, h, spp, 11);
     auto e = lighting::compareImages(r.image, ref.image);
@@ -61,7 +63,8 @@ TEST(Scale, CornellBoxScaledByThousandAndThousandthMatchesWithinNoise) {
     EXPECT_EQ(e.nonfinitePixels, 0) << "scale " << s;
     EXPECT_EQ(r.rays.nonfiniteSamples, 0u) << "scale " << s;
     // Same seed, same paths up to rounding: the difference must stay far below the noise of
-    // an independent render (measured: ~1e-9 and ~4e-7 against 0.8), the mean within 1%.
+    // an independent render (measured: ~1e-9 and ~4e-7 against 0.8 at 1e-3 and 1e3; ~1.5e-8 and
+    // ~4e-7 at 1e-5 and 1e5), the mean within 1%.
     EXPECT_LT(e.relmse, 0.05 * noise)
         << "scale " << s << ": relMSE " << e.relmse << " against noise " << noise;
     EXPECT_NEAR(testutil::meanLuminance(r.image), meanRef, 0.01 * meanRef) << "scale " << s;

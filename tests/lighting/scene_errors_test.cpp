@@ -74,7 +74,7 @@ TEST(SceneErrors, OutOfRangeValues) {
   expectError(s, "albedo", "materials[0].albedo[1]: expected a colour component in [0, 1]");
   s = validScene();
   s["lights"][0]["radius"] = 0;
-  expectError(s, "radius", "lights[0].radius: expected a number > 0, got 0");
+  expectError(s, "radius", "lights[0].radius: expected a radius in [1e-06, 1e+06], got 0");
 }
 
 TEST(SceneErrors, UnknownKeyIsRejected) {
