@@ -3,6 +3,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -10,6 +13,7 @@
 #include "framework/core/strict_json.h"
 #include "lighting/app/registry.h"
 #include "lighting/film/image.h"
+#include "lighting/film/staged_outputs.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
 #include "lighting/scene/scene_hash.h"
@@ -17,41 +21,79 @@
 namespace {
 
 struct RenderArgs {
-  std::string scene, output, statsPath, integrator;
+  std::string scene, output, statsPath;
+  std::optional<std::string> integrator;
   std::optional<int> spp, width, height, maxDepth;
   std::optional<std::int64_t> photons, agents;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> seed;  // parsed by parseSeed: CLI11 saturates out-of-range integers
   int threads = 0;
   bool quiet = false;
 };
 
-void ensureParentDirectory(const std::string& path, const char* what) {
-  std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (parent.empty()) return;
-  std::error_code ec;
-  std::filesystem::create_directories(parent, ec);
-  if (ec || !std::filesystem::is_directory(parent))
-    throw std::runtime_error(std::string(what) + " '" + path + "': cannot create directory '" +
-                             parent.string() + "'" + (ec ? ": " + ec.message() : ""));
+// --seed: decimal digits only, at most 2^63 - 1 (as the scene's render.seed). "-1", "1e23" and
+// 2^64 are refused rather than wrapped or saturated.
+std::uint64_t parseSeed(const std::string& text) {
+  std::int64_t value = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || text[0] == '-' || text[0] == '+' || ec != std::errc() ||
+      end != text.data() + text.size())
+    throw std::runtime_error("--seed '" + text + "': expected an integer in [0, 2^63 - 1]");
+  return static_cast<std::uint64_t>(value);
+}
+
+// A file the program reads or writes, by the flag that names it.
+struct FileRole {
+  std::string flag, path;
+  bool output;
+};
+
+// One place decides every file of a run, before any work: no two roles may name the same
+// file (`--stats x.exr -o x.exr` would leave JSON in the image; `-o scene.exr` on a scene
+// named scene.exr would overwrite it), and no output may be an existing directory.
+void checkFiles(const std::vector<FileRole>& files) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> keys;
+  for (const FileRole& f : files) {
+    std::error_code ec;
+    fs::path key = fs::weakly_canonical(fs::absolute(f.path, ec), ec);
+    if (ec) key = fs::absolute(f.path);
+    if (f.output && fs::is_directory(f.path, ec))
+      throw std::runtime_error(f.flag + " '" + f.path + "': is a directory");
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      bool same = keys[i] == key ||
+                  (fs::exists(keys[i], ec) && fs::exists(key, ec) && fs::equivalent(keys[i], key, ec));
+      if (same)
+        throw std::runtime_error(f.flag + " '" + f.path + "': names the same file as " + files[i].flag +
+                                 " '" + files[i].path +
+                                 "'; every input and output of a run must be a different file");
+    }
+    keys.push_back(key);
+  }
 }
 
 int runRender(const RenderArgs& a) {
   if (std::filesystem::path(a.output).extension() != ".exr")
     throw std::runtime_error("--output '" + a.output + "': expected a path ending in .exr");
-  ensureParentDirectory(a.output, "--output");
-  if (!a.statsPath.empty()) ensureParentDirectory(a.statsPath, "--stats");
+  if (a.integrator && a.integrator->empty())
+    throw std::runtime_error("--integrator: expected one of " + lighting::knownIntegrators() + ", got ''");
+  if (a.seed) parseSeed(*a.seed);  // refused before any work
+  const std::string png = lighting::replaceExtension(a.output, ".png");
+  std::vector<FileRole> files = {
+      {"scene", a.scene, false}, {"--output", a.output, true}, {"the PNG", png, true}};
+  if (!a.statsPath.empty()) files.push_back({"--stats", a.statsPath, true});
+  checkFiles(files);
 
   auto scene = lighting::loadScene(a.scene);
   lighting::RenderOptions o;
   o.width = a.width.value_or(scene->width);
   o.height = a.height.value_or(scene->height);
   o.spp = a.spp.value_or(scene->defaults.spp);
-  o.seed = a.seed.value_or(scene->defaults.seed);
+  o.seed = a.seed ? parseSeed(*a.seed) : scene->defaults.seed;
   o.maxDepth = a.maxDepth.value_or(scene->defaults.maxDepth);
   o.threads = a.threads;
   o.progress = !a.quiet;
   // Counts are integrator settings: the flags override the scene's for the integrator used.
-  const std::string name = a.integrator.empty() ? scene->defaults.integrator : a.integrator;
+  const std::string name = a.integrator.value_or(scene->defaults.integrator);
   const std::vector<std::string> counts = lighting::integratorCounts(name);
   auto takes = [&](const char* key) { return std::find(counts.begin(), counts.end(), key) != counts.end(); };
   nlohmann::json overrides = nlohmann::json::object();
@@ -66,13 +108,31 @@ int runRender(const RenderArgs& a) {
   }
   auto integrator = lighting::makeIntegrator(name, *scene, overrides);
 
+  // Everything is valid: the output directories and temporaries are created now, so that an
+  // unwritable place is found before the render, and the outputs land together or not at all.
+  std::vector<std::string> targets = {a.output, png};
+  if (!a.statsPath.empty()) targets.push_back(a.statsPath);
+  lighting::StagedOutputs staged(targets);
+  // The first SIGINT or SIGTERM stops the workers at a tile boundary; what they did is written
+  // (marked partial) and the exit status says the run was interrupted. A second one exits at once.
+  static std::atomic<bool> stop{false};
+  o.stop = &stop;
+  lighting::setInterruptFlag(&stop);
   lighting::RenderResult r = integrator->render(*scene, o);
   r.stats["scene"] = a.scene;
-
-  std::string png = lighting::replaceExtension(a.output, ".png");
-  lighting::writeImage(a.output, r.image);
-  lighting::writePngSrgb(png, r.image);
-  if (!a.statsPath.empty()) lighting::writeTextFile(a.statsPath, r.stats.dump(2) + "\n");
+  lighting::writeImageTo(staged.temporary(0), r.image);
+  lighting::writePngSrgbTo(staged.temporary(1), r.image);
+  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged.temporary(2), r.stats.dump(2) + "\n");
+  staged.commit();
+  lighting::setInterruptFlag(nullptr);
+  if (stop.load()) {
+    if (r.partial)
+      std::cerr << "ala: interrupted: wrote the " << r.stats["tiles_done"] << " of " << r.stats["tiles_total"]
+                << " tiles done to " << a.output << " (\"partial\": true in the stats)\n";
+    else
+      std::cerr << "ala: interrupted after the render was complete: wrote " << a.output << "\n";
+    return 128 + lighting::interruptSignal();
+  }
   if (!a.quiet)
     std::cerr << "ala: " << r.stats["integrator"].get<std::string>() << ", " << o.width << "x" << o.height
               << ", " << o.spp << " spp, " << r.stats["threads"]
@@ -83,6 +143,9 @@ int runRender(const RenderArgs& a) {
 }
 
 int runCompare(const std::string& a, const std::string& b, std::optional<double> maxRelmse) {
+  if (maxRelmse && !(std::isfinite(*maxRelmse) && *maxRelmse >= 0))
+    throw std::runtime_error("--max-relmse: expected a finite number >= 0, got " +
+                             std::to_string(*maxRelmse));
   lighting::Image ia = lighting::readImage(a), ib = lighting::readImage(b);
   lighting::ImageError e = lighting::compareImages(ia, ib);
   nlohmann::json out = {{"rmse", e.rmse},
@@ -135,7 +198,7 @@ int main(int argc, char** argv) {
   render->add_option("--height", ra.height, "Image height in pixels (default: the scene's)")
       ->check(CLI::Range(1, 16384));
   render->add_option("--threads", ra.threads, "Worker threads, 0 for all cores")->check(CLI::Range(0, 4096));
-  render->add_option("--seed", ra.seed, "Random seed (default: the scene's)");
+  render->add_option("--seed", ra.seed, "Random seed in [0, 2^63 - 1] (default: the scene's)");
   render->add_option("--max-depth", ra.maxDepth, "Maximum path length in segments")
       ->check(CLI::Range(1, 1024));
   render->add_option("--photons", ra.photons, "Photons to trace (pm; ala's caustic map)")
@@ -160,6 +223,7 @@ int main(int argc, char** argv) {
       "info", "Validate a scene and print a summary (with its content fingerprint) as JSON");
   info->add_option("scene", infoScene, "Scene file")->required();
 
+  lighting::installSignalCleanup();  // an interrupted run leaves no temporary behind
   try {
     app.parse(argc, argv);
     if (*info) return runInfo(infoScene);

@@ -2,47 +2,29 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
+
+#include "lighting/core/memory_budget.h"
+#include "lighting/film/staged_outputs.h"
 
 namespace lighting {
 
 namespace {
-std::string temporaryPath(const std::string& path) {
-  std::filesystem::path p(path);
-  std::string stem = p.stem().string();
-  return (p.parent_path() / ("." + stem + ".tmp" + std::to_string(::getpid()) + p.extension().string()))
-      .string();
-}
-
-void commitTemporary(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
-}
-
+// Straight to `path`: the callers stage it (StagedOutputs) or write one of their temporaries.
 void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data) {
-  std::string tmp = temporaryPath(path);
-  auto out = OIIO::ImageOutput::create(path);  // format chosen by the final extension
+  auto out = OIIO::ImageOutput::create(path);  // format chosen by the extension
   if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
   OIIO::ImageSpec spec(width, height, 3, type);
   // OpenEXR's writer stamps the current time unless told a DateTime; a fixed one keeps the
   // file a pure function of the pixels (same seed, same bytes, whenever it is written).
   spec.attribute("DateTime", "1970:01:01 00:00:00");
-  bool ok = out->open(tmp, spec) && out->write_image(type, data) && out->close();
-  if (!ok) {
-    std::string err = out->geterror();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write '" + path + "': " + err);
-  }
-  commitTemporary(tmp, path);
+  bool ok = out->open(path, spec) && out->write_image(type, data) && out->close();
+  if (!ok) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
 }
 
 float srgbEncode(float linear) {
@@ -55,11 +37,11 @@ std::string replaceExtension(const std::string& path, const std::string& extensi
   return std::filesystem::path(path).replace_extension(extension).string();
 }
 
-void writeImage(const std::string& path, const Image& image) {
-  writeWithOiio(path, image.width, image.height, OIIO::TypeDesc::FLOAT, image.pixels.data());
+void writeImageTo(const std::string& file, const Image& image) {
+  writeWithOiio(file, image.width, image.height, OIIO::TypeDesc::FLOAT, image.pixels.data());
 }
 
-void writePngSrgb(const std::string& path, const Image& image) {
+void writePngSrgbTo(const std::string& file, const Image& image) {
   std::vector<std::uint8_t> bytes(image.pixels.size() * 3);
   for (std::size_t i = 0; i < image.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {
@@ -67,14 +49,50 @@ void writePngSrgb(const std::string& path, const Image& image) {
       bytes[3 * i + c] =
           static_cast<std::uint8_t>(std::lround(255.0f * srgbEncode(std::isfinite(v) ? v : 0.0f)));
     }
-  writeWithOiio(path, image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data());
+  writeWithOiio(file, image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data());
+}
+
+void writeTextFileTo(const std::string& file, const std::string& text) {
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write '" + file + "': " + std::strerror(errno));
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  int err = errno;
+  ok = (std::fclose(f) == 0) && ok;
+  if (!ok) throw std::runtime_error("cannot write '" + file + "': " + std::strerror(err ? err : errno));
+}
+
+void writeImage(const std::string& path, const Image& image) {
+  StagedOutputs out({path});
+  writeImageTo(out.temporary(0), image);
+  out.commit();
+}
+
+void writePngSrgb(const std::string& path, const Image& image) {
+  StagedOutputs out({path});
+  writePngSrgbTo(out.temporary(0), image);
+  out.commit();
 }
 
 Image readImage(const std::string& path) {
+  // A directory, a FIFO or /dev/zero is refused before a reader blocks on it or reads forever.
+  std::error_code ec;
+  auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw std::runtime_error("cannot read image '" + path + "': no such file");
+  if (!std::filesystem::is_regular_file(status))
+    throw std::runtime_error("cannot read image '" + path + "': not a regular file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw std::runtime_error("cannot read image '" + path + "': " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.nchannels < 1) throw std::runtime_error("image '" + path + "' has no channels");
+  // The header's size is checked before the pixels are allocated: a header may claim anything.
+  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
+      spec.nchannels > 64)
+    throw std::runtime_error("image '" + path + "': its header claims " + std::to_string(spec.width) + "x" +
+                             std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
+                             " channels; at most " + std::to_string(kMaxImageSide) + " per side are read");
+  requireMemory(static_cast<double>(spec.width) * spec.height * (spec.nchannels + 3) * sizeof(float),
+                "image '" + path + "'");
   std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
     throw std::runtime_error("cannot read image '" + path + "': " + in->geterror());
@@ -86,14 +104,9 @@ Image readImage(const std::string& path) {
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
-  std::string tmp = temporaryPath(path);
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write '" + path + "': cannot create a file there");
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write '" + path + "'");
-  }
-  commitTemporary(tmp, path);
+  StagedOutputs out({path});
+  writeTextFileTo(out.temporary(0), text);
+  out.commit();
 }
 
 ImageError compareImages(const Image& test, const Image& reference) {

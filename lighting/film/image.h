@@ -22,12 +22,21 @@ struct Image {
 };
 
 // Writes a linear float EXR (any extension OpenImageIO knows; .exr in practice). The file is
-// written to a temporary name beside the target and renamed, so a failed or interrupted
-// write never leaves a half-written image. Throws std::runtime_error with OIIO's message.
+// written to a temporary name beside the target and renamed (StagedOutputs), so a failed or
+// interrupted write never leaves a half-written image. Throws std::runtime_error with OIIO's
+// message.
 void writeImage(const std::string& path, const Image& image);
 // Writes an 8-bit sRGB PNG: linear values clamped to [0, 1], then the sRGB transfer curve.
 void writePngSrgb(const std::string& path, const Image& image);
-// Reads any image OpenImageIO reads, as linear float RGB (the first three channels).
+// The same three writers straight to `file`, for a temporary that a StagedOutputs stages
+// (several outputs committed together).
+void writeImageTo(const std::string& file, const Image& image);
+void writePngSrgbTo(const std::string& file, const Image& image);
+void writeTextFileTo(const std::string& file, const std::string& text);
+// The largest side readImage reads (twice the largest film): a header may claim any size.
+inline constexpr int kMaxImageSide = 32768;
+// Reads any image OpenImageIO reads, as linear float RGB (the first three channels). Refuses a
+// path that is not a regular file and a header larger than kMaxImageSide per side.
 Image readImage(const std::string& path);
 
 // `path` with its extension replaced (out/cornell.exr -> out/cornell.png).

@@ -39,6 +39,13 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
                    {"total", result.rays.total()},
                    {"per_second", renderSeconds > 0 ? result.rays.total() / renderSeconds : 0.0}};
   stats["nonfinite_samples"] = result.rays.nonfiniteSamples;
+  if (driver.tilesSkipped() > 0) {
+    // Interrupted: what was done is kept and said (the tiles done hold all their samples).
+    result.partial = true;
+    stats["partial"] = true;
+    stats["tiles_done"] = driver.tileCount() - driver.tilesSkipped();
+    stats["tiles_total"] = driver.tileCount();
+  }
   stats["memory"] = {{"film_bytes", result.image.bytes()},
                      {"bvh_bytes", scene.bvhBytes()},
                      {"geometry_bytes", scene.geometryBytes()}};

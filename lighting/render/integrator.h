@@ -26,6 +26,7 @@ struct RenderResult {
   Image image;
   nlohmann::json stats;
   RayCounts rays;
+  bool partial = false;  // stopped by RenderOptions::stop before every tile was done
 };
 
 class Integrator {

@@ -67,6 +67,7 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
   const int tilesY = (height + kTileSize - 1) / kTileSize;
   const int tileCount = tilesX * tilesY;
   tbb::enumerable_thread_specific<RayCounts> counts;
+  std::atomic<int> skipped{0};
   ProgressBar progress(options_.progress, tileCount);
   arena_->arena.execute([&] {
     tbb::parallel_for(
@@ -74,6 +75,10 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
         [&](const tbb::blocked_range<int>& range) {
           RayCounts& local = counts.local();
           for (int tile = range.begin(); tile != range.end(); ++tile) {
+            if (options_.stop && options_.stop->load(std::memory_order_relaxed)) {
+              ++skipped;
+              continue;
+            }
             int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
             int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
             for (int y = y0; y < y1; ++y)
@@ -98,9 +103,14 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
         },
         tbb::simple_partitioner());
   });
+  tilesSkipped_ += skipped.load();
   RayCounts total;
   counts.combine_each([&](const RayCounts& c) { total.add(c); });
   return total;
+}
+
+int TileDriver::tileCount() const {
+  return ((options_.width + kTileSize - 1) / kTileSize) * ((options_.height + kTileSize - 1) / kTileSize);
 }
 
 Image TileDriver::image(int samples) const {

@@ -5,6 +5,7 @@
 // written once. So an image does not depend on the thread count, and a progressive
 // integrator can add samples pass by pass (sample ranges) to the same sums.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -25,6 +26,9 @@ struct RenderOptions {
   int threads = 0;  // 0: all cores
   int maxDepth = 32;
   bool progress = false;  // progress bar on stderr
+  // When set (a SIGINT, see lighting/film/staged_outputs.h), the workers stop at the next tile
+  // boundary: the tiles done keep all their samples, the others stay black.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Per-thread counters, summed after the pixel loop.
@@ -72,6 +76,9 @@ class TileDriver {
   RayCounts addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample, int count);
   // The sums divided by `samples` (the image after that many samples per pixel).
   Image image(int samples) const;
+  // Tiles of the image, and tiles that addSamples skipped because options.stop was set.
+  int tileCount() const;
+  int tilesSkipped() const { return tilesSkipped_; }
 
  private:
   void executeImpl(const std::function<void()>& f);
@@ -81,6 +88,7 @@ class TileDriver {
   struct Arena;
   std::unique_ptr<Arena> arena_;
   std::vector<double> sums_;  // 3 per pixel, row-major
+  int tilesSkipped_ = 0;
 };
 
 }  // namespace lighting

@@ -1,0 +1,218 @@
+// The `ala` program against hostile arguments (issue 12, items 2, 4, 5 and 7): no two roles
+// of a run may name the same file, all outputs land together or not at all, directories are
+// created only for a valid run, a signal leaves no temporary, and special files and absurd
+// numbers are refused with a message instead of hanging or being silently reinterpreted.
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "tests/lighting/test_util.h"
+
+extern char** environ;
+
+namespace {
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run(const std::string& args) {
+  std::string cmd = std::string(ALA_BINARY_DIR) + "/ala " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  int raw = ::pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::string cornell() { return testutil::sourcePath("scenes/cornell-box.json"); }
+const std::string kSmall = " --integrator path --spp 1 --width 8 --height 8 -q";
+
+std::vector<std::string> filesIn(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    names.push_back(std::filesystem::relative(e.path(), dir).string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(CliReliability, AliasedOutputsAreRefusedBeforeAnyWork) {
+  auto dir = testutil::tempDir("alias");
+  std::string scene = (dir / "scene.json").string();
+  std::filesystem::copy_file(cornell(), scene);
+  std::string original = slurp(scene);
+  std::string sceneDir = testutil::sourcePath("scenes");
+  // The stats onto the scene.
+  CommandResult r = run("render " + scene + kSmall + " -o " + (dir / "x.exr").string() + " --stats " + scene);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--stats '" + scene + "': names the same file as scene"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(slurp(scene), original);
+  // A scene named s.exr rendered onto itself (through another spelling of its path).
+  std::string sexr = (dir / "s.exr").string();
+  std::filesystem::copy_file(cornell(), sexr);
+  r = run("render " + sexr + kSmall + " -o " + (dir / "." / "s.exr").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("names the same file as scene"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(sexr), original);
+  // The stats onto the image, and onto the PNG beside it.
+  r = run("render " + cornell() + kSmall + " -o " + (dir / "a.exr").string() + " --stats " +
+          (dir / "a.exr").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("names the same file as --output"), std::string::npos) << r.output;
+  r = run("render " + cornell() + kSmall + " -o " + (dir / "a.exr").string() + " --stats " +
+          (dir / "a.png").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("names the same file as the PNG"), std::string::npos) << r.output;
+  EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"s.exr", "scene.json"}));
+}
+
+TEST(CliReliability, OutputsAreCommittedTogetherOrNotAtAll) {
+  auto dir = testutil::tempDir("together");
+  // A directory where the stats go: refused before the render.
+  std::filesystem::create_directories(dir / "stats-dir");
+  CommandResult r = run("render " + cornell() + kSmall + " -o " + (dir / "a.exr").string() + " --stats " +
+                        (dir / "stats-dir").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--stats '" + (dir / "stats-dir").string() + "': is a directory"),
+            std::string::npos)
+      << r.output;
+  // Stats under a plain file (cannot be created): no EXR, no PNG, no temporary left.
+  testutil::writeFile(dir / "plain", "x");
+  r = run("render " + cornell() + kSmall + " -o " + (dir / "b.exr").string() + " --stats " +
+          (dir / "plain" / "s.json").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("cannot write '" + (dir / "plain" / "s.json").string() + "'"), std::string::npos)
+      << r.output;
+  // A directory where the PNG goes.
+  std::filesystem::create_directories(dir / "c.png");
+  r = run("render " + cornell() + kSmall + " -o " + (dir / "c.exr").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("is a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"c.png", "plain", "stats-dir"}));
+}
+
+TEST(CliReliability, OutputDirectoriesAreCreatedOnlyForAValidRun) {
+  auto dir = testutil::tempDir("dirs");
+  std::string bad = testutil::writeFile(dir / "bad.json", R"({"camera": {}})");
+  CommandResult r = run("render " + bad + " -q -o " + (dir / "new" / "deep" / "x.exr").string() +
+                        " --stats " + (dir / "other" / "s.json").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "new"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "other"));
+  r = run("render " + cornell() + kSmall + " -o " + (dir / "new" / "deep" / "x.exr").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "new" / "deep" / "x.png"));
+}
+
+// Starts a long render of the Cornell box to `out` (and `stats`), waits until its
+// temporaries are staged (just before the pixels start), and returns its pid.
+pid_t startLongRender(const std::filesystem::path& dir, const std::string& out, const std::string& stats) {
+  std::string ala = std::string(ALA_BINARY_DIR) + "/ala";
+  std::vector<std::string> args = {ala,  "render", cornell(), "--integrator", "path", "--spp", "4096",
+                                   "-q", "-o",     out,       "--stats",      stats};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (::posix_spawn(&pid, ala.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return 0;
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (filesIn(dir).size() < 4 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(filesIn(dir).size(), 4u) << "the temporaries never appeared";  // out/, 2 in out/, 1 beside
+  return pid;
+}
+
+TEST(CliReliability, InterruptKeepsThePartialImageAndNoTemporary) {
+  for (int sig : {SIGINT, SIGTERM}) {
+    auto dir = testutil::tempDir("interrupt-" + std::to_string(sig));
+    std::string out = (dir / "out" / "x.exr").string(), stats = (dir / "s.json").string();
+    pid_t pid = startLongRender(dir, out, stats);
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ::kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << status;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"out", "out/x.exr", "out/x.png", "s.json"}));
+    auto s = testutil::readJson(stats);
+    EXPECT_EQ(s["partial"], true);
+    EXPECT_EQ(s["tiles_total"], 32 * 32);
+    EXPECT_LT(s["tiles_done"].get<int>(), 32 * 32);
+    lighting::Image img = lighting::readImage(out);
+    EXPECT_EQ(img.width, 512);
+    EXPECT_EQ(img.height, 512);
+  }
+}
+
+TEST(CliReliability, SecondSignalExitsAtOnceAndLeavesNoTemporary) {
+  auto dir = testutil::tempDir("second-signal");
+  pid_t pid = startLongRender(dir, (dir / "out" / "x.exr").string(), (dir / "s.json").string());
+  ASSERT_GT(pid, 0);
+  ::kill(pid, SIGINT);
+  // Apart, so that they are two signals (a pending one absorbs the next); the workers are
+  // still finishing their tiles (a 16x16 tile at 4096 spp takes far longer than this).
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
+  EXPECT_EQ(filesIn(dir), std::vector<std::string>{});
+}
+
+TEST(CliReliability, SpecialFilesAreRefusedInsteadOfRead) {
+  auto dir = testutil::tempDir("special");
+  CommandResult r = run("info /dev/zero");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("ala: error: /dev/zero: <root>: is not a regular file"), std::string::npos)
+      << r.output;
+  r = run("compare /dev/zero /dev/zero");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("cannot read image '/dev/zero': not a regular file"), std::string::npos)
+      << r.output;
+  // A PPM header that claims 100000 x 100000 pixels (30 GB) is refused, not allocated.
+  std::string ppm = testutil::writeFile(dir / "huge.ppm", "P6\n100000 100000\n255\n");
+  r = run("compare " + ppm + " " + ppm);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("image '" + ppm + "': its header claims 100000x100000 pixels"), std::string::npos)
+      << r.output;
+}
+
+TEST(CliReliability, NumbersOutOfRangeAreRefusedNotWrapped) {
+  auto dir = testutil::tempDir("numbers");
+  std::string exr = (dir / "x.exr").string();
+  for (const char* seed : {"-1", "18446744073709551615", "18446744073709551616", "1e23"}) {
+    CommandResult r = run("render " + cornell() + kSmall + " --seed " + seed + " -o " + exr);
+    EXPECT_NE(r.status, 0) << seed << ": " << r.output;
+    EXPECT_NE(r.output.find("--seed"), std::string::npos) << seed << ": " << r.output;
+  }
+  CommandResult r = run("render " + cornell() + " --spp 1 --width 8 --height 8 -q --integrator '' -o " + exr);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--integrator: expected one of path, pm, ala, got ''"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(exr));
+  ASSERT_EQ(run("render " + cornell() + kSmall + " -o " + exr).status, 0);
+  r = run("compare " + exr + " " + exr + " --max-relmse nan");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--max-relmse: expected a finite number >= 0"), std::string::npos) << r.output;
+}
+
+}  // namespace
