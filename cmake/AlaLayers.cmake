@@ -26,6 +26,17 @@ if(ALA_WERROR)
   list(APPEND ALA_WARNINGS -Werror)
 endif()
 
+# -DALA_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer on every target of the
+# build (not of an installed tree), any report fatal; docs/reliability.md. Not part of CI.
+option(ALA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ALA_SANITIZE)
+  set(ALA_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(ala_build_options INTERFACE $<BUILD_INTERFACE:${ALA_SANITIZE_FLAGS}>)
+  target_link_options(ala_build_options INTERFACE $<BUILD_INTERFACE:${ALA_SANITIZE_FLAGS}>)
+endif()
+# -DALA_FUZZ=ON (clang): the libFuzzer targets of tests/fuzz/ (their replay drivers are always built).
+option(ALA_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
 set(ALA_EXPORTED_TARGETS ala_build_options)
 
 function(ala_layer target folder)

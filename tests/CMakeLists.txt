@@ -36,6 +36,9 @@ if(BENCH_TEST_SOURCES)
   gtest_discover_tests(bench_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endif()
 
+# Fuzz targets and the replay of their seed corpus (docs/reliability.md).
+add_subdirectory(fuzz)
+
 # Formatting: every C++ file of the tree as the project's .clang-format wants it.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
 if(CLANG_FORMAT)
