@@ -36,6 +36,9 @@ if(ALA_SANITIZE)
 endif()
 # -DALA_FUZZ=ON (clang): the libFuzzer targets of tests/fuzz/ (their replay drivers are always built).
 option(ALA_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(ALA_FUZZ)  # coverage instrumentation everywhere, so that libFuzzer sees inside the libraries
+  target_compile_options(ala_build_options INTERFACE $<BUILD_INTERFACE:-fsanitize=fuzzer-no-link>)
+endif()
 
 set(ALA_EXPORTED_TARGETS ala_build_options)
 
