@@ -13,14 +13,25 @@
 #include "framework/core/strict_json.h"
 #include "lighting/app/registry.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = [] {
-    auto dir = std::filesystem::temp_directory_path() / ("ala-fuzz-scene-" + std::to_string(::getpid()));
+namespace {
+// A private directory for the input and the meshes it may name, removed at exit.
+struct ScratchDir {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ala-fuzz-scene-" + std::to_string(::getpid()));
+  ScratchDir() {
     std::filesystem::create_directories(dir);
-    // Meshes the inputs may name (relative to the scene file).
     std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    return (dir / "scene.json").string();
-  }();
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+};
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const ScratchDir scratch;
+  static const std::string path = (scratch.dir / "scene.json").string();
   {
     std::ofstream(path, std::ios::binary)
         .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
