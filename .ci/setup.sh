@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libembree-dev libtbb-dev libflann-dev liblz4-dev libboost-graph-dev
   libopenimageio-dev openimageio-tools
-  nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox clang-format
 )

@@ -11,6 +11,10 @@ find_package(PkgConfig REQUIRED)
 if(NOT TARGET PkgConfig::OIIO)
   pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
 endif()
+# muparser evaluates the framework's expression behaviours (framework/expr/).
+if(NOT TARGET PkgConfig::MUPARSER)
+  pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET GLOBAL muparser)
+endif()
 # FLANN is used header-only (its kd-trees); flann.pc requires hdf5, which we do not need.
 # Its serialisation headers include lz4.
 if(NOT TARGET PkgConfig::LZ4)

@@ -4,13 +4,15 @@
 #   storage  structure-of-arrays populations and sensor stores
 #   graph    message graphs (Boost.Graph CSR), mailboxes, the FLANN spatial index
 #   sim      the scheduler, behaviour binding, agent contexts
+#   expr     expression behaviours: bodies written in the model file (muparser)
 #   io       model files, snapshots, reduction logs
 ala_layer(ala_framework_core core LINKS nlohmann_json::nlohmann_json)
 ala_layer(ala_framework_model model LINKS ala_framework_core)
 ala_layer(ala_framework_storage storage LINKS ala_framework_model)
 ala_layer(ala_framework_graph graph LINKS ala_framework_storage Boost::boost flann_headers TBB::tbb)
 ala_layer(ala_framework_sim sim LINKS ala_framework_graph TBB::tbb)
-ala_layer(ala_framework_io io LINKS ala_framework_sim)
+ala_layer(ala_framework_expr expr LINKS ala_framework_sim TBB::tbb PRIVATE_LINKS PkgConfig::MUPARSER)
+ala_layer(ala_framework_io io LINKS ala_framework_expr)
 
 # The whole runtime, for users: ala::framework.
 add_library(ala_framework INTERFACE)

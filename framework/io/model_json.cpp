@@ -2,11 +2,14 @@
 
 #include <limits>
 
+#include "framework/expr/expression_behaviour.h"
 #include "framework/sim/behaviour_binding.h"
 
 namespace framework {
 
 namespace {
+
+constexpr const char* kExpressionBodyKeys[] = {"let", "update", "die", "birth", "send"};
 
 // Runs a builder call; a declaration error becomes an InputError at the node that caused it.
 template <typename F>
@@ -135,19 +138,45 @@ void readEnvironment(ModelDescription& model, const json::Node& list) {
 void readBehaviour(ModelDescription& model, const json::Node& b) {
   std::string name = b.at("name").string();
   std::string agent = b.at("agent").string();
-  std::string function = b.at("function").string();
+  // An expression behaviour: its body (and its constants) are read, with their paths in this
+  // file, by the expression factory when the behaviour is bound below.
+  std::optional<json::Node> bodyKey;
+  for (const char* key : kExpressionBodyKeys)
+    if (!bodyKey) bodyKey = b.find(key);
+  if (bodyKey && b.has("function"))
+    bodyKey->fail(
+        "a behaviour has a \"function\" or an expression body (let, update, die, birth, send), not both");
   BehaviourDescription* d = nullptr;
-  declare(b.at("function"), [&] { d = &model.newBehaviour(agent, name, function); });
+  if (bodyKey) {
+    registerExpressionBehaviours(model.registry());
+    declare(b.at("name"), [&] { d = &model.newBehaviour(agent, name, kExpressionFunction); });
+    nlohmann::json body = nlohmann::json::object();
+    for (const char* key : kExpressionBodyKeys)
+      if (auto k = b.find(key)) {
+        body[key] = k->raw();
+        k->markSubtreeRead();
+      }
+    if (auto p = b.find("parameters")) {
+      body["parameters"] = p->raw();
+      p->markSubtreeRead();
+    }
+    d->setParameters(body, ParameterOrigin{b.file(), b.path()});
+  } else {
+    std::string function = b.at("function").string();
+    declare(b.at("function"), [&] { d = &model.newBehaviour(agent, name, function); });
+  }
   if (auto phase = b.find("phase"))
     d->setPhase(phase->oneOf({"init", "step"}) == "init" ? BehaviourPhase::Init : BehaviourPhase::Step);
-  if (auto p = b.find("parameters")) {
-    if (!p->isObject()) p->fail("expected an object, the behaviour's parameters");
-    // Not marked read here: the behaviour's factory reads them, through the same strict reader
-    // and with this path, when the behaviour is bound below.
-    d->setParameters(p->raw(), ParameterOrigin{p->file(), p->path()});
-    p->markSubtreeRead();
-  } else {
-    d->setParameters(nlohmann::json::object(), ParameterOrigin{b.file(), b.path() + ".parameters"});
+  if (!bodyKey) {
+    if (auto p = b.find("parameters")) {
+      if (!p->isObject()) p->fail("expected an object, the behaviour's parameters");
+      // Not marked read here: the behaviour's factory reads them, through the same strict reader
+      // and with this path, when the behaviour is bound below.
+      d->setParameters(p->raw(), ParameterOrigin{p->file(), p->path()});
+      p->markSubtreeRead();
+    } else {
+      d->setParameters(nlohmann::json::object(), ParameterOrigin{b.file(), b.path() + ".parameters"});
+    }
   }
   auto each = [&](const char* key, auto member) {
     if (auto list = b.find(key))

@@ -1,0 +1,117 @@
+#pragma once
+// A compiled expression behaviour: the named values its expressions read (slots), the
+// expressions, and what each writes. Immutable once bound and shared by every thread; each
+// thread owns an Evaluator (its slot values and one muparser parser per expression, bound to
+// those values), so threads never share parser state.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/core/random.h"
+#include "framework/expr/expression_text.h"
+#include "framework/model/value_type.h"
+
+namespace mu {
+class Parser;
+}
+
+namespace framework::expr {
+
+enum class SlotKind {
+  Variable,     // an agent variable (index: column), a vec3 one per component
+  Environment,  // an environment property (index: property)
+  Id,           // the agent's id
+  Step,         // the step number
+  Aggregate,    // over an input graph's inbox (index: position in Program::inputs)
+  Let,          // a let value, computed per agent
+  Bare,         // a vec3 read whole in a componentwise expression (index: slot of its x)
+};
+
+struct Slot {
+  SlotKind kind;
+  ValueType type = ValueType::Double;
+  int index = -1;
+  int component = -1;  // 0..2 for a component of a vec3
+  AggregateOp op = AggregateOp::Count;
+  std::uint32_t offset = 0;  // aggregate over a field: its byte offset in the message
+  bool used = false;
+};
+
+struct Expression {
+  std::string text;  // as parsed (aggregates rewritten; same columns as the source)
+  std::string path;  // JSON path, for errors
+  std::vector<AggregateUse> aggregates;
+  std::size_t visibleLets = 0;  // lets [0, visibleLets) are visible to it
+  bool componentwise = false;   // evaluated once per component of a vec3 target
+  std::vector<int> bare;        // Bare slots it reads (componentwise only)
+};
+
+// A value written from expressions: a scalar from expr[0], a vec3 from expr[0..2] (equal
+// indices when one componentwise expression gives all three).
+struct Assignment {
+  ValueType type;
+  int target;        // variable column, child variable index, or message field offset
+  std::string name;  // the variable or field
+  int expr[3] = {-1, -1, -1};
+};
+
+struct SendRule {
+  int graph = -1;  // model graph index
+  int when = -1;   // expression, or -1: always
+  std::vector<Assignment> fields;
+};
+
+struct BirthRule {
+  int agentType = -1;
+  int when = -1;
+  std::vector<Assignment> values;
+};
+
+struct Program {
+  std::vector<Slot> slots;
+  std::map<std::string, int> names;  // visible name -> slot
+  std::vector<std::pair<std::string, double>> constants;
+  std::vector<int> lets, letSlots;  // let i: its expression and its slot
+  std::vector<Expression> expressions;
+  std::vector<int> inputs;  // model graph indices with aggregates
+  std::vector<Assignment> updates;
+  int die = -1;
+  std::vector<BirthRule> births;
+  std::vector<SendRule> sends;
+
+  // Filled in by finish(): the slots to fill per agent, grouped.
+  std::vector<int> agentSlots;               // Variable, Environment, Id, Step
+  std::vector<std::vector<int>> inputSlots;  // per input: its used Aggregate slots
+  std::vector<int> refreshAfterUpdate;       // Variable slots of updated columns
+  void finish();
+};
+
+// One thread's state.
+struct Evaluator {
+  explicit Evaluator(const Program& program);
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  double eval(int expression);
+  // A componentwise expression for component c: sets its Bare slots first.
+  double eval(int expression, int component);
+
+  const Program* program;
+  std::vector<double> slots;
+  std::vector<std::unique_ptr<mu::Parser>> parsers;
+  std::vector<double> results;  // the update values, written after all are computed
+  CounterRng* rng = nullptr;    // the agent's stream, set per agent
+};
+
+// A parser for expression i of the program, reading `slots` (sized to the program's slots)
+// and drawing from `*rng` (null: uniform() gives 0.5, normal() 0, for checking). Throws
+// mu::ParserError on a bad expression.
+std::unique_ptr<mu::Parser> makeParser(const Program& program, std::size_t i, std::vector<double>& slots,
+                                       CounterRng** rng);
+
+}  // namespace framework::expr
