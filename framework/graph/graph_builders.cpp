@@ -5,6 +5,9 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace framework {
 
 std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids, std::size_t k,
@@ -29,6 +32,53 @@ std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const 
     });
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   }
+  return edges;
+}
+
+std::vector<GraphEdge> buildRadiusEdges(const SpatialIndex& index, std::span<const AgentId> ids, float radius,
+                                        Vec3 period) {
+  if (ids.size() != index.size())
+    throw std::invalid_argument("buildRadiusEdges: index and ids differ in size");
+  const std::vector<Vec3>& points = index.points();
+  std::vector<std::vector<GraphEdge>> rows(points.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const Vec3& p = points[i];
+      // The images of p that can reach into the box: a shift by -L, 0 or +L on each periodic
+      // axis where p lies within the radius of the face it would cross.
+      float shifts[3][3];
+      int counts[3];
+      for (int c = 0; c < 3; ++c) {
+        counts[c] = 0;
+        shifts[c][counts[c]++] = 0;
+        if (period[c] > 0) {
+          if (p[c] < radius) shifts[c][counts[c]++] = period[c];
+          if (p[c] > period[c] - radius) shifts[c][counts[c]++] = -period[c];
+        }
+      }
+      std::vector<GraphEdge>& row = rows[i];
+      for (int a = 0; a < counts[0]; ++a)
+        for (int b = 0; b < counts[1]; ++b)
+          for (int c = 0; c < counts[2]; ++c) {
+            Vec3 q(p.x + shifts[0][a], p.y + shifts[1][b], p.z + shifts[2][c]);
+            for (const SpatialIndex::Neighbour& n : index.withinRadius(q, radius))
+              if (ids[n.index] > ids[i]) row.push_back({ids[i], ids[n.index], std::sqrt(n.distance2)});
+          }
+      // One pair seen through two images (a box under 2 radii wide is refused, but corners
+      // can still meet twice): keep the nearest.
+      std::sort(row.begin(), row.end(), [](const GraphEdge& x, const GraphEdge& y) {
+        return x.to != y.to ? x.to < y.to : x.weight < y.weight;
+      });
+      row.erase(std::unique(row.begin(), row.end(),
+                            [](const GraphEdge& x, const GraphEdge& y) { return x.to == y.to; }),
+                row.end());
+    }
+  });
+  std::vector<GraphEdge> edges;
+  for (auto& row : rows) edges.insert(edges.end(), row.begin(), row.end());
+  std::sort(edges.begin(), edges.end(), [](const GraphEdge& x, const GraphEdge& y) {
+    return x.from != y.from ? x.from < y.from : x.to < y.to;
+  });
   return edges;
 }
 

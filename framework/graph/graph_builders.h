@@ -17,6 +17,12 @@ namespace framework {
 std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids, std::size_t k,
                                      bool directed);
 
+// Undirected edges {i, j} (listed once, i < j by id; weight: distance) for every pair within
+// `radius`. On an axis with period L > 0 distances are taken to the nearest image (positions
+// in [0, L)). Parallel over points with TBB; the result does not depend on the threads.
+std::vector<GraphEdge> buildRadiusEdges(const SpatialIndex& index, std::span<const AgentId> ids, float radius,
+                                        Vec3 period);
+
 // Agents with equal group key, sorted by (order key, id), linked one after the next.
 std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids, std::span<const std::int64_t> group,
                                        std::span<const double> order);

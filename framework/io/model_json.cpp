@@ -87,12 +87,21 @@ void readAgent(ModelDescription& model, const json::Node& a) {
 void readGraph(ModelDescription& model, const json::Node& g) {
   std::string name = g.at("name").string();
   std::string agent = g.at("agent").string();
-  std::string topology = g.at("topology").oneOf({"knn", "chain", "custom"});
+  std::string topology = g.at("topology").oneOf({"knn", "radius", "chain", "custom"});
   MessageGraphDescription* graph = nullptr;
   if (topology == "knn") {
     auto k = static_cast<std::size_t>(g.at("k").integerInRange(1, 1024));
     std::string position = g.stringOr("position", "");
     declare(g, [&] { graph = &model.newKnnGraph(name, agent, k, position); });
+  } else if (topology == "radius") {
+    auto radius = static_cast<float>(g.at("radius").positive());
+    Vec3 period;
+    if (auto p = g.find("period")) {
+      auto v = p->numbers(3);
+      period = Vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
+    }
+    std::string position = g.stringOr("position", "");
+    declare(g, [&] { graph = &model.newRadiusGraph(name, agent, radius, period, position); });
   } else if (topology == "chain") {
     std::string group = g.at("group").string(), order = g.at("order").string();
     declare(g, [&] { graph = &model.newChainGraph(name, agent, group, order); });

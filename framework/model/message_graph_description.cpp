@@ -8,7 +8,7 @@ MessageGraphDescription::MessageGraphDescription(std::string name, std::string a
                                                  GraphTopology topology)
     : name_(std::move(name)), agentType_(std::move(agentType)), topology_(topology) {
   // A chain (light path, supply chain) runs one way by default; a proximity network is mutual.
-  directed_ = topology != GraphTopology::Knn;
+  directed_ = topology != GraphTopology::Knn && topology != GraphTopology::Radius;
 }
 
 void MessageGraphDescription::fail(const std::string& message) const {
@@ -52,6 +52,8 @@ std::string_view topologyName(GraphTopology t) {
       return "chain";
     case GraphTopology::Custom:
       return "custom";
+    case GraphTopology::Radius:
+      return "radius";
   }
   return "?";
 }

@@ -13,7 +13,8 @@
 
 namespace framework {
 
-enum class GraphTopology { Knn, Chain, Custom };
+// Radius: every pair of agents within a distance, optionally in a periodic box.
+enum class GraphTopology { Knn, Chain, Custom, Radius };
 // Once: built before the first step, then only follows births and deaths (dead agents lose
 // their edges, newborns start unconnected). EveryStep: rebuilt at the end of every step.
 enum class GraphRebuild { Once, EveryStep };
@@ -44,6 +45,10 @@ class MessageGraphDescription {
 
   // Topology parameters (set by ModelDescription::new*Graph).
   std::size_t k() const { return k_; }
+  float radius() const { return radius_; }
+  // The periodic box of a radius graph: per axis its length, 0 for an open axis. Positions on
+  // a periodic axis are expected in [0, length).
+  const Vec3& period() const { return period_; }
   const std::string& positionVariable() const { return position_; }
   const std::string& groupVariable() const { return group_; }
   const std::string& orderVariable() const { return order_; }
@@ -58,6 +63,8 @@ class MessageGraphDescription {
   GraphRebuild rebuild_ = GraphRebuild::Once;
   std::vector<VariableDescription> fields_;
   std::size_t k_ = 0;
+  float radius_ = 0;
+  Vec3 period_;
   std::string position_, group_, order_;
 };
 

@@ -1,5 +1,7 @@
 #include "framework/model/model_description.h"
 
+#include <cmath>
+
 namespace framework {
 
 ModelDescription::ModelDescription(std::string name, BehaviourRegistry registry)
@@ -90,6 +92,30 @@ MessageGraphDescription& ModelDescription::newKnnGraph(const std::string& name, 
   if (k == 0) fail("message graph '" + name + "': k must be at least 1");
   graphs_.emplace_back(name, agentType, GraphTopology::Knn);
   graphs_.back().k_ = k;
+  graphs_.back().position_ = position;
+  return graphs_.back();
+}
+
+MessageGraphDescription& ModelDescription::newRadiusGraph(const std::string& name,
+                                                          const std::string& agentType, float radius,
+                                                          Vec3 period, const std::string& positionVariable) {
+  requireNewGraphName(name, agentType);
+  const AgentDescription& a = agent(agentType);
+  std::string position = positionVariable.empty() ? a.positionVariable() : positionVariable;
+  const VariableDescription* v = a.findVariable(position);
+  if (position.empty() || !v || v->type != ValueType::Vec3)
+    fail("message graph '" + name + "': agent '" + agentType + "' has no vec3 position variable" +
+         (position.empty() ? std::string() : " '" + position + "'"));
+  if (!(radius > 0) || !std::isfinite(radius)) fail("message graph '" + name + "': the radius must be > 0");
+  for (int c = 0; c < 3; ++c) {
+    if (!(period[c] >= 0) || !std::isfinite(period[c]))
+      fail("message graph '" + name + "': a period must be >= 0 (0: not periodic)");
+    if (period[c] > 0 && period[c] < 2 * radius)
+      fail("message graph '" + name + "': a period must be at least twice the radius");
+  }
+  graphs_.emplace_back(name, agentType, GraphTopology::Radius);
+  graphs_.back().radius_ = radius;
+  graphs_.back().period_ = period;
   graphs_.back().position_ = position;
   return graphs_.back();
 }

@@ -52,6 +52,10 @@ class ModelDescription {
   // `orderVariable` (ties broken by id): the light path of one cast, a supply chain.
   MessageGraphDescription& newChainGraph(const std::string& name, const std::string& agentType,
                                          const std::string& groupVariable, const std::string& orderVariable);
+  // Every pair of agents within `radius` of each other (undirected by default), optionally in
+  // a periodic box (`period`: per axis the box length, 0 for an open axis).
+  MessageGraphDescription& newRadiusGraph(const std::string& name, const std::string& agentType, float radius,
+                                          Vec3 period = {}, const std::string& positionVariable = "");
   MessageGraphDescription& newCustomGraph(const std::string& name, const std::string& agentType);
   const MessageGraphDescription* findGraph(const std::string& name) const;
   MessageGraphDescription& graph(const std::string& name);  // throws ModelError when absent

@@ -21,6 +21,16 @@ void Simulation::buildTopology(int g) {
       graphs_[g].setEdges(std::move(edges));
       break;
     }
+    case GraphTopology::Radius: {
+      SpatialIndex index;
+      std::vector<GraphEdge> edges;
+      inArena([&] {
+        index.build(pop.column<Vec3>(d.positionVariable()), pop.ids());
+        edges = buildRadiusEdges(index, pop.ids(), d.radius(), d.period());
+      });
+      graphs_[g].setEdges(std::move(edges));
+      break;
+    }
     case GraphTopology::Chain: {
       int gv = pop.requireVariable(d.groupVariable()), ov = pop.requireVariable(d.orderVariable());
       std::vector<std::int64_t> group(pop.size());

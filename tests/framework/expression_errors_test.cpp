@@ -133,5 +133,24 @@ TEST(ExpressionErrors, TheBodyItself) {
             "m.json: behaviours[1].let[0].a: unknown variable 'b' at column 1");
 }
 
+TEST(ExpressionErrors, RadiusGraphs) {
+  auto graphError = [](const std::string& graph) {
+    std::string text = R"j({"model": "t", "agents": [{"name": "A", "position": "p",
+        "variables": [{"name": "p", "type": "vec3"}]}], "graphs": [)j" +
+                       graph + "]}";
+    try {
+      loadModelString(text, "m.json", BehaviourRegistry{});
+    } catch (const json::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(graphError(R"j({"name": "r", "agent": "A", "topology": "radius", "radius": 0})j"),
+            "m.json: graphs[0].radius: expected a number > 0, got 0");
+  EXPECT_EQ(
+      graphError(R"j({"name": "r", "agent": "A", "topology": "radius", "radius": 1, "period": [1, 0, 0]})j"),
+      "m.json: graphs[0]: model 't': message graph 'r': a period must be at least twice the radius");
+}
+
 }  // namespace
 }  // namespace framework

@@ -80,6 +80,37 @@ TEST(ExpressionBehaviour, AggregatesOverTheInbox) {
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(flag[i], 1u);
 }
 
+// Ten agents at x = 0, 1, ..., 9: within radius 1.5 each has its two neighbours on a ring of
+// period 10, and the two ends have one on the open line.
+TEST(ExpressionBehaviour, NeighbourAggregatesOverRadiusGraphsPeriodicOrNot) {
+  std::string model = R"j({"model": "t", "agents": [{"name": "A", "population": 10, "position": "position",
+      "variables": [{"name": "position", "type": "vec3"}, {"name": "ring", "type": "int32"},
+                    {"name": "line", "type": "int32"}, {"name": "ids", "type": "double"}]}],
+    "graphs": [{"name": "ring", "agent": "A", "topology": "radius", "radius": 1.5, "period": [10, 0, 0],
+                "fields": [{"name": "id", "type": "double"}]},
+               {"name": "line", "agent": "A", "topology": "radius", "radius": 1.5}],
+    "behaviours": [
+      {"name": "place", "agent": "A", "phase": "init", "writes": ["position"],
+       "update": {"position": ["id", "0.5", "0.5"]}},
+      {"name": "tell", "agent": "A", "outputs": ["ring", "line"],
+       "send": [{"graph": "ring", "set": {"id": "id"}}, {"graph": "line"}]},
+      {"name": "hear", "agent": "A", "writes": ["ring", "line", "ids"], "inputs": ["ring", "line"],
+       "dependsOn": ["tell"], "update": {"ring": "count(ring)", "line": "count(line)", "ids": "sum(ring.id)"}}]})j";
+  Simulation sim(load(model), {.seed = 1, .threads = 2});
+  sim.run(2);
+  const auto& pop = sim.population("A");
+  auto ring = pop.column<std::int32_t>("ring");
+  auto line = pop.column<std::int32_t>("line");
+  auto ids = pop.column<double>("ids");
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(ring[i], 2) << i;
+    EXPECT_EQ(line[i], i == 0 || i == 9 ? 1 : 2) << i;
+    EXPECT_EQ(ids[i], static_cast<double>((i + 9) % 10 + (i + 1) % 10)) << i;
+  }
+  EXPECT_EQ(sim.graph("ring").edgeCount(), 10u);
+  EXPECT_EQ(sim.graph("line").edgeCount(), 9u);
+}
+
 TEST(ExpressionBehaviour, UniformAndNormalHaveTheirMoments) {
   std::string model = R"j({"model": "t", "agents": [{"name": "A", "population": 20000,
       "variables": [{"name": "u", "type": "double"}, {"name": "z", "type": "double"}]}],
