@@ -199,8 +199,8 @@ class Builder {
           slot.kind == SlotKind::Bare ? p_->slots[static_cast<std::size_t>(slot.index)] : slot;
       if (slot.kind == SlotKind::Bare) {
         if (!componentwise)
-          node.fail("'" + displayName(e, usedName) + "' is a vec3: read " + usedName + ".x, .y or .z here" +
-                    at(column));
+          node.fail("'" + displayName(e, usedName) + "' is a vec3: read " + componentName(e, usedName) +
+                    ", .y or .z here" + at(column));
         p_->expressions[index].bare.push_back(slotIndex);
         for (int c = 0; c < 3; ++c) p_->slots[static_cast<std::size_t>(slot.index + c)].used = true;
       }
@@ -214,6 +214,13 @@ class Builder {
       slot.used = true;
     }
     return static_cast<int>(index);
+  }
+  // The x component of a vec3 as the user writes it: velocity.x, mean(g.v.x).
+  static std::string componentName(const Expression& e, const std::string& name) {
+    for (const AggregateUse& a : e.aggregates)
+      if (a.name == name)
+        return a.original.substr(0, a.original.find('(')) + "(" + a.graph + "." + a.field + ".x)";
+    return name + ".x";
   }
   static std::string displayName(const Expression& e, const std::string& name) {
     for (const AggregateUse& a : e.aggregates)

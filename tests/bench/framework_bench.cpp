@@ -4,6 +4,9 @@
 //   knn_network_s      building the kNN proximity network (k = --k) over --agents agents:
 //                      FLANN kd-tree, the queries, and the Boost CSR graph
 //   parallel_speedup   time of the same steps with 1 thread over the time with --threads
+//   expression_agent_steps_per_s  the same behaviour as an expression behaviour
+//                      ("position": "position + dt * velocity"), beside cxx_agent_steps_per_s
+//                      (= agent_steps_per_s) and their ratio expression_over_cxx
 // Prints one JSON object on stdout.
 
 #include <chrono>
@@ -12,6 +15,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "framework/expr/expression_behaviour.h"
 #include "framework/sim/agent_context.h"
 #include "framework/sim/behaviour_setup.h"
 #include "framework/sim/simulation.h"
@@ -36,6 +40,7 @@ struct FrameworkArgs {
 
 framework::BehaviourRegistry benchRegistry() {
   framework::BehaviourRegistry r;
+  framework::registerExpressionBehaviours(r);
   r.add("bench.place", [](BehaviourSetup& s) {
     auto pos = s.write<Vec3>("position");
     auto vel = s.write<Vec3>("velocity");
@@ -79,7 +84,7 @@ std::string loadAverage() {
   return one;
 }
 
-framework::ModelDescription benchModel(const FrameworkArgs& args, bool withNetwork) {
+framework::ModelDescription benchModel(const FrameworkArgs& args, bool withNetwork, bool expression = false) {
   framework::ModelDescription m("bench", benchRegistry());
   m.newAgent("Particle")
       .newVariable<Vec3>("position")
@@ -91,7 +96,14 @@ framework::ModelDescription benchModel(const FrameworkArgs& args, bool withNetwo
       .setPhase(framework::BehaviourPhase::Init)
       .writes("position")
       .writes("velocity");
-  if (!withNetwork)
+  if (!withNetwork && expression)
+    m.agent("Particle")
+        .newBehaviour("move", framework::kExpressionFunction)
+        .setParameters(
+            {{"parameters", {{"dt", 0.01}}}, {"update", {{"position", "position + dt * velocity"}}}})
+        .writes("position")
+        .reads("velocity");
+  else if (!withNetwork)
     m.agent("Particle")
         .newBehaviour("move", "bench.move")
         .setParameters({{"dt", 0.01}})
@@ -131,6 +143,16 @@ void runFramework(const FrameworkArgs& args) {
     out["agent_steps_per_s_1_thread"] = agentSteps / t1;
     out["step_s"] = tn / args.steps;
     out["parallel_speedup"] = t1 / tn;
+    out["cxx_agent_steps_per_s"] = agentSteps / tn;
+  }
+  {
+    framework::Simulation sim(benchModel(args, false, true), {.seed = args.seed, .threads = args.threads});
+    sim.initialise();
+    double tn = timeSteps(sim, args.threads, args.steps);
+    double agentSteps = static_cast<double>(args.agents) * args.steps;
+    out["expression_agent_steps_per_s"] = agentSteps / tn;
+    out["expression_over_cxx"] =
+        out["expression_agent_steps_per_s"].get<double>() / out["cxx_agent_steps_per_s"].get<double>();
   }
   {
     framework::Simulation sim(churnModel(args), {.seed = args.seed, .threads = args.threads});

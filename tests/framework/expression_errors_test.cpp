@@ -94,7 +94,7 @@ TEST(ExpressionErrors, Aggregates) {
             "m.json: behaviours[1].update.energy: message field 'e' is float, which has no component 'x' at "
             "column 1");
   EXPECT_EQ(errorOf(R"j("writes": ["energy"], "inputs": ["g"], "update": {"energy": "max(g.v)"}})j"),
-            "m.json: behaviours[1].update.energy: 'max(g.v)' is a vec3: read max_g.v_.x, .y or .z here at "
+            "m.json: behaviours[1].update.energy: 'max(g.v)' is a vec3: read max(g.v.x), .y or .z here at "
             "column 1");
 }
 
