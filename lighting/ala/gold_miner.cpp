@@ -103,12 +103,14 @@ framework::AgentFunction goldMiner(framework::BehaviourSetup& s) {
     const SensorSite agent{fromFramework(a.get(position)), normalize(fromFramework(a.get(normal)))};
     const int light = a.get(lightVar);
     const Frame frame(agent.n);
-    int total = 0;
+    // Sensors already deployed count against the bounds, so a second deployment step (the
+    // swarm runs one; a caller may step the simulation again) never passes them.
+    int total = a.get(deployed);
     for (std::size_t k = 0; k < g.kinds.size(); ++k) {
       Sampler rng(a.random(k));
       const Kind kind = g.kinds[k];
       double gamma = g.gamma0, distance = g.startDistance, sumSigma = 0, irradianceSum = 0;
-      int attempts = 0, placed = 0;
+      int attempts = static_cast<int>(a.sensorCount(g.fields[k].kind)), placed = 0;
       while (gamma > 0 && attempts < g.maxPerKind && total < g.maxSensors) {
         ++attempts;
         distance += g.epsilon;

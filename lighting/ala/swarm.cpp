@@ -1,7 +1,5 @@
 #include "lighting/ala/swarm.h"
-#include "lighting/core/stopwatch.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 
@@ -29,7 +27,23 @@ framework::ModelDescription loadAlaModel(const std::string& modelFile,
 }  // namespace
 
 void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
-  auto t0 = std::chrono::steady_clock::now();
+  begin(scene, o);
+  phases_.runAll();
+}
+
+void AlaSwarm::begin(const Scene& scene, const AlaSwarmOptions& o) {
+  framework::BehaviourRegistry registry;
+  registerAlaBehaviours(registry);
+  framework::ModelDescription model = loadAlaModel(o.modelFile, registry, modelName_);
+  sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
+  phases_ = framework::PhaseSequence();
+  // The options are copied: the phases run later.
+  phases_.add(kAlaPhases[0], [this, &scene, o] { castPhase(scene, o); });
+  phases_.add(kAlaPhases[1], [this] { sim_->initialise(); });
+  phases_.add(kAlaPhases[2], [this] { sim_->step(); });
+}
+
+void AlaSwarm::castPhase(const Scene& scene, const AlaSwarmOptions& o) {
   CastOptions co;
   co.agents = o.agents;
   co.seed = o.seed;
@@ -37,11 +51,6 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   cast_ = castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
 
-  framework::BehaviourRegistry registry;
-  registerAlaBehaviours(registry);
-  std::string modelName;
-  framework::ModelDescription model = loadAlaModel(o.modelFile, registry, modelName);
-  sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
   sim_->addAgents("Agent", n);
   framework::AgentPopulation& pop = sim_->population("Agent");
   auto position = pop.column<framework::Vec3>("position");
@@ -75,7 +84,8 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   // pi r^2 (stored agents / area) = median.
   const double perCast = env.get<double>("proximity_median_per_cast");
   if (!(perCast > 0))
-    throw framework::ModelError(modelName + ": environment property 'proximity_median_per_cast' must be > 0");
+    throw framework::ModelError(modelName_ +
+                                ": environment property 'proximity_median_per_cast' must be > 0");
   double area = surfaceArea(scene);
   double perLight = scene.lights.empty() ? 0.0 : static_cast<double>(cast_.cast) / scene.lights.size();
   double median = perCast * perLight;
@@ -83,15 +93,6 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
                               ? static_cast<float>(std::sqrt(median * area / (kPi * static_cast<double>(n))))
                               : 0.0f;
   env.set<float>("proximity_radius", std::min(proximityRadius, kMaxProximityRadius * scene.radius()));
-  castSeconds_ = secondsSince(t0);
-
-  auto t1 = std::chrono::steady_clock::now();
-  sim_->initialise();
-  networkSeconds_ = secondsSince(t1);
-
-  auto t2 = std::chrono::steady_clock::now();
-  sim_->step();
-  deploySeconds_ = secondsSince(t2);
 }
 
 }  // namespace lighting

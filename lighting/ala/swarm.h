@@ -7,11 +7,14 @@
 //            model file). Agents never move, so the network built before deployment is the
 //            one "after all sensors are deployed" (4.3).
 //   deploy   one Simulation step: the gold miner behaviour deploys every agent's sensors.
-// Each phase is timed separately.
+// Each phase is a named phase of a framework::PhaseSequence (kAlaPhases), run one at a time by
+// stepPhase() (`ala simulate`) or all at once by build(); each runs once, so stepping past the
+// deployment does nothing (never a second deployment), and each is timed.
 
 #include <memory>
 #include <string>
 
+#include "framework/sim/phase_sequence.h"
 #include "framework/sim/simulation.h"
 #include "lighting/ala/casting.h"
 #include "lighting/ala/gold_miner.h"
@@ -33,15 +36,27 @@ const std::string& builtInAlaModel();
 // The name errors in the built-in model are reported under.
 inline constexpr const char* kBuiltInAlaModelName = "ala_model.json (built in)";
 
+// The swarm's phases, in order (the names `ala simulate --until` takes).
+inline constexpr const char* kAlaPhases[] = {"cast", "network", "deploy"};
+
 class AlaSwarm {
  public:
   AlaSwarm() = default;
   AlaSwarm(const AlaSwarm&) = delete;
   AlaSwarm& operator=(const AlaSwarm&) = delete;
 
-  // Casts, builds the networks and deploys the sensors. Throws json::InputError for a bad
-  // model file (naming its path) and framework::ModelError for a bad model.
+  // Casts, builds the networks and deploys the sensors: begin() then every phase. Throws
+  // json::InputError for a bad model file (naming its path) and framework::ModelError for a bad
+  // model.
   void build(const Scene& scene, const AlaSwarmOptions& options);
+  // Loads the model and creates the simulation (no agents yet) and declares the phases; the
+  // scene must outlive the swarm. Throws as build() does.
+  void begin(const Scene& scene, const AlaSwarmOptions& options);
+  // Runs the next phase (after begin()); returns false, running nothing, once the deployment
+  // has run.
+  bool stepPhase() { return phases_.runNext(); }
+  framework::PhaseSequence& phases() { return phases_; }
+  const framework::PhaseSequence& phases() const { return phases_; }
 
   framework::Simulation& simulation() { return *sim_; }
   const framework::Simulation& simulation() const { return *sim_; }
@@ -51,15 +66,18 @@ class AlaSwarm {
   // shadow oracle.
   std::shared_ptr<const framework::SpatialIndex> agentIndex() const { return agentIndex_; }
 
-  double castSeconds() const { return castSeconds_; }
-  double networkSeconds() const { return networkSeconds_; }
-  double deploySeconds() const { return deploySeconds_; }
+  double castSeconds() const { return phases_.seconds("cast"); }
+  double networkSeconds() const { return phases_.seconds("network"); }
+  double deploySeconds() const { return phases_.seconds("deploy"); }
 
  private:
+  void castPhase(const Scene& scene, const AlaSwarmOptions& options);
+
   std::shared_ptr<const framework::SpatialIndex> agentIndex_;
   std::unique_ptr<framework::Simulation> sim_;
+  std::string modelName_;
   CastResult cast_;
-  double castSeconds_ = 0, networkSeconds_ = 0, deploySeconds_ = 0;
+  framework::PhaseSequence phases_;
 };
 
 }  // namespace lighting
