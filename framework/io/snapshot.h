@@ -16,10 +16,14 @@ std::string snapshotText(const Simulation& sim);  // snapshotJson, dumped with i
 void writeSnapshotJson(const Simulation& sim, const std::string& path);
 
 // Vertices are the agents of `agentType` at their position variable, with the id and every
-// other variable as properties; with `graph`, its edges become PLY edge elements.
-std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graph = "");
+// other variable as properties; with `graph`, its edges become PLY edge elements; with
+// `colorBy` (a scalar variable), red, green, blue properties from a blue-to-red ramp over that
+// variable's range (stated in a header comment), which viewers show as the points' colour.
+// An unknown or vec3 `colorBy` throws std::invalid_argument naming the scalar variables.
+std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graph = "",
+                      const std::string& colorBy = "");
 void writeAgentsPly(const Simulation& sim, const std::string& agentType, const std::string& path,
-                    const std::string& graph = "");
+                    const std::string& graph = "", const std::string& colorBy = "");
 // Vertices are the sensors of `agentType`, with kind, owner id and every field of every kind
 // (property <kind>_<field>, 0 for sensors of other kinds) as properties.
 std::string sensorsPly(const Simulation& sim, const std::string& agentType);

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 #include "framework/io/snapshot.h"
@@ -54,9 +56,33 @@ void putValue(std::string& out, const Value& v) {
       },
       v);
 }
+double scalarOf(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> double {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, Vec3>)
+          return 0.0;
+        else
+          return static_cast<double>(x);
+      },
+      v);
+}
+
+// A blue-cyan-green-yellow-red ramp of t in [0, 1], as 0..255 components.
+void putRamp(std::string& out, double t) {
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  double r = std::clamp(std::min(4 * t - 1.5, -4 * t + 4.5), 0.0, 1.0);
+  double g = std::clamp(std::min(4 * t - 0.5, -4 * t + 3.5), 0.0, 1.0);
+  double b = std::clamp(std::min(4 * t + 0.5, -4 * t + 2.5), 0.0, 1.0);
+  for (double c : {r, g, b}) {
+    out += ' ';
+    put(out, static_cast<unsigned>(std::lround(255 * c)));
+  }
+}
 }  // namespace
 
-std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graphName) {
+std::string agentsPly(const Simulation& sim, const std::string& agentType, const std::string& graphName,
+                      const std::string& colorBy) {
   const AgentPopulation& pop = sim.population(agentType);
   const AgentDescription& type = pop.description();
   std::string position = type.positionVariable();
@@ -68,8 +94,32 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType, const
     throw std::logic_error("PLY export: graph '" + graphName + "' does not connect '" + agentType +
                            "' agents");
 
+  int colorIndex = -1;
+  double lo = 0, hi = 0;
+  if (!colorBy.empty()) {
+    colorIndex = type.variableIndex(colorBy);
+    if (colorIndex < 0 || type.variables()[colorIndex].type == ValueType::Vec3) {
+      std::string names;
+      for (const auto& v : type.variables())
+        if (v.type != ValueType::Vec3) names += (names.empty() ? "" : ", ") + v.name;
+      throw std::invalid_argument("PLY export: cannot colour by '" + colorBy + "': agent '" + agentType +
+                                  "' has no such scalar variable (scalar variables: " + names + ")");
+    }
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      double x = scalarOf(pop.get(i, colorIndex));
+      lo = i == 0 ? x : std::min(lo, x);
+      hi = i == 0 ? x : std::max(hi, x);
+    }
+  }
   std::string out = "ply\nformat ascii 1.0\ncomment model " + sim.model().name() + " step " +
                     std::to_string(sim.stepCount()) + " agents " + agentType + "\n";
+  if (colorIndex >= 0) {
+    out += "comment colour by " + colorBy + " from ";
+    put(out, lo);
+    out += " (blue) to ";
+    put(out, hi);
+    out += " (red)\n";
+  }
   out += "element vertex " + std::to_string(pop.size()) + "\n";
   out += "property float x\nproperty float y\nproperty float z\nproperty double id\n";
   for (const auto& v : type.variables()) {
@@ -80,6 +130,7 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType, const
       out += std::string("property ") + plyType(v.type) + " " + v.name + "\n";
     }
   }
+  if (colorIndex >= 0) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   if (graph) {
     for (const auto& e : graph->edges()) {
@@ -98,6 +149,7 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType, const
       out += ' ';
       putValue(out, pop.get(i, static_cast<int>(v)));
     }
+    if (colorIndex >= 0) putRamp(out, hi > lo ? (scalarOf(pop.get(i, colorIndex)) - lo) / (hi - lo) : 0.5);
     out += '\n';
   }
   for (const auto& [a, b] : edges) {
@@ -149,8 +201,8 @@ std::string sensorsPly(const Simulation& sim, const std::string& agentType) {
 }
 
 void writeAgentsPly(const Simulation& sim, const std::string& agentType, const std::string& path,
-                    const std::string& graph) {
-  writeTextFile(path, agentsPly(sim, agentType, graph));
+                    const std::string& graph, const std::string& colorBy) {
+  writeTextFile(path, agentsPly(sim, agentType, graph, colorBy));
 }
 
 void writeSensorsPly(const Simulation& sim, const std::string& agentType, const std::string& path) {

@@ -82,6 +82,48 @@ TEST(Snapshot, PlyPointCloudWithEdges) {
   EXPECT_NE(sensors.find("comment kind 0 probe\n"), std::string::npos);
 }
 
+TEST(Snapshot, PlyColouredByAVariableSpansTheRampOverItsRange) {
+  Simulation sim(testing::cellModel(40), {.seed = 3, .threads = 1});
+  sim.run(2);
+  const auto& pop = sim.population("Cell");
+  auto energy = pop.column<float>("energy");
+  auto [lo, hi] = std::minmax_element(energy.begin(), energy.end());
+  ASSERT_LT(*lo, *hi);
+  std::string ply = agentsPly(sim, "Cell", "", "energy");
+  EXPECT_NE(ply.find("property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n"),
+            std::string::npos);
+  std::istringstream in(ply.substr(ply.find("end_header\n") + 11));
+  std::string line;
+  std::size_t row = 0;
+  while (std::getline(in, line)) {
+    std::istringstream v(line);
+    std::vector<double> fields;
+    for (double x; v >> x;) fields.push_back(x);
+    ASSERT_GE(fields.size(), 3u);
+    double r = fields[fields.size() - 3], g = fields[fields.size() - 2], b = fields[fields.size() - 1];
+    if (energy[row] == *lo) {  // the ramp's ends are dark blue (0, 0, 128) and dark red (128, 0, 0)
+      EXPECT_EQ(r, 0) << "the least energy is blue";
+      EXPECT_EQ(g, 0);
+      EXPECT_EQ(b, 128);
+    }
+    if (energy[row] == *hi) {
+      EXPECT_EQ(r, 128) << "the most energy is red";
+      EXPECT_EQ(g, 0);
+      EXPECT_EQ(b, 0);
+    }
+    ++row;
+  }
+  EXPECT_EQ(row, pop.size());
+  try {
+    agentsPly(sim, "Cell", "", "position");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "PLY export: cannot colour by 'position': agent 'Cell' has no such scalar variable (scalar "
+                 "variables: energy, generation, heard)");
+  }
+}
+
 TEST(Snapshot, ReductionsCsvHasCountsAndMeans) {
   std::string path = tempPath("reductions.csv");
   {
