@@ -297,11 +297,14 @@ Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler
   Rgb E(0.0f);
   float meanDistance = 0;
   // (mean distance to the closest sensors - median) > 0: recompute; else interpolate.
-  if (interpolate(p, n, E, meanDistance) && meanDistance - median_ <= 0) {
+  const bool served = interpolate(p, n, E, meanDistance);
+  if (served && meanDistance - median_ <= 0) {
     ++count.interpolated;
+    counts.record(IndirectDecision::Interpolated);  // the per-pixel AOV (render/aov.h)
     return E;
   }
   ++count.recomputed;
+  counts.record(served ? IndirectDecision::RecomputedSensorsFar : IndirectDecision::RecomputedFewSensors);
   Sampler rng = streamFrom(sampler);
   std::uint64_t rays = 0;
   E = gather(p, n, settings_.recomputeRays, rng, &rays);

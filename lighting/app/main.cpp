@@ -1,4 +1,5 @@
-// The `ala` command-line program: render a scene, compare two images.
+// The `ala` command-line program: render a scene, compare two images, run the ALA swarm step by
+// step with snapshots (docs/watching.md).
 
 #include <CLI/CLI.hpp>
 
@@ -6,10 +7,16 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "framework/core/strict_json.h"
+#include "lighting/app/ludd_map.h"
 #include "lighting/app/registry.h"
+#include "lighting/app/show.h"
+#include "lighting/app/simulate.h"
+#include "lighting/film/false_colour.h"
 #include "lighting/film/image.h"
+#include "lighting/render/aov.h"
 #include "lighting/render/integrator.h"
 #include "lighting/scene/scene.h"
 #include "lighting/scene/scene_hash.h"
@@ -17,7 +24,7 @@
 namespace {
 
 struct RenderArgs {
-  std::string scene, output, statsPath, integrator;
+  std::string scene, output, statsPath, integrator, aov;
   std::optional<int> spp, width, height, maxDepth;
   std::optional<std::int64_t> photons, agents;
   std::optional<std::uint64_t> seed;
@@ -50,6 +57,7 @@ int runRender(const RenderArgs& a) {
   o.maxDepth = a.maxDepth.value_or(scene->defaults.maxDepth);
   o.threads = a.threads;
   o.progress = !a.quiet;
+  if (!a.aov.empty()) o.aovs = lighting::AovSelection::parse(a.aov);
   // Counts are integrator settings: the flags override the scene's for the integrator used.
   const std::string name = a.integrator.empty() ? scene->defaults.integrator : a.integrator;
   const std::vector<std::string> counts = lighting::integratorCounts(name);
@@ -70,7 +78,15 @@ int runRender(const RenderArgs& a) {
   r.stats["scene"] = a.scene;
 
   std::string png = lighting::replaceExtension(a.output, ".png");
-  lighting::writeImage(a.output, r.image);
+  std::vector<std::string> aovPngs;
+  if (r.aovs.empty()) {
+    lighting::writeImage(a.output, r.image);
+  } else {
+    aovPngs = lighting::writeImageWithAovs(a.output, r.image, r.aovs);
+    nlohmann::json layers = nlohmann::json::array();
+    for (const auto& l : r.aovs) layers.push_back(l.name);
+    r.stats["aovs"] = {{"layers", layers}, {"png", aovPngs}};
+  }
   lighting::writePngSrgb(png, r.image);
   if (!a.statsPath.empty()) lighting::writeTextFile(a.statsPath, r.stats.dump(2) + "\n");
   if (!a.quiet)
@@ -79,10 +95,17 @@ int runRender(const RenderArgs& a) {
               << " threads: " << r.stats["time"]["total_s"].get<double>() << " s\nala: wrote " << a.output
               << " (linear EXR) and " << png << " (sRGB PNG)"
               << (a.statsPath.empty() ? "" : " and " + a.statsPath) << "\n";
+  if (!a.quiet && !aovPngs.empty())
+    std::cerr << "ala: wrote " << aovPngs.size() << " AOV layers into " << a.output << " and their PNGs ("
+              << aovPngs.front() << ", ...)\n";
   return 0;
 }
 
-int runCompare(const std::string& a, const std::string& b, std::optional<double> maxRelmse) {
+int runCompare(const std::string& a, const std::string& b, std::optional<double> maxRelmse,
+               const std::string& diffPath, std::optional<double> scale) {
+  if (!diffPath.empty() && std::filesystem::path(diffPath).extension() != ".png")
+    throw std::runtime_error("--diff '" + diffPath + "': expected a path ending in .png");
+  if (scale && diffPath.empty()) throw std::runtime_error("--scale: only with --diff");
   lighting::Image ia = lighting::readImage(a), ib = lighting::readImage(b);
   lighting::ImageError e = lighting::compareImages(ia, ib);
   nlohmann::json out = {{"rmse", e.rmse},
@@ -90,6 +113,19 @@ int runCompare(const std::string& a, const std::string& b, std::optional<double>
                         {"nonfinite_pixels", e.nonfinitePixels},
                         {"width", ia.width},
                         {"height", ia.height}};
+  if (!diffPath.empty()) {
+    ensureParentDirectory(diffPath, "--diff");
+    lighting::DifferenceImage d = lighting::signedDifference(ia, ib, scale);
+    lighting::writeDifferencePng(diffPath, d);
+    out["diff"] = {{"png", diffPath},
+                   {"quantity", "luminance(test) - luminance(reference)"},
+                   {"scale", d.scale},
+                   {"mean_abs", d.meanAbs},
+                   {"max_abs", d.maxAbs},
+                   {"width", d.width},
+                   {"height", d.height + lighting::colourBarRows(d.height)},
+                   {"colour_bar_rows", lighting::colourBarRows(d.height)}};
+  }
   std::cout << out.dump() << "\n";
   if (e.nonfinitePixels > 0) return 1;
   if (maxRelmse && e.relmse > *maxRelmse) return 1;
@@ -112,6 +148,31 @@ int runInfo(const std::string& path) {
                         {"has_specular", scene->hasSpecular()},
                         {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
                         {"bvh_bytes", scene->bvhBytes()}};
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+int runSimulate(const std::string& scenePath, const lighting::SimulateOptions& o) {
+  auto scene = lighting::loadScene(scenePath);
+  nlohmann::json summary = lighting::simulate(*scene, scenePath, o);
+  std::cout << summary.dump(2) << "\n";
+  return 0;
+}
+
+int runShow(const std::string& scenePath, const lighting::ShowOptions& o) {
+  if (!o.output.empty()) ensureParentDirectory(o.output, "--output");
+  auto scene = lighting::loadScene(scenePath);
+  nlohmann::json out = lighting::show(*scene, o);
+  out["scene"] = scenePath;
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+int runLudd(const std::string& scenePath, const lighting::LuddMapOptions& o) {
+  if (!o.output.empty()) ensureParentDirectory(o.output, "--output");
+  auto scene = lighting::loadScene(scenePath);
+  nlohmann::json out = lighting::luddMap(*scene, o);
+  out["scene"] = scenePath;
   std::cout << out.dump(2) << "\n";
   return 0;
 }
@@ -145,26 +206,122 @@ int main(int argc, char** argv) {
   render->add_option("-o,--output", ra.output, "Output image, ending in .exr")->required();
   render->add_option("--stats", ra.statsPath,
                      "Write statistics (times, memory, rays, skipped stages) as JSON");
+  render->add_option(
+      "--aov", ra.aov,
+      "Extra layers in the EXR, and a PNG of each: albedo, normal, depth, oracle (comma-separated) "
+      "or all (docs/watching.md)");
   render->add_flag("-q,--quiet", ra.quiet, "No progress bar or summary");
 
   std::string ca, cb;
   std::optional<double> maxRelmse;
-  CLI::App* compare =
-      app.add_subcommand("compare", "Compare two images: prints {rmse, relmse, nonfinite_pixels} as JSON");
+  CLI::App* compare = app.add_subcommand("compare",
+                                         "Compare two images: prints {rmse, relmse, nonfinite_pixels} as "
+                                         "JSON; --diff writes a difference image");
   compare->add_option("test", ca, "Image to judge")->required();
   compare->add_option("reference", cb, "Reference image")->required();
   compare->add_option("--max-relmse", maxRelmse, "Exit with status 1 if relMSE exceeds this");
+  std::string diffPath;
+  std::optional<double> diffScale;
+  compare->add_option("--diff", diffPath,
+                      "Write the signed luminance difference (test - reference) as a PNG: blue below, red "
+                      "above, with a colour bar from -scale to +scale below the picture");
+  compare->add_option("--scale", diffScale,
+                      "The difference that saturates the colours (default: the largest)");
 
   std::string infoScene;
   CLI::App* info = app.add_subcommand(
       "info", "Validate a scene and print a summary (with its content fingerprint) as JSON");
   info->add_option("scene", infoScene, "Scene file")->required();
 
+  std::string simScene;
+  lighting::SimulateOptions so;
+  std::string formats = "ply,json,csv";
+  CLI::App* simulateCmd = app.add_subcommand(
+      "simulate",
+      "Run the ALA swarm phase by phase (cast, network, deploy), writing a snapshot after each "
+      "(PLY, JSON, CSV); prints the per-phase counts as JSON");
+  simulateCmd->add_option("scene", simScene, "Scene file")->required();
+  simulateCmd->add_option("--agents", so.agents, "Agent rays cast from the lights (default: the scene's)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  simulateCmd->add_option("--seed", so.seed, "Random seed (default: the scene's)");
+  simulateCmd->add_option("--threads", so.threads, "Worker threads, 0 for all cores")
+      ->check(CLI::Range(0, 4096));
+  auto* stepsOpt = simulateCmd->add_option("--steps", so.steps, "Phases to run (default: all)");
+  simulateCmd->add_option("--until", so.until, "Run up to and including this phase: cast, network, deploy")
+      ->excludes(stepsOpt);
+  simulateCmd->add_option("--snapshots", so.snapshots, "Directory for the snapshots (created)")->required();
+  simulateCmd->add_option("--format", formats, "Comma-separated: ply, json, csv (default: all three)");
+  simulateCmd->add_option("--color-by", so.colorBy,
+                          "Agent variable the PLY points are coloured by (default: crossings)");
+
+  std::string showScene;
+  lighting::ShowOptions sho;
+  CLI::App* showCmd = app.add_subcommand(
+      "show",
+      "Draw agents, sensors, networks, light paths or photons over a quick render of the scene, "
+      "depth-tested, coloured with a colour bar; prints what was drawn as JSON");
+  showCmd->add_option("scene", showScene, "Scene file")->required();
+  showCmd->add_option("--what", sho.what, "agents, sensors, network, photons or light-paths")
+      ->check(CLI::IsMember({"agents", "sensors", "network", "photons", "light-paths"}));
+  showCmd->add_option("--color-by", sho.colorBy,
+                      "An agent variable (default crossings); sensors: kind or value; photons: map or power");
+  showCmd->add_option("-o,--output", sho.output, "Output picture, ending in .png")->required();
+  showCmd->add_option("--width", sho.width, "Width (default: the scene's)")->check(CLI::Range(1, 16384));
+  showCmd->add_option("--height", sho.height, "Height (default: the scene's)")->check(CLI::Range(1, 16384));
+  showCmd->add_option("--spp", sho.spp, "Samples per pixel of the background render")
+      ->check(CLI::Range(1, 1 << 20));
+  showCmd->add_option("--agents", sho.agents, "Agent rays cast (default: the scene's, else 20000)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  showCmd->add_option("--photons", sho.photons, "Photons emitted for --what photons")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  showCmd->add_option("--seed", sho.seed, "Random seed (default: the scene's)");
+  showCmd->add_option("--threads", sho.threads, "Worker threads, 0 for all cores")
+      ->check(CLI::Range(0, 4096));
+  showCmd->add_option("--point-size", sho.pointSize, "Side of each drawn point, pixels")
+      ->check(CLI::Range(1, 64));
+
+  std::string luddScene, luddCriteria;
+  lighting::LuddMapOptions lo;
+  CLI::App* luddCmd = app.add_subcommand("ludd",
+                                         "The local useful data density (paper Eq. 1-2) of photons or agents "
+                                         "at each pixel's first hit, in false "
+                                         "colour with a colour bar; prints the mean LUDD as JSON");
+  luddCmd->add_option("scene", luddScene, "Scene file")->required();
+  luddCmd->add_option("--map", lo.map, "global, caustic, radiance or agents")
+      ->check(CLI::IsMember({"global", "caustic", "radiance", "agents"}));
+  luddCmd->add_option("--criteria", luddCriteria,
+                      "Comma-separated; photons: power, direction; radiance: irradiance, normal; agents: "
+                      "scalar variables (default: the map's, docs/watching.md)");
+  luddCmd->add_option("--radius", lo.radius, "Sphere radius, scene radii (default 0.05)");
+  luddCmd->add_option("-o,--output", lo.output, "Output picture, ending in .png")->required();
+  luddCmd->add_option("--width", lo.width, "Width (default: the scene's)")->check(CLI::Range(1, 16384));
+  luddCmd->add_option("--height", lo.height, "Height (default: the scene's)")->check(CLI::Range(1, 16384));
+  luddCmd->add_option("--photons", lo.photons, "Photons emitted (photon maps)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  luddCmd->add_option("--agents", lo.agents, "Agent rays cast (default: the scene's, else 50000)")
+      ->check(CLI::Range(int64_t{1}, int64_t{2000000000}));
+  luddCmd->add_option("--scale", lo.scale,
+                      "The LUDD at the top of the colour bar (default: the 99th percentile)");
+  luddCmd->add_option("--seed", lo.seed, "Random seed (default: the scene's)");
+  luddCmd->add_option("--threads", lo.threads, "Worker threads, 0 for all cores")->check(CLI::Range(0, 4096));
+
   try {
     app.parse(argc, argv);
+    if (*luddCmd) {
+      std::stringstream cs(luddCriteria);
+      for (std::string c; std::getline(cs, c, ',');) lo.criteria.push_back(c);
+      return runLudd(luddScene, lo);
+    }
+    if (*showCmd) return runShow(showScene, sho);
+    if (*simulateCmd) {
+      so.formats.clear();
+      std::stringstream fs(formats);
+      for (std::string f; std::getline(fs, f, ',');) so.formats.push_back(f);
+      return runSimulate(simScene, so);
+    }
     if (*info) return runInfo(infoScene);
     if (*render) return runRender(ra);
-    if (*compare) return runCompare(ca, cb, maxRelmse);
+    if (*compare) return runCompare(ca, cb, maxRelmse, diffPath, diffScale);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <unistd.h>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,11 +28,14 @@ void commitTemporary(const std::string& tmp, const std::string& path) {
   }
 }
 
-void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data) {
+void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data,
+                   const std::vector<std::string>& channelNames = {}) {
   std::string tmp = temporaryPath(path);
   auto out = OIIO::ImageOutput::create(path);  // format chosen by the final extension
   if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 3, type);
+  const int channels = channelNames.empty() ? 3 : static_cast<int>(channelNames.size());
+  OIIO::ImageSpec spec(width, height, channels, type);
+  if (!channelNames.empty()) spec.channelnames = channelNames;
   // OpenEXR's writer stamps the current time unless told a DateTime; a fixed one keeps the
   // file a pure function of the pixels (same seed, same bytes, whenever it is written).
   spec.attribute("DateTime", "1970:01:01 00:00:00");
@@ -45,11 +49,12 @@ void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDes
   commitTemporary(tmp, path);
 }
 
+}  // namespace
+
 float srgbEncode(float linear) {
   linear = std::clamp(linear, 0.0f, 1.0f);
   return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
-}  // namespace
 
 std::string replaceExtension(const std::string& path, const std::string& extension) {
   return std::filesystem::path(path).replace_extension(extension).string();
@@ -68,6 +73,26 @@ void writePngSrgb(const std::string& path, const Image& image) {
           static_cast<std::uint8_t>(std::lround(255.0f * srgbEncode(std::isfinite(v) ? v : 0.0f)));
     }
   writeWithOiio(path, image.width, image.height, OIIO::TypeDesc::UINT8, bytes.data());
+}
+
+void writeExrChannels(const std::string& path, int width, int height, const std::vector<std::string>& names,
+                      const std::vector<float>& data) {
+  if (names.empty() || data.size() != static_cast<std::size_t>(width) * height * names.size())
+    throw std::invalid_argument("writeExrChannels '" + path + "': " + std::to_string(data.size()) +
+                                " values for " + std::to_string(names.size()) + " channels of " +
+                                std::to_string(width) + "x" + std::to_string(height));
+  writeWithOiio(path, width, height, OIIO::TypeDesc::FLOAT, data.data(), names);
+}
+
+void writeColourPng(const std::string& path, int width, int height,
+                    const std::vector<std::array<float, 3>>& rgb) {
+  if (rgb.size() != static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("writeColourPng '" + path + "': wrong pixel count");
+  std::vector<std::uint8_t> bytes(rgb.size() * 3);
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      bytes[3 * i + c] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(rgb[i][c], 0.0f, 1.0f)));
+  writeWithOiio(path, width, height, OIIO::TypeDesc::UINT8, bytes.data());
 }
 
 Image readImage(const std::string& path) {

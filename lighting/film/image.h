@@ -2,6 +2,7 @@
 // A linear RGB float image, its files (EXR through OpenImageIO, plus a tone-mapped sRGB PNG),
 // and the error metrics of docs/results.md.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,16 @@ struct Image {
 void writeImage(const std::string& path, const Image& image);
 // Writes an 8-bit sRGB PNG: linear values clamped to [0, 1], then the sRGB transfer curve.
 void writePngSrgb(const std::string& path, const Image& image);
+// Writes a float EXR of any channels, interleaved per pixel (data: width * height * names.size()
+// values). Names as OpenEXR layers use them: "R", "G", "B", then "albedo.R", "depth.Z",
+// "oracle.shadow_traced", ... (`oiiotool --info -v` lists them). Atomic as writeImage.
+void writeExrChannels(const std::string& path, int width, int height, const std::vector<std::string>& names,
+                      const std::vector<float>& data);
+// Writes an 8-bit PNG of display colours in [0, 1] (no transfer curve: colours are codes).
+void writeColourPng(const std::string& path, int width, int height,
+                    const std::vector<std::array<float, 3>>& rgb);
+// The sRGB transfer curve of a linear value, clamped to [0, 1] first.
+float srgbEncode(float linear);
 // Reads any image OpenImageIO reads, as linear float RGB (the first three channels).
 Image readImage(const std::string& path);
 

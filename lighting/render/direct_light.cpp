@@ -23,6 +23,7 @@ Rgb estimateDirect(const Scene& scene, const SurfaceHit& hit, const Material& ma
     v = scene.occluded(scene.spawnRayTo(hit, ls.point)) ? Visibility::Occluded : Visibility::Visible;
   } else {
     ++counts.shadowSkipped;
+    ++(v == Visibility::Visible ? counts.shadowVisible : counts.shadowOccluded);
   }
   if (v == Visibility::Occluded) return Rgb(0.0f);
 

@@ -26,6 +26,7 @@ struct RenderResult {
   Image image;
   nlohmann::json stats;
   RayCounts rays;
+  std::vector<AovLayer> aovs;  // the layers RenderOptions::aovs asked for (aov.h)
 };
 
 class Integrator {

@@ -54,6 +54,13 @@ TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
   threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   arena_ = std::make_unique<Arena>(threads_);
   sums_.assign(static_cast<std::size_t>(options.width) * options.height * 3, 0.0);
+  if (options.aovs.any()) {
+    requireMemory(
+        static_cast<double>(options.width) * options.height * (13 * sizeof(double) + 16 * sizeof(float)),
+        "--aov: the AOV layers of " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+            " pixels");
+    aovs_ = std::make_unique<AovFilm>(options.width, options.height, options.aovs);
+  }
 }
 
 TileDriver::~TileDriver() = default;
@@ -85,7 +92,15 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
                   Vec2 jitter = sampler.next2D();
                   Ray ray = scene.camera.generateRay(x + jitter.x, y + jitter.y, width, height);
                   ++local.camera;
-                  Rgb L = estimator.Li(scene, ray, sampler, local);
+                  Rgb L;
+                  if (aovs_) {  // this sample's own counts: its decisions, for the layers
+                    RayCounts one;
+                    L = estimator.Li(scene, ray, sampler, one);
+                    aovs_->addSample(pixel, scene, ray, one);
+                    local.add(one);
+                  } else {
+                    L = estimator.Li(scene, ray, sampler, local);
+                  }
                   if (!isFinite(L)) {  // counted and reported, never averaged into the image
                     ++local.nonfiniteSamples;
                     continue;
@@ -101,6 +116,10 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
   RayCounts total;
   counts.combine_each([&](const RayCounts& c) { total.add(c); });
   return total;
+}
+
+std::vector<AovLayer> TileDriver::aovLayers(int samples) const {
+  return aovs_ ? aovs_->layers(samples) : std::vector<AovLayer>{};
 }
 
 Image TileDriver::image(int samples) const {

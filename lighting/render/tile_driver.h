@@ -12,6 +12,7 @@
 
 #include "lighting/core/sampler.h"
 #include "lighting/film/image.h"
+#include "lighting/render/aov.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -25,19 +26,39 @@ struct RenderOptions {
   int threads = 0;  // 0: all cores
   int maxDepth = 32;
   bool progress = false;  // progress bar on stderr
+  AovSelection aovs;      // extra per-pixel layers (aov.h); none by default
 };
 
-// Per-thread counters, summed after the pixel loop.
+// Why an integrator's indirect-irradiance oracle (ALA) answered as it did at one point.
+enum class IndirectDecision { Interpolated, RecomputedFewSensors, RecomputedSensorsFar };
+
+// Per-thread counters, summed after the pixel loop. With AOVs on, the driver also keeps one per
+// sample, so the decisions recorded here become per-pixel layers (aov.h): the estimators'
+// own record, taken where they decide, not a re-implementation.
 struct RayCounts {
   std::uint64_t camera = 0, shadow = 0, indirect = 0;
   std::uint64_t shadowSkipped = 0;  // shadow rays an oracle answered without tracing
   std::uint64_t nonfiniteSamples = 0;
+  // The oracle's answers among shadowSkipped (estimateDirect records them).
+  std::uint64_t shadowVisible = 0, shadowOccluded = 0;
+  // Indirect-irradiance decisions, recorded by the integrator at its decision point.
+  std::uint64_t indirectInterpolated = 0, indirectRecomputedFew = 0, indirectRecomputedFar = 0;
+  void record(IndirectDecision d) {
+    ++(d == IndirectDecision::Interpolated           ? indirectInterpolated
+       : d == IndirectDecision::RecomputedFewSensors ? indirectRecomputedFew
+                                                     : indirectRecomputedFar);
+  }
   void add(const RayCounts& o) {
     camera += o.camera;
     shadow += o.shadow;
     indirect += o.indirect;
     shadowSkipped += o.shadowSkipped;
     nonfiniteSamples += o.nonfiniteSamples;
+    shadowVisible += o.shadowVisible;
+    shadowOccluded += o.shadowOccluded;
+    indirectInterpolated += o.indirectInterpolated;
+    indirectRecomputedFew += o.indirectRecomputedFew;
+    indirectRecomputedFar += o.indirectRecomputedFar;
   }
   std::uint64_t total() const { return camera + shadow + indirect; }
 };
@@ -72,6 +93,8 @@ class TileDriver {
   RayCounts addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample, int count);
   // The sums divided by `samples` (the image after that many samples per pixel).
   Image image(int samples) const;
+  // The AOV layers asked for in the options, after `samples` samples per pixel (empty if none).
+  std::vector<AovLayer> aovLayers(int samples) const;
 
  private:
   void executeImpl(const std::function<void()>& f);
@@ -81,6 +104,7 @@ class TileDriver {
   struct Arena;
   std::unique_ptr<Arena> arena_;
   std::vector<double> sums_;  // 3 per pixel, row-major
+  std::unique_ptr<AovFilm> aovs_;
 };
 
 }  // namespace lighting

@@ -27,6 +27,20 @@ class Camera {
     return r;
   }
 
+  // The inverse of generateRay: the raster position (sx, sy) whose ray passes through `p`, and
+  // the distance from the camera to `p`. False for a point behind the camera or on its plane.
+  bool project(const Vec3& p, int width, int height, float& sx, float& sy, float& distance) const {
+    Vec3 d = p - position_;
+    float z = dot(d, forward_);
+    if (!(z > 0)) return false;
+    float aspect = static_cast<float>(width) / static_cast<float>(height);
+    float ndcX = dot(d, right_) / (z * tanHalf_ * aspect), ndcY = dot(d, up_) / (z * tanHalf_);
+    sx = 0.5f * (ndcX + 1.0f) * static_cast<float>(width);
+    sy = 0.5f * (1.0f - ndcY) * static_cast<float>(height);
+    distance = length(d);
+    return true;
+  }
+
   const Vec3& position() const { return position_; }
   const Vec3& forward() const { return forward_; }
   float verticalFovDeg() const { return fovDeg_; }

@@ -122,7 +122,7 @@ TEST(Cli, BadArgumentsAreRejected) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "render ", "compare ", "info "}) {
+  for (const char* sub : {"", "render ", "compare ", "info ", "simulate ", "show ", "ludd "}) {
     CommandResult r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;

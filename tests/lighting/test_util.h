@@ -2,8 +2,11 @@
 // Helpers shared by the lighting tests: temporary files, scene loading and rendering.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -38,6 +41,24 @@ inline std::string writeFile(const std::filesystem::path& path, const std::strin
 inline nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
+}
+
+// The `ala` program run as a user runs it: its exit status and its stdout and stderr.
+struct CommandResult {
+  int status = -1;
+  std::string output;
+};
+inline CommandResult runAla(const std::string& args) {
+  std::string cmd = std::string(ALA_BINARY_DIR) + "/ala " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  int raw = ::pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
 }
 
 inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,

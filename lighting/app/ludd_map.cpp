@@ -1,0 +1,184 @@
+#include "lighting/app/ludd_map.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+#include "lighting/ala/ludd.h"
+#include "lighting/ala/swarm.h"
+#include "lighting/ala/vec_bridge.h"
+#include "lighting/film/false_colour.h"
+#include "lighting/photon/photon_maps.h"
+#include "lighting/photon/photon_tracer.h"
+
+namespace lighting {
+
+namespace {
+// Rows of criteria, one per point, with the points' positions.
+struct PointTable {
+  std::vector<framework::Vec3> positions;
+  std::vector<double> rows;  // positions.size() x criteria
+  std::size_t criteria = 0;
+  std::vector<std::string> names;  // the criteria after expansion (direction -> wi.x, wi.y, wi.z)
+};
+
+void photonTable(const std::vector<Photon>& photons, const std::vector<std::string>& criteria,
+                 PointTable& t) {
+  for (const std::string& c : criteria) {
+    if (c == "power")
+      t.names.push_back("power");
+    else if (c == "direction")
+      t.names.insert(t.names.end(), {"wi.x", "wi.y", "wi.z"});
+    else
+      throw std::invalid_argument("--criteria " + c + ": photons have power and direction");
+  }
+  t.criteria = t.names.size();
+  for (const Photon& p : photons) {
+    t.positions.push_back(toFramework(p.position));
+    for (const std::string& c : criteria) {
+      if (c == "power") t.rows.push_back(luminance(p.power));
+      if (c == "direction") t.rows.insert(t.rows.end(), {p.wi.x, p.wi.y, p.wi.z});
+    }
+  }
+}
+}  // namespace
+
+nlohmann::json luddMap(const Scene& scene, const LuddMapOptions& o) {
+  const std::string& map = o.map;
+  if (map != "global" && map != "caustic" && map != "radiance" && map != "agents")
+    throw std::invalid_argument("--map " + map + ": expected global, caustic, radiance or agents");
+  if (std::filesystem::path(o.output).extension() != ".png")
+    throw std::invalid_argument("--output '" + o.output + "': expected a path ending in .png");
+  if (!(o.radius > 0)) throw std::invalid_argument("--radius: expected a number > 0 (scene radii)");
+  if (o.scale && !(*o.scale > 0)) throw std::invalid_argument("--scale: expected a number > 0");
+  const int width = o.width.value_or(scene.width), height = o.height.value_or(scene.height);
+  const std::uint64_t seed = o.seed.value_or(scene.defaults.seed);
+  std::vector<std::string> criteria = o.criteria;
+  if (criteria.empty())
+    criteria = map == "agents"     ? std::vector<std::string>{"light_distance", "crossings"}
+               : map == "radiance" ? std::vector<std::string>{"irradiance"}
+                                   : std::vector<std::string>{"power", "direction"};
+
+  PointTable t;
+  if (map == "agents") {
+    AlaSwarm swarm;
+    AlaSwarmOptions so;
+    so.agents = o.agents.value_or(scene.defaults.agents.value_or(50000));
+    so.seed = seed;
+    so.threads = o.threads;
+    swarm.begin(scene, so);
+    swarm.phases().runUntil("cast");
+    const framework::AgentPopulation& pop = swarm.agents();
+    std::vector<int> vars;
+    for (const std::string& c : criteria) {
+      int v = pop.description().variableIndex(c);
+      if (v < 0 || pop.description().variables()[v].type == framework::ValueType::Vec3)
+        throw std::invalid_argument("--criteria " + c + ": agents have no such scalar variable");
+      vars.push_back(v);
+      t.names.push_back(c);
+    }
+    t.criteria = vars.size();
+    auto position = pop.column<framework::Vec3>("position");
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      t.positions.push_back(position[i]);
+      for (int v : vars) t.rows.push_back(framework::toDouble(pop.get(i, v)));
+    }
+  } else {
+    PhotonTraceOptions po;
+    po.photons = o.photons;
+    po.seed = seed;
+    po.maxDepth = scene.defaults.maxDepth;
+    po.storeShadow = false;
+    po.storeDirect = map == "radiance";
+    po.storeCaustic = map != "global";
+    po.storeGlobal = map != "caustic";
+    tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+    TracedPhotons traced;
+    arena.execute([&] { traced = tracePhotons(scene, po); });
+    if (map == "global") photonTable(traced.global, criteria, t);
+    if (map == "caustic") photonTable(traced.caustic, criteria, t);
+    if (map == "radiance") {
+      for (const std::string& c : criteria) {
+        if (c == "irradiance")
+          t.names.push_back("irradiance");
+        else if (c == "normal")
+          t.names.insert(t.names.end(), {"normal.x", "normal.y", "normal.z"});
+        else
+          throw std::invalid_argument("--criteria " + c + ": radiance photons have irradiance and normal");
+      }
+      t.criteria = t.names.size();
+      PhotonMaps maps;
+      arena.execute([&] { maps.build(std::move(traced), PhotonMapSettings{}, scene, true); });
+      for (const RadiancePhoton& r : maps.radiance().records()) {
+        t.positions.push_back(toFramework(r.position));
+        for (const std::string& c : criteria) {
+          if (c == "irradiance") t.rows.push_back(luminance(r.irradiance));
+          if (c == "normal") t.rows.insert(t.rows.end(), {r.normal.x, r.normal.y, r.normal.z});
+        }
+      }
+    }
+  }
+
+  std::vector<framework::AgentId> ids(t.positions.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = framework::AgentId(i + 1);
+  framework::SpatialIndex index;
+  index.build(t.positions, ids);
+  const float radius = o.radius * scene.radius();
+  const std::size_t K = t.criteria;
+  auto value = [&](std::uint32_t i, std::size_t k) { return t.rows[static_cast<std::size_t>(i) * K + k]; };
+
+  std::vector<double> ludd(static_cast<std::size_t>(width) * height, 0.0);
+  std::vector<std::uint8_t> hit(ludd.size(), 0);
+  tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(0, height, [&](int y) {
+      for (int x = 0; x < width; ++x) {
+        SurfaceHit h;
+        if (!scene.intersect(scene.camera.generateRay(x + 0.5f, y + 0.5f, width, height), h)) continue;
+        const std::size_t p = static_cast<std::size_t>(y) * width + x;
+        hit[p] = 1;
+        ludd[p] = t.positions.empty() ? 0.0 : luddInSphere(index, h.p, radius, K, value);
+      }
+    });
+  });
+  double sum = 0, top = 0;
+  std::size_t hits = 0;
+  for (std::size_t p = 0; p < ludd.size(); ++p) {
+    if (!hit[p]) continue;
+    ++hits;
+    sum += ludd[p];
+    top = std::max(top, ludd[p]);
+  }
+  // The colour bar's top: the 99th percentile of the pixels that see a surface (a few pixels
+  // where a criterion's mean is near zero would otherwise push every other pixel to blue).
+  std::vector<double> seen;
+  for (std::size_t p = 0; p < ludd.size(); ++p)
+    if (hit[p]) seen.push_back(ludd[p]);
+  double p99 = 0;
+  if (!seen.empty()) {
+    auto at = seen.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(seen.size() - 1));
+    std::nth_element(seen.begin(), at, seen.end());
+    p99 = *at;
+  }
+  const double scale = o.scale.value_or(p99 > 0 ? p99 : (top > 0 ? top : 1.0));
+  writeFalseColourPng(o.output, width, height, ludd, 0.0, scale);
+  return {{"map", map},
+          {"criteria", t.names},
+          {"radius", o.radius},
+          {"points", t.positions.size()},
+          {"mean_ludd", hits > 0 ? sum / static_cast<double>(hits) : 0.0},
+          {"max_ludd", top},
+          {"p99_ludd", p99},
+          {"pixels_hit", hits},
+          {"scale", {0.0, scale}},
+          {"png", o.output},
+          {"width", width},
+          {"height", height + colourBarRows(height)},
+          {"colour_bar_rows", colourBarRows(height)}};
+}
+
+}  // namespace lighting

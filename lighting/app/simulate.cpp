@@ -1,0 +1,167 @@
+#include "lighting/app/simulate.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "framework/io/snapshot.h"
+#include "lighting/ala/ala_settings.h"
+
+namespace lighting {
+
+namespace {
+std::string twoDigits(int k) { return (k < 10 ? "0" : "") + std::to_string(k); }
+
+std::string csvHeader(const PhaseReport& r) {
+  std::string h = "step,phase,agents,sensors";
+  for (const std::string& k : r.kinds) h += "," + k + ".count," + k + ".value.mean," + k + ".value.std";
+  return h + ",network_edges,light_path_edges,seconds\n";
+}
+
+std::string csvRow(const PhaseReport& r) {
+  auto num = [](double x) {
+    std::ostringstream s;
+    s.precision(9);
+    s << x;
+    return s.str();
+  };
+  std::string row = std::to_string(r.step) + "," + r.phase + "," + std::to_string(r.agents) + "," +
+                    std::to_string(r.sensors);
+  for (std::size_t k = 0; k < r.kinds.size(); ++k)
+    row += "," + std::to_string(r.sensorsPerKind[k]) + "," + num(r.valueMean[k]) + "," + num(r.valueStd[k]);
+  return row + "," + std::to_string(r.networkEdges) + "," + std::to_string(r.lightPathEdges) + "," +
+         num(r.seconds) + "\n";
+}
+}  // namespace
+
+PhaseReport reducePhase(const AlaSwarm& swarm, int step, const std::string& phase, double seconds) {
+  PhaseReport r;
+  r.step = step;
+  r.phase = phase;
+  r.seconds = seconds;
+  const framework::AgentPopulation& pop = swarm.agents();
+  const framework::SensorStore& s = pop.sensors();
+  r.agents = pop.size();
+  r.sensors = s.size();
+  const auto& kinds = pop.description().sensorKinds();
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    r.kinds.push_back(kinds[k].name);
+    framework::SensorField<float> value = s.field<float>(kinds[k].name, "value");
+    // Welford, in sensor order (serial: the same figures for any thread count).
+    double mean = 0, m2 = 0;
+    std::size_t n = 0;
+    for (std::uint32_t i = 0; i < s.size(); ++i) {
+      if (s.kinds()[i] != k) continue;
+      double x = s.get(value, i);
+      ++n;
+      double d = x - mean;
+      mean += d / static_cast<double>(n);
+      m2 += d * (x - mean);
+    }
+    r.sensorsPerKind.push_back(n);
+    r.valueMean.push_back(mean);
+    r.valueStd.push_back(n > 1 ? std::sqrt(m2 / static_cast<double>(n - 1)) : 0.0);
+  }
+  r.networkEdges = swarm.simulation().graph("proximity").edgeCount();
+  r.lightPathEdges = swarm.simulation().graph("light_path").edgeCount();
+  return r;
+}
+
+nlohmann::json simulate(const Scene& scene, const std::string& scenePath, const SimulateOptions& o) {
+  bool ply = false, json = false, csv = false;
+  for (const std::string& f : o.formats) {
+    if (f == "ply")
+      ply = true;
+    else if (f == "json")
+      json = true;
+    else if (f == "csv")
+      csv = true;
+    else
+      throw std::invalid_argument("--format: unknown format '" + f + "' (expected ply, json, csv)");
+  }
+  if (o.snapshots.empty()) throw std::invalid_argument("--snapshots: a directory is required");
+  AlaSwarmOptions so;
+  so.agents = o.agents.value_or(scene.defaults.agents.value_or(AlaSettings{}.agents));
+  so.seed = o.seed.value_or(scene.defaults.seed);
+  so.threads = o.threads;
+  AlaSwarm swarm;
+  swarm.begin(scene, so);
+  const framework::PhaseSequence& phases = swarm.phases();
+  std::string names;
+  for (const std::string& n : phases.names()) names += (names.empty() ? "" : ", ") + n;
+  std::size_t toRun = phases.size();
+  if (o.steps && !o.until.empty()) throw std::invalid_argument("--steps and --until: give one of them");
+  if (o.steps) {
+    if (*o.steps < 1 || static_cast<std::size_t>(*o.steps) > phases.size())
+      throw std::invalid_argument("--steps " + std::to_string(*o.steps) + ": the ALA swarm has " +
+                                  std::to_string(phases.size()) + " phases (" + names + ")");
+    toRun = static_cast<std::size_t>(*o.steps);
+  }
+  if (!o.until.empty()) {
+    try {
+      toRun = phases.indexOf(o.until) + 1;
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--until " + o.until + ": " + e.what());
+    }
+  }
+  if (!o.colorBy.empty()) {  // no agents yet: cheap; throws for a bad variable, naming the good ones
+    try {
+      (void)framework::agentsPly(swarm.simulation(), "Agent", "", o.colorBy);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--color-by: ") + e.what());
+    }
+  }
+
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(o.snapshots, ec);
+  if (!fs::is_directory(o.snapshots))
+    throw std::runtime_error("--snapshots '" + o.snapshots + "': cannot create the directory" +
+                             (ec ? ": " + ec.message() : ""));
+  const fs::path dir(o.snapshots);
+  std::string table;
+  nlohmann::json steps = nlohmann::json::array();
+  for (std::size_t k = 0; k < toRun; ++k) {
+    const std::string phase = phases.next();
+    swarm.stepPhase();
+    const int step = static_cast<int>(k) + 1;
+    PhaseReport r = reducePhase(swarm, step, phase, phases.seconds(k));
+    const std::string stem = (dir / (twoDigits(step) + "-" + phase)).string();
+    const framework::Simulation& sim = swarm.simulation();
+    if (ply) {
+      framework::writeAgentsPly(sim, "Agent", stem + ".agents.ply", "", o.colorBy);
+      framework::writeSensorsPly(sim, "Agent", stem + ".sensors.ply");
+      framework::writeAgentsPly(sim, "Agent", stem + ".network.ply", "proximity", o.colorBy);
+      framework::writeAgentsPly(sim, "Agent", stem + ".light_path.ply", "light_path", o.colorBy);
+      for (const char* s : {".agents.ply", ".sensors.ply", ".network.ply", ".light_path.ply"})
+        r.files.push_back(stem + s);
+    }
+    if (json) {
+      framework::writeSnapshotJson(sim, stem + ".json");
+      r.files.push_back(stem + ".json");
+    }
+    if (csv) {
+      if (table.empty()) table = csvHeader(r);
+      table += csvRow(r);
+      framework::writeTextFile((dir / "steps.csv").string(), table);  // rewritten: whole after each phase
+    }
+    nlohmann::json perKind = nlohmann::json::object();
+    for (std::size_t i = 0; i < r.kinds.size(); ++i) perKind[r.kinds[i]] = r.sensorsPerKind[i];
+    steps.push_back({{"step", step},
+                     {"phase", phase},
+                     {"agents", r.agents},
+                     {"sensors", r.sensors},
+                     {"sensors_per_kind", perKind},
+                     {"network_edges", r.networkEdges},
+                     {"light_path_edges", r.lightPathEdges},
+                     {"seconds", r.seconds},
+                     {"files", r.files}});
+  }
+  nlohmann::json out = {{"scene", scenePath},       {"agents_cast", so.agents}, {"seed", so.seed},
+                        {"phases", phases.names()}, {"snapshots", o.snapshots}, {"steps", steps}};
+  if (csv) out["csv"] = (dir / "steps.csv").string();
+  return out;
+}
+
+}  // namespace lighting
