@@ -101,11 +101,15 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
   Rgb E(0.0f);
   if (cache_) {
     LookupCounts& lc = lookups_.local();
+    // The per-pixel AOV (render/aov.h): in this mode "recomputed, far" means that no cache
+    // record covers the point.
     if (cache_->interpolate(hit.p, n, E)) {
       ++lc.interpolated;
+      counts.record(IndirectDecision::Interpolated);
     } else {
       E = gather_->gather(hit, n, sampler, counts).irradiance;
       ++lc.uncached;
+      counts.record(IndirectDecision::RecomputedSensorsFar);
     }
   } else {
     E = irradiance_->indirect(hit.p, n, sampler, counts);

@@ -2,6 +2,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,10 +18,13 @@ namespace lighting {
 
 namespace {
 // Straight to `path`: the callers stage it (StagedOutputs) or write one of their temporaries.
-void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data) {
+void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data,
+                   const std::vector<std::string>& channelNames = {}) {
   auto out = OIIO::ImageOutput::create(path);  // format chosen by the extension
   if (!out) throw std::runtime_error("cannot write '" + path + "': " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 3, type);
+  const int channels = channelNames.empty() ? 3 : static_cast<int>(channelNames.size());
+  OIIO::ImageSpec spec(width, height, channels, type);
+  if (!channelNames.empty()) spec.channelnames = channelNames;
   // OpenEXR's writer stamps the current time unless told a DateTime; a fixed one keeps the
   // file a pure function of the pixels (same seed, same bytes, whenever it is written).
   spec.attribute("DateTime", "1970:01:01 00:00:00");
@@ -27,11 +32,12 @@ void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDes
   if (!ok) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
 }
 
+}  // namespace
+
 float srgbEncode(float linear) {
   linear = std::clamp(linear, 0.0f, 1.0f);
   return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
-}  // namespace
 
 std::string replaceExtension(const std::string& path, const std::string& extension) {
   return std::filesystem::path(path).replace_extension(extension).string();
@@ -70,6 +76,30 @@ void writeImage(const std::string& path, const Image& image) {
 void writePngSrgb(const std::string& path, const Image& image) {
   StagedOutputs out({path});
   writePngSrgbTo(out.temporary(0), image);
+  out.commit();
+}
+
+void writeExrChannels(const std::string& path, int width, int height, const std::vector<std::string>& names,
+                      const std::vector<float>& data) {
+  if (names.empty() || data.size() != static_cast<std::size_t>(width) * height * names.size())
+    throw std::invalid_argument("writeExrChannels '" + path + "': " + std::to_string(data.size()) +
+                                " values for " + std::to_string(names.size()) + " channels of " +
+                                std::to_string(width) + "x" + std::to_string(height));
+  StagedOutputs out({path});
+  writeWithOiio(out.temporary(0), width, height, OIIO::TypeDesc::FLOAT, data.data(), names);
+  out.commit();
+}
+
+void writeColourPng(const std::string& path, int width, int height,
+                    const std::vector<std::array<float, 3>>& rgb) {
+  if (rgb.size() != static_cast<std::size_t>(width) * height)
+    throw std::invalid_argument("writeColourPng '" + path + "': wrong pixel count");
+  std::vector<std::uint8_t> bytes(rgb.size() * 3);
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      bytes[3 * i + c] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(rgb[i][c], 0.0f, 1.0f)));
+  StagedOutputs out({path});
+  writeWithOiio(out.temporary(0), width, height, OIIO::TypeDesc::UINT8, bytes.data());
   out.commit();
 }
 

@@ -27,6 +27,7 @@ struct RenderResult {
   nlohmann::json stats;
   RayCounts rays;
   bool partial = false;  // stopped by RenderOptions::stop before every tile was done
+  std::vector<AovLayer> aovs;  // the layers RenderOptions::aovs asked for (aov.h)
 };
 
 class Integrator {

@@ -13,6 +13,7 @@
 
 #include "lighting/core/sampler.h"
 #include "lighting/film/image.h"
+#include "lighting/render/aov.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -29,19 +30,39 @@ struct RenderOptions {
   // When set (a SIGINT, see lighting/film/staged_outputs.h), the workers stop at the next tile
   // boundary: the tiles done keep all their samples, the others stay black.
   const std::atomic<bool>* stop = nullptr;
+  AovSelection aovs;      // extra per-pixel layers (aov.h); none by default
 };
 
-// Per-thread counters, summed after the pixel loop.
+// Why an integrator's indirect-irradiance oracle (ALA) answered as it did at one point.
+enum class IndirectDecision { Interpolated, RecomputedFewSensors, RecomputedSensorsFar };
+
+// Per-thread counters, summed after the pixel loop. With AOVs on, the driver also keeps one per
+// sample, so the decisions recorded here become per-pixel layers (aov.h): the estimators'
+// own record, taken where they decide, not a re-implementation.
 struct RayCounts {
   std::uint64_t camera = 0, shadow = 0, indirect = 0;
   std::uint64_t shadowSkipped = 0;  // shadow rays an oracle answered without tracing
   std::uint64_t nonfiniteSamples = 0;
+  // The oracle's answers among shadowSkipped (estimateDirect records them).
+  std::uint64_t shadowVisible = 0, shadowOccluded = 0;
+  // Indirect-irradiance decisions, recorded by the integrator at its decision point.
+  std::uint64_t indirectInterpolated = 0, indirectRecomputedFew = 0, indirectRecomputedFar = 0;
+  void record(IndirectDecision d) {
+    ++(d == IndirectDecision::Interpolated           ? indirectInterpolated
+       : d == IndirectDecision::RecomputedFewSensors ? indirectRecomputedFew
+                                                     : indirectRecomputedFar);
+  }
   void add(const RayCounts& o) {
     camera += o.camera;
     shadow += o.shadow;
     indirect += o.indirect;
     shadowSkipped += o.shadowSkipped;
     nonfiniteSamples += o.nonfiniteSamples;
+    shadowVisible += o.shadowVisible;
+    shadowOccluded += o.shadowOccluded;
+    indirectInterpolated += o.indirectInterpolated;
+    indirectRecomputedFew += o.indirectRecomputedFew;
+    indirectRecomputedFar += o.indirectRecomputedFar;
   }
   std::uint64_t total() const { return camera + shadow + indirect; }
 };
@@ -79,6 +100,8 @@ class TileDriver {
   // Tiles of the image, and tiles that addSamples skipped because options.stop was set.
   int tileCount() const;
   int tilesSkipped() const { return tilesSkipped_; }
+  // The AOV layers asked for in the options, after `samples` samples per pixel (empty if none).
+  std::vector<AovLayer> aovLayers(int samples) const;
 
  private:
   void executeImpl(const std::function<void()>& f);
@@ -89,6 +112,7 @@ class TileDriver {
   std::unique_ptr<Arena> arena_;
   std::vector<double> sums_;  // 3 per pixel, row-major
   int tilesSkipped_ = 0;
+  std::unique_ptr<AovFilm> aovs_;
 };
 
 }  // namespace lighting
