@@ -78,6 +78,17 @@ void checkFiles(const std::vector<FileRole>& files) {
   }
 }
 
+// For the single-file outputs of compare --diff, show and ludd (render stages its outputs).
+void ensureParentDirectory(const std::string& path, const char* what) {
+  std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec || !std::filesystem::is_directory(parent))
+    throw std::runtime_error(std::string(what) + " '" + path + "': cannot create directory '" +
+                             parent.string() + "'" + (ec ? ": " + ec.message() : ""));
+}
+
 int runRender(const RenderArgs& a) {
   if (std::filesystem::path(a.output).extension() != ".exr")
     throw std::runtime_error("--output '" + a.output + "': expected a path ending in .exr");

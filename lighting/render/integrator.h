@@ -26,7 +26,7 @@ struct RenderResult {
   Image image;
   nlohmann::json stats;
   RayCounts rays;
-  bool partial = false;  // stopped by RenderOptions::stop before every tile was done
+  bool partial = false;        // stopped by RenderOptions::stop before every tile was done
   std::vector<AovLayer> aovs;  // the layers RenderOptions::aovs asked for (aov.h)
 };
 

@@ -30,7 +30,7 @@ struct RenderOptions {
   // When set (a SIGINT, see lighting/film/staged_outputs.h), the workers stop at the next tile
   // boundary: the tiles done keep all their samples, the others stay black.
   const std::atomic<bool>* stop = nullptr;
-  AovSelection aovs;      // extra per-pixel layers (aov.h); none by default
+  AovSelection aovs;  // extra per-pixel layers (aov.h); none by default
 };
 
 // Why an integrator's indirect-irradiance oracle (ALA) answered as it did at one point.

@@ -167,6 +167,9 @@ TEST(CliReliability, SecondSignalExitsAtOnceAndLeavesNoTemporary) {
   auto dir = testutil::tempDir("second-signal");
   pid_t pid = startLongRender(dir, (dir / "out" / "x.exr").string(), (dir / "s.json").string());
   ASSERT_GT(pid, 0);
+  // Once the workers are inside their first tiles (before, the first signal finds no tile
+  // begun and the run ends before the second one arrives).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(pid, SIGINT);
   // Apart, so that they are two signals (a pending one absorbs the next); the workers are
   // still finishing their tiles (a 16x16 tile at 4096 spp takes far longer than this).
