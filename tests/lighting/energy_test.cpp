@@ -33,11 +33,12 @@ TEST(Energy, CornellBoxMeanAgainstTheShippedReference) {
   EXPECT_LT(std::fabs(la), 0.02);
 }
 
-// Measured (64x64, 4 spp, shared machine): two rooms (lit view) pm +0.5%, ala -3.2%; doorway
-// pm -4.5%, ala -21.0%. ALA's loss in closed rooms is open (docs/ala.md): the bounds below
-// catch a regression, they do not meet the 2%.
+// Measured (64x64, 4 spp): two rooms (lit view) pm +0.5%, ala -0.5%; doorway pm -4.5%, ala
+// -16.5% (it was -21% before the agents were reflected and the sensors fed the final gather).
+// The doorway's loss is open (docs/ala.md): its bounds catch a regression, they do not meet the
+// issue's 2%.
 TEST(Energy, TestScenesMeanAgainstThePathTracer) {
-  const Case cases[] = {{"leak-two-rooms.json", 0.02, 0.05}, {"leak-doorway.json", 0.06, 0.25}};
+  const Case cases[] = {{"leak-two-rooms.json", 0.02, 0.05}, {"leak-doorway.json", 0.06, 0.20}};
   for (const Case& c : cases) {
     auto scene = lighting::loadScene(testutil::sourcePath(std::string("tests/lighting/data/") + c.name));
     if (std::string(c.name) == "leak-two-rooms.json")  // the lit room
