@@ -10,23 +10,8 @@
 
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  std::string cmd = std::string(ALA_BINARY_DIR) + "/ala " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using testutil::CommandResult;
+CommandResult run(const std::string& args) { return testutil::runAla(args); }
 
 std::string cornell() { return testutil::sourcePath("scenes/cornell-box.json"); }
 
