@@ -100,7 +100,7 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
   if (!indirect_) return L;
   Rgb E(0.0f);
   if (cache_) {
-    LookupCounts& lc = lookups_.local();
+    CacheLookups& lc = lookups_.local();
     // The per-pixel AOV (render/aov.h): in this mode "recomputed, far" means that no cache
     // record covers the point.
     if (cache_->interpolate(hit.p, n, E)) {
@@ -141,20 +141,10 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
   OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{};
   OracleAnswers i = irradiance_->answers();
   if (cache_) {
-    LookupCounts lc;
-    lookups_.combine_each([&](const LookupCounts& c) {
-      lc.interpolated += c.interpolated;
-      lc.uncached += c.uncached;
-    });
+    const CacheLookups lc = CacheLookups::total(lookups_);
     i.interpolated = lc.interpolated;
     i.recomputed = lc.uncached;
-    stats["irradiance_cache"] = {{"records_computed", cache_->buildStats().records},
-                                 {"candidates", cache_->buildStats().candidates},
-                                 {"levels", cache_->buildStats().levels},
-                                 {"gather_rays", cache_->buildStats().gatherRays},
-                                 {"lookups_interpolated", lc.interpolated},
-                                 {"lookups_uncached", lc.uncached},
-                                 {"record_bytes", sizeof(CacheRecord)}};
+    stats["irradiance_cache"] = cacheStatistics(cache_.get(), lc);
     stats["memory"]["irradiance_cache_bytes"] = cache_->bytes();
     stats["time"]["cache_s"] = cacheSeconds_;
   }

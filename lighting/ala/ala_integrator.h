@@ -50,10 +50,7 @@ class AlaIntegrator : public TileIntegrator {
   std::unique_ptr<AlaIrradianceOracle> irradiance_;
   std::unique_ptr<FinalGather> gather_;     // "cache" mode
   std::unique_ptr<IrradianceCache> cache_;  // "cache" mode
-  struct LookupCounts {
-    std::uint64_t interpolated = 0, uncached = 0;
-  };
-  mutable tbb::enumerable_thread_specific<LookupCounts> lookups_;
+  mutable tbb::enumerable_thread_specific<CacheLookups> lookups_;
   std::unique_ptr<PhotonMaps> caustic_;
   double causticSeconds_ = 0, refineSeconds_ = 0, cacheSeconds_ = 0;
   std::uint64_t causticEmitted_ = 0;

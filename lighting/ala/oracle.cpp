@@ -268,35 +268,49 @@ float AlaIrradianceOracle::searchRadius2() const {
   return free_.empty() || !(probeRadius_ > 0) ? kInfinity : maxReach_ * maxReach_;
 }
 
-bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const {
-  if (index_.size() == 0) return false;
+// Inverse-distance blend of the closest `k` sensors that serve (p, n), reading `value(s)`.
+// Sensors of the query's surface only: facing its way and within the disc of same_surface.h
+// (radius: the farthest of the nearest sensors), so neither a sensor behind the tangent plane
+// nor one on a table top above a floor serves; and only sensors whose free disc reaches the
+// query (a coplanar sensor beyond a wall standing on this floor would pass the other tests).
+// Sensors near an edge still serve the points they see, so the light near edges is not lost
+// to refusals.
+template <typename Value>
+AlaIrradianceOracle::Blend AlaIrradianceOracle::blend(const Vec3& p, const Vec3& n, int k,
+                                                      Value&& value) const {
+  Blend b;
+  if (index_.size() == 0) return b;
   thread_local std::vector<Neighbour> near;
-  index_.knn(p, settings_.irradianceLookup, searchRadius2(), near);
-  Rgb sum(0.0f);
-  double weights = 0, distances = 0;
-  int used = 0;
+  index_.knn(p, k, searchRadius2(), near);
+  if (near.empty()) return b;
   const float floor = kInterpolationDistanceFloor * scene_.radius();
-  // Sensors of the query's surface only: facing its way and within the disc of
-  // same_surface.h (radius: the farthest of the nearest sensors), so neither a sensor behind
-  // the tangent plane nor one on a table top above a floor serves; and only sensors whose free
-  // disc reaches the query (a coplanar sensor beyond a wall standing on this floor would pass
-  // the other tests). Sensors near an edge still serve the points they see, so the indirect
-  // light near edges is not lost to refusals.
-  if (near.empty()) return false;
   const SurfaceQuery q =
       surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
+  Rgb sum(0.0f);
+  double weights = 0, distances = 0;
   for (const auto& nb : near) {
     if (!serves(q, p, nb.index, nb.distance2)) continue;
-    float d = std::sqrt(nb.distance2);
-    float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
-    sum += indirect_[nb.index] * w;
+    const float d = std::sqrt(nb.distance2);
+    const float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
+    sum += value(nb.index) * w;
     weights += w;
     distances += d;
-    ++used;
+    ++b.used;
   }
-  if (used < settings_.irradianceMinSensors || !(weights > 0)) return false;
-  out = sum / static_cast<float>(weights);
-  meanDistance = static_cast<float>(distances / used);
+  if (!(weights > 0)) {
+    b.used = 0;
+    return b;
+  }
+  b.value = sum / static_cast<float>(weights);
+  b.meanDistance = static_cast<float>(distances / b.used);
+  return b;
+}
+
+bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, float& meanDistance) const {
+  const Blend b = blend(p, n, settings_.irradianceLookup, [&](std::uint32_t s) { return indirect_[s]; });
+  if (b.used == 0 || b.used < settings_.irradianceMinSensors) return false;
+  out = b.value;
+  meanDistance = b.meanDistance;
   return true;
 }
 
@@ -307,31 +321,22 @@ bool AlaIrradianceOracle::serves(const SurfaceQuery& q, const Vec3& p, std::uint
 }
 
 bool AlaIrradianceOracle::total(const Vec3& p, const Vec3& n, Rgb& out) const {
-  if (index_.size() == 0) return false;
-  thread_local std::vector<Neighbour> near;
-  index_.knn(p, settings_.sourceLookup, searchRadius2(), near);
-  if (near.empty()) return false;
-  const float floor = kInterpolationDistanceFloor * scene_.radius();
-  const SurfaceQuery q =
-      surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
-  Rgb sum(0.0f);
-  double weights = 0;
-  for (const auto& nb : near) {
-    if (!serves(q, p, nb.index, nb.distance2)) continue;
-    float w = 1.0f / std::max(std::sqrt(nb.distance2), floor);
-    sum += (direct_[nb.index] + indirect_[nb.index]) * w;
-    weights += w;
-  }
-  if (!(weights > 0)) return false;
-  out = sum / static_cast<float>(weights);
+  const Blend b =
+      blend(p, n, settings_.sourceLookup, [&](std::uint32_t s) { return direct_[s] + indirect_[s]; });
+  if (b.used == 0) return false;
+  out = b.value;
   return true;
 }
 
-Rgb AlaIrradianceOracle::irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
+Rgb AlaIrradianceOracle::totalOrDirect(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const {
   Rgb E(0.0f);
-  if (total(p, n, E)) return E;
+  if (total(at.p, at.n, E)) return E;
+  return directIrradiance(scene_, at, 1, sampler, rays);
+}
+
+Rgb AlaIrradianceOracle::irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
   std::uint64_t rays = 0;
-  E = directIrradiance(scene_, SensorSite{p, n}, 1, sampler, &rays);
+  const Rgb E = totalOrDirect(SensorSite{p, n}, sampler, &rays);
   counts.indirect += rays;
   return E;
 }
@@ -340,11 +345,8 @@ Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, Sampler&
                                 std::uint64_t* rayCount) const {
   // The sensors' gather (sensors.h), whose hits read the sensors' total irradiance where they
   // land (or one light sample where no sensor serves): one more bounce.
-  return cosineGather(scene_, {p, n}, rays, rng, rayCount, [&](const SensorSite& at, Sampler& r) {
-    Rgb E(0.0f);
-    if (total(at.p, at.n, E)) return E;
-    return directIrradiance(scene_, at, 1, r, rayCount);
-  });
+  return cosineGather(scene_, {p, n}, rays, rng, rayCount,
+                      [&](const SensorSite& at, Sampler& r) { return totalOrDirect(at, r, rayCount); });
 }
 
 Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {

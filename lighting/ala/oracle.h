@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "framework/graph/spatial_index.h"
+#include "lighting/ala/sensors.h"
 #include "lighting/ala/swarm.h"
 #include "lighting/photon/final_gather.h"
 #include "lighting/photon/point_kd_tree.h"
@@ -127,6 +128,15 @@ class AlaIrradianceOracle : public GatherSource {
   bool total(const Vec3& p, const Vec3& n, Rgb& out) const;
 
  private:
+  struct Blend {
+    Rgb value{0.0f};
+    int used = 0;  // sensors that served
+    float meanDistance = 0;
+  };
+  template <typename Value>
+  Blend blend(const Vec3& p, const Vec3& n, int k, Value&& value) const;
+  // total(), or one light sample where no sensor serves.
+  Rgb totalOrDirect(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const;
   // Does sensor `s` (at squared distance d2) serve the point p on the surface query q?
   bool serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const;
   // The bounces beyond the refinement passes, as the tail of a geometric series (oracle.cpp).

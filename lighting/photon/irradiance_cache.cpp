@@ -166,4 +166,15 @@ bool IrradianceCache::interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance)
   return true;
 }
 
+nlohmann::json cacheStatistics(const IrradianceCache* cache, const CacheLookups& lookups) {
+  const CacheBuildStats built = cache ? cache->buildStats() : CacheBuildStats();
+  return {{"records_computed", built.records},
+          {"candidates", built.candidates},
+          {"levels", built.levels},
+          {"gather_rays", built.gatherRays},
+          {"lookups_interpolated", lookups.interpolated},
+          {"lookups_uncached", lookups.uncached},
+          {"record_bytes", sizeof(CacheRecord)}};
+}
+
 }  // namespace lighting

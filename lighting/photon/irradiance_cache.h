@@ -6,6 +6,9 @@
 // parallel, appended in pixel order). The pixel loop then only reads the cache. Which records
 // exist depends on the seed and the scene, never on the threads.
 
+#include <tbb/enumerable_thread_specific.h>
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +29,20 @@ struct CacheRecord {
 struct CacheBuildStats {
   std::uint64_t records = 0, candidates = 0, gatherRays = 0;
   int levels = 0;
+};
+
+// The pixel loop's use of a cache, per thread: points it interpolated, points no record covered
+// (gathered there instead). Summed with total().
+struct CacheLookups {
+  std::uint64_t interpolated = 0, uncached = 0;
+  static CacheLookups total(tbb::enumerable_thread_specific<CacheLookups>& perThread) {
+    CacheLookups sum;
+    perThread.combine_each([&](const CacheLookups& c) {
+      sum.interpolated += c.interpolated;
+      sum.uncached += c.uncached;
+    });
+    return sum;
+  }
 };
 
 class IrradianceCache {
@@ -53,5 +70,9 @@ class IrradianceCache {
   float maxRadius_ = 0;
   CacheBuildStats stats_;
 };
+
+// The statistics' "irradiance_cache" object (the same keys for every integrator that has a
+// cache; zeros for the build when `cache` is null).
+nlohmann::json cacheStatistics(const IrradianceCache* cache, const CacheLookups& lookups);
 
 }  // namespace lighting

@@ -123,7 +123,7 @@ Rgb PhotonMapper::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCo
 
   if (plan_.indirect) {
     Rgb E(0.0f);
-    LookupCounts& lc = lookups_.local();
+    CacheLookups& lc = lookups_.local();
     if (cache_ && cache_->interpolate(hit.p, n, E)) {
       ++lc.interpolated;
     } else {
@@ -149,19 +149,7 @@ void PhotonMapper::report(nlohmann::json& stats) const {
   stats["time"]["cast_s"] = castSeconds_;
   stats["time"]["maps_s"] = mapSeconds_;
   stats["time"]["cache_s"] = cacheSeconds_;
-  LookupCounts lc;
-  lookups_.combine_each([&](const LookupCounts& c) {
-    lc.interpolated += c.interpolated;
-    lc.uncached += c.uncached;
-  });
-  nlohmann::json ic = {{"records_computed", cache_ ? cache_->buildStats().records : 0},
-                       {"candidates", cache_ ? cache_->buildStats().candidates : 0},
-                       {"levels", cache_ ? cache_->buildStats().levels : 0},
-                       {"gather_rays", cache_ ? cache_->buildStats().gatherRays : 0},
-                       {"lookups_interpolated", lc.interpolated},
-                       {"lookups_uncached", lc.uncached},
-                       {"record_bytes", sizeof(CacheRecord)}};
-  stats["irradiance_cache"] = ic;
+  stats["irradiance_cache"] = cacheStatistics(cache_.get(), CacheLookups::total(lookups_));
   if (cache_) stats["memory"]["irradiance_cache_bytes"] = cache_->bytes();
   if (plan_.indirect && !cache_) addSkipped(stats, "irradiance_cache", "disabled by the settings");
   std::uint64_t traced = stats["rays"]["shadow"].get<std::uint64_t>();

@@ -37,9 +37,6 @@ class PhotonMapper : public TileIntegrator {
   void report(nlohmann::json& stats) const override;
 
  private:
-  struct LookupCounts {
-    std::uint64_t interpolated = 0, uncached = 0;
-  };
   // Which stages this scene needs (the skip rules); reasons for the ones it does not.
   struct Plan {
     bool caustics = true, indirect = true, shadowPhotons = true;
@@ -56,7 +53,7 @@ class PhotonMapper : public TileIntegrator {
   std::unique_ptr<ShadowPhotonOracle> oracle_;
   double castSeconds_ = 0, mapSeconds_ = 0, cacheSeconds_ = 0;
   std::uint64_t emitted_ = 0, photonRays_ = 0;
-  mutable tbb::enumerable_thread_specific<LookupCounts> lookups_;
+  mutable tbb::enumerable_thread_specific<CacheLookups> lookups_;
 };
 
 }  // namespace lighting
