@@ -44,12 +44,14 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   swarm_->build(scene, so);
   shadow_.reset();
   if (settings_.shadowOracle)
-    shadow_ = std::make_unique<AlaShadowOracle>(scene, *swarm_, settings_.oracle);
+    shadow_ = std::make_unique<AlaShadowOracle>(scene, *swarm_, settings_.oracleSettings());
   else
     skipped_.emplace_back("shadow_oracle", "disabled by the settings");
   auto tr = std::chrono::steady_clock::now();
-  irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracle);
+  irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings());
   refineSeconds_ = secondsSince(tr);
+  summariseSwarm();
+  if (!settings_.keepSwarm) swarm_->release();  // the oracles hold what rendering reads
   gather_.reset();
   cache_.reset();
   cacheSeconds_ = 0;
@@ -118,8 +120,8 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
   return L;
 }
 
-void AlaIntegrator::report(nlohmann::json& stats) const {
-  for (const auto& [stage, reason] : skipped_) addSkipped(stats, stage, reason);
+// The swarm's figures for the stats, read while its simulation is there.
+void AlaIntegrator::summariseSwarm() {
   const framework::AgentPopulation& pop = swarm_->agents();
   const framework::SensorStore& sensors = pop.sensors();
   nlohmann::json perKind = nlohmann::json::object();
@@ -127,17 +129,26 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
   std::vector<std::uint64_t> counts(kinds.size(), 0);
   for (std::uint16_t k : sensors.kinds()) ++counts[k];
   for (std::size_t k = 0; k < kinds.size(); ++k) perKind[kinds[k].name] = counts[k];
-  const framework::MessageGraph& proximity = swarm_->simulation().graph("proximity");
-  const framework::MessageGraph& paths = swarm_->simulation().graph("light_path");
-  stats["ala"] = {{"agents_cast", swarm_->cast().cast},
-                  {"agents", pop.size()},
-                  {"cast_rays", swarm_->cast().rays},
-                  {"sensors", sensors.size()},
-                  {"sensors_per_kind", perKind},
-                  {"network_edges", proximity.edgeCount()},
-                  {"light_path_edges", paths.edgeCount()},
-                  {"irradiance_median_distance", irradiance_->medianDistance()},
-                  {"caustic_photons_emitted", causticEmitted_}};
+  const framework::Simulation& sim = swarm_->simulation();
+  const framework::MessageGraph& proximity = sim.graph("proximity");
+  const framework::MessageGraph& paths = sim.graph("light_path");
+  swarmFigures_ = {{"agents_cast", swarm_->cast().cast},
+                   {"agents", pop.size()},
+                   {"cast_rays", swarm_->cast().rays},
+                   {"sensors", sensors.size()},
+                   {"sensors_per_kind", perKind},
+                   {"network_edges", proximity.edgeCount()},
+                   {"light_path_edges", paths.edgeCount()}};
+  swarmBuiltBytes_ = pop.variableBytes() + sensors.bytes() + proximity.bytes() + paths.bytes() +
+                     sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes();
+}
+
+void AlaIntegrator::report(nlohmann::json& stats) const {
+  for (const auto& [stage, reason] : skipped_) addSkipped(stats, stage, reason);
+  stats["ala"] = swarmFigures_;
+  stats["ala"]["irradiance_median_distance"] = irradiance_->medianDistance();
+  stats["ala"]["caustic_photons_emitted"] = causticEmitted_;
+  stats["ala"]["swarm_kept"] = !swarm_->released();
   OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{};
   OracleAnswers i = irradiance_->answers();
   if (cache_) {
@@ -157,14 +168,19 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
         {"answered_share", asked > 0 ? static_cast<double>(s.visible + s.occluded) / asked : 0.0}}},
       {"irradiance",
        {{"mode", settings_.irradianceMode}, {"recomputed", i.recomputed}, {"interpolated", i.interpolated}}}};
-  // Counted by the containers themselves (capacities): the framework's stores and graphs, the
-  // agents' kd-tree and the oracles' own tables.
-  const framework::Simulation& sim = swarm_->simulation();
-  stats["memory"]["ala_agents_bytes"] =
-      pop.variableBytes() + swarm_->agentIndex()->bytes() + (shadow_ ? shadow_->bytes() : 0);
-  stats["memory"]["ala_sensors_bytes"] = sensors.bytes() + irradiance_->bytes();
-  stats["memory"]["ala_network_bytes"] = proximity.bytes() + paths.bytes() +
-                                         sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes();
+  const TransportStats& t = irradiance_->transport();
+  stats["oracle"]["irradiance"]["transport"] = {{"method", t.method},     {"rays", t.rays},
+                                                {"links", t.links},       {"unserved", t.unserved}, {"steps", t.steps},
+                                                {"change", t.change},     {"tail_share", t.tailShare}};
+  // Counted by the containers themselves (capacities): what the pixel loop reads, the oracles'
+  // own tables (the agents' kd-tree, the voters and their network; the irradiance sensors and
+  // their index), and the framework's simulation only when it is kept (keep_swarm). What the
+  // simulation held before it was freed is `ala_swarm_built` (not in total_bytes).
+  stats["memory"]["ala_agents_bytes"] = swarm_->agentIndex()->bytes() + (shadow_ ? shadow_->bytes() : 0);
+  stats["memory"]["ala_sensors_bytes"] = irradiance_->bytes();
+  stats["memory"]["ala_network_bytes"] = shadow_ ? shadow_->networkBytes() : 0;
+  if (!swarm_->released()) stats["memory"]["ala_swarm_bytes"] = swarmBuiltBytes_;
+  stats["memory"]["ala_swarm_built"] = swarmBuiltBytes_;
   if (caustics_) stats["memory"]["caustic_map_bytes"] = caustic_->caustic().bytes();
   stats["time"]["cast_s"] = swarm_->castSeconds();
   stats["time"]["network_s"] = swarm_->networkSeconds();

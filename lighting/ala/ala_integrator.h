@@ -31,6 +31,7 @@ class AlaIntegrator : public TileIntegrator {
   std::string name() const override { return "ala"; }
   nlohmann::json settings() const override { return settings_.toJson(); }
 
+  // After rendering, the swarm's simulation is there only with the `keep_swarm` setting.
   const AlaSwarm& swarm() const { return *swarm_; }
   const AlaShadowOracle* shadowOracle() const { return shadow_.get(); }
   const AlaIrradianceOracle* irradianceOracle() const { return irradiance_.get(); }
@@ -54,6 +55,10 @@ class AlaIntegrator : public TileIntegrator {
   std::unique_ptr<PhotonMaps> caustic_;
   double causticSeconds_ = 0, refineSeconds_ = 0, cacheSeconds_ = 0;
   std::uint64_t causticEmitted_ = 0;
+  // The swarm's figures and its framework containers' bytes, read before it is released.
+  nlohmann::json swarmFigures_;
+  std::uint64_t swarmBuiltBytes_ = 0;
+  void summariseSwarm();
 };
 
 }  // namespace lighting

@@ -18,6 +18,7 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("max_bounces", s.maxBounces, 0, 64);
   v.integer("direct_samples", s.directSamples, 1, 1024);
   v.flag("shadow_oracle", s.shadowOracle);
+  v.flag("keep_swarm", s.keepSwarm);
   auto& o = s.oracle;
   v.number("shadow_radius", o.shadowRadius, 1e-6, 1.0);
   v.integer("shadow_min_agents", o.shadowMinAgents, 1, 1024);
@@ -30,6 +31,10 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("refine_passes", o.refinePasses, 0, 64);
   v.integer("refine_rays", o.refineRays, 1, 65536);
   v.integer("source_lookup", o.sourceLookup, 1, 1024);
+  v.text("refinement", s.refinement);
+  v.integer("transport_rays", o.transportRays, 1, 65536);
+  v.integer("transport_steps", o.transportSteps, 1, 100000);
+  v.number("transport_tolerance", o.transportTolerance, 0.0, 1.0);
   v.text("irradiance", s.irradianceMode);
   visitGatherCacheFields(s.gather, v);
 }
@@ -42,6 +47,8 @@ AlaSettings AlaSettings::fromJson(const framework::json::Node& object) {
   visitFields(s, SettingsReader{object});
   if (s.irradianceMode != "cache" && s.irradianceMode != "sensors")
     object.at("irradiance").fail("expected \"cache\" or \"sensors\", got \"" + s.irradianceMode + "\"");
+  if (s.refinement != "solve" && s.refinement != "passes")
+    object.at("refinement").fail("expected \"solve\" or \"passes\", got \"" + s.refinement + "\"");
   try {
     s.gather.validate("ala settings");
   } catch (const std::invalid_argument& e) {

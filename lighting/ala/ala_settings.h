@@ -20,18 +20,35 @@ class Node;
 
 namespace lighting {
 
+// Agent rays cast from the lights by default: the paper's 50,000.
+inline constexpr std::int64_t kDefaultAlaAgents = 50000;
+
 struct AlaSettings {
-  std::int64_t agents = 50000;        // agent rays cast from the lights (the paper's 50,000)
+  std::int64_t agents = kDefaultAlaAgents;  // agent rays cast from the lights
   std::int64_t photons = 200000;      // photons of the caustic map (scenes with mirrors or glass)
   std::string modelFile;              // empty: $ALA_MODEL_FILE if set, else the built-in model
   int maxCrossings = kMaxCrossings;   // surfaces one agent ray is followed through (casting.h)
   int maxBounces = kMaxAgentBounces;  // reflections of an agent, as a photon (casting.h; 0: none)
   int directSamples = 2;              // light samples per camera hit and per sample
   bool shadowOracle = true;           // off: trace every shadow ray (tests)
+  // Keep the framework's simulation (agents, sensor store, graphs, mailboxes) after the
+  // oracles are built. Off (default): it is freed before the pixel loop, since the oracles
+  // hold everything rendering reads; tools that read the agents afterwards turn it on.
+  bool keepSwarm = false;
   AlaOracleSettings oracle;
   // How the irradiance question is answered (oracle.h): "cache" (the sensors feed a final
   // gather and an irradiance cache) or "sensors" (the paper's rule: interpolate the sensors).
   std::string irradianceMode = "cache";
+  // How the sensors' indirect values are computed (AlaOracleSettings::solveTransport): "solve"
+  // (their light exchange solved over the links of one gather each) or "passes" (refinement
+  // passes and a geometric tail).
+  std::string refinement = "solve";
+  // The oracle's settings with `refinement` applied.
+  AlaOracleSettings oracleSettings() const {
+    AlaOracleSettings o = oracle;
+    o.solveTransport = refinement != "passes";
+    return o;
+  }
   // The final gather and the cache of the "cache" mode (keys as under render.pm). Without
   // photon-flux importance the extra rays would only favour the first strata, so ALA's
   // default spends its 192 rays on 8 x 24 strata instead.

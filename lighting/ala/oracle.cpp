@@ -19,6 +19,7 @@ constexpr float kInterpolationDistanceFloor = 1e-4f;
 // A sensor's free disc reaches at least twice the distance to this neighbour (probeSensors).
 constexpr int kSparseNeighbour = 3;
 
+
 // The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
 // function of the pixel sample.
 Sampler streamFrom(Sampler& sampler) {
@@ -166,8 +167,10 @@ OracleAnswers AlaShadowOracle::answers() const {
   return a;
 }
 
-std::size_t AlaShadowOracle::bytes() const {
-  return voters_.size() * sizeof(Voter) + (offsets_.size() + neighbours_.size()) * sizeof(std::uint32_t);
+std::size_t AlaShadowOracle::bytes() const { return voters_.capacity() * sizeof(Voter); }
+
+std::size_t AlaShadowOracle::networkBytes() const {
+  return (offsets_.capacity() + neighbours_.capacity()) * sizeof(std::uint32_t);
 }
 
 AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm,
@@ -182,11 +185,10 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   for (std::size_t i = 0; i < pop.size(); ++i) {
     for (std::uint32_t s = sensors.begin(i); s < sensors.end(i); ++s) {
       if (sensors.kinds()[s] != indirect.kind) continue;
-      positions_.push_back(fromFramework(sensors.positions()[s]));
+      points.push_back({fromFramework(sensors.positions()[s])});
       normals_.push_back(fromFramework(sensors.get(normal, s)));
       direct_.push_back(fromFramework(sensors.get(direct, s)));
       indirect_.push_back(fromFramework(sensors.get(indirect, s)));
-      points.push_back({positions_.back()});
     }
   }
   index_.build(std::move(points));
@@ -198,20 +200,123 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   median_ =
       g.edgeCount() > 0 ? static_cast<float>(settings_.irradianceMedianFactor * sum / g.edgeCount()) : 0.0f;
   probeSensors();
-  // Refinement passes (see AlaOracleSettings::refinePasses); sensor s of pass k draws from
-  // (seed, s, k), so the values do not depend on the threads.
   const std::uint64_t seed = swarm.simulation().seed();
+  if (settings_.solveTransport)
+    solveTransport(seed);
+  else
+    refineByPasses(seed);
+}
+
+// Refinement passes (AlaSettings::refinement "passes"); sensor s of pass k draws from
+// (seed, s, k), so the values do not depend on the threads.
+void AlaIrradianceOracle::refineByPasses(std::uint64_t seed) {
+  transport_ = TransportStats{};
+  transport_.method = "passes";
   std::vector<double> bounceTotals{totalLuminance(indirect_)};
   for (int pass = 0; pass < settings_.refinePasses; ++pass) {
     std::vector<Rgb> next(indirect_.size());
     tbb::parallel_for(std::size_t{0}, indirect_.size(), [&](std::size_t s) {
       Sampler rng(framework::CounterRng(seed, 0xA1AF, s, static_cast<std::uint64_t>(pass)));
-      next[s] = gather(positions_[s], normals_[s], settings_.refineRays, rng, nullptr);
+      next[s] = gather(position(s), normals_[s], settings_.refineRays, rng, nullptr);
     });
     indirect_ = std::move(next);
     bounceTotals.push_back(totalLuminance(indirect_));
   }
+  transport_.rays = static_cast<std::uint64_t>(settings_.refinePasses) * settings_.refineRays * indirect_.size();
+  transport_.steps = settings_.refinePasses;
+  const double before = totalLuminance(indirect_);
   addBounceTail(bounceTotals);
+  const double after = totalLuminance(indirect_);
+  transport_.tailShare = after > 0 ? (after - before) / after : 0.0;
+}
+
+// The sensors' light exchange, solved (AlaSettings::refinement "solve"). Sensor s casts
+// transportRays cosine-distributed rays once (through mirrors and glass, as every gather); a
+// ray that lands on a diffuse surface links s to the sensors serving the landing point, with
+// coefficient weight x albedo / rays x their blend weight; where no sensor serves, one light
+// sample there is a constant term of s. Then E_s = b_s + sum_j c_sj (direct_j + E_j) is
+// iterated (Jacobi: each step every sensor reads its links' totals of the previous step, in
+// parallel, so the values do not depend on the threads) until the summed change is below
+// transportTolerance of the summed indirect light. The iteration converges because every
+// row's coefficients sum to at most the albedo (blend weights are normalised). It is the
+// Neumann series of the sensors' transport, all its terms, at the cost of one gather per
+// sensor; the links are freed once it is solved.
+void AlaIrradianceOracle::solveTransport(std::uint64_t seed) {
+  transport_ = TransportStats{};
+  transport_.method = "solve";
+  const std::size_t N = indirect_.size();
+  const int R = settings_.transportRays;
+  struct Link {
+    std::uint32_t sensor;
+    Rgb coefficient;
+  };
+  std::vector<std::vector<Link>> rows(N);
+  std::vector<Rgb> constant(N, Rgb(0.0f));
+  std::vector<std::uint64_t> unservedCount(N, 0);
+  tbb::parallel_for(std::size_t{0}, N, [&](std::size_t s) {
+    Sampler rng(framework::CounterRng(seed, 0xA1B0, s, 0));
+    thread_local std::vector<Served> served;
+    std::vector<Link>& row = rows[s];
+    const Frame f(normals_[s]);
+    SurfaceHit from;
+    from.p = position(s);
+    from.ng = from.ns = normals_[s];
+    std::uint64_t unserved = 0;
+    for (int k = 0; k < R; ++k) {
+      const Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(rng.next2D())));
+      SurfaceHit hit;
+      Vec3 n;
+      Rgb weight;
+      if (!traceToDiffuse(scene_, scene_.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight))
+        continue;
+      Rgb factor = weight * scene_.materials[static_cast<std::size_t>(hit.material)].albedo / static_cast<float>(R);
+      SensorSite at{hit.p, n};
+      // Where no sensor serves, one light sample is a constant term and the ray goes on
+      // (totalOrContinue, below, does the same at render time).
+      for (int bounce = 0;; ++bounce) {
+        serving(at.p, at.n, settings_.sourceLookup, served, nullptr);
+        if (!served.empty()) {
+          for (const Served& v : served) row.push_back({v.sensor, factor * v.weight});
+          break;
+        }
+        ++unserved;
+        constant[s] += factor * sampleDirectIrradiance(scene_, at.p, at.n, 1, rng);
+        if (bounce == kUnservedBounces || !continueCosine(scene_, at.p, at.n, rng, nullptr, factor)) break;
+      }
+    }
+    unservedCount[s] = unserved;
+    // One link per sensor listened to.
+    std::sort(row.begin(), row.end(), [](const Link& a, const Link& b) { return a.sensor < b.sensor; });
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (out > 0 && row[out - 1].sensor == row[i].sensor)
+        row[out - 1].coefficient += row[i].coefficient;
+      else
+        row[out++] = row[i];
+    }
+    row.resize(out);
+    row.shrink_to_fit();
+  });
+  transport_.rays = static_cast<std::uint64_t>(R) * N;
+  for (const auto& row : rows) transport_.links += row.size();
+  for (std::uint64_t u : unservedCount) transport_.unserved += u;
+  std::vector<Rgb> next(N);
+  for (int step = 0; step < settings_.transportSteps; ++step) {
+    tbb::parallel_for(std::size_t{0}, N, [&](std::size_t s) {
+      Rgb E = constant[s];
+      for (const Link& l : rows[s]) E += l.coefficient * (direct_[l.sensor] + indirect_[l.sensor]);
+      next[s] = E;
+    });
+    double change = 0, total = 0;
+    for (std::size_t s = 0; s < N; ++s) {
+      change += std::fabs(luminance(next[s]) - luminance(indirect_[s]));
+      total += luminance(next[s]);
+    }
+    indirect_.swap(next);
+    transport_.steps = step + 1;
+    transport_.change = total > 0 ? change / total : 0.0;
+    if (!(transport_.change > settings_.transportTolerance)) break;
+  }
 }
 
 // Every irradiance sensor's free disc (same_surface.h) out to twice the median distance: an
@@ -220,19 +325,19 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
 // (kProbeDirections rays per sensor, no random numbers: thread-independent).
 void AlaIrradianceOracle::probeSensors() {
   probeRadius_ = 2.0f * median_;
-  free_.assign(positions_.size(), FreeDisc::open());
-  reach_.assign(positions_.size(), probeRadius_);
+  free_.assign(sensors(), FreeDisc::open());
+  reach_.assign(sensors(), probeRadius_);
   if (!(probeRadius_ > 0)) return;
   // Where sensors are sparse (a room that only reflected agents reach), twice the distance
   // to the kSparseNeighbour-th nearest sensor, so that a gather ray landing there still finds
   // a sensor that may serve it instead of returning direct light alone.
-  tbb::parallel_for(std::size_t{0}, positions_.size(), [&](std::size_t s) {
+  tbb::parallel_for(std::size_t{0}, sensors(), [&](std::size_t s) {
     thread_local std::vector<Neighbour> near;
-    index_.knn(positions_[s], kSparseNeighbour + 1, kInfinity, near);
+    index_.knn(position(s), kSparseNeighbour + 1, kInfinity, near);
     float r = probeRadius_;
     if (!near.empty()) r = std::max(r, 2.0f * std::sqrt(near.back().distance2));
     reach_[s] = r;
-    free_[s] = probeFreeDisc(scene_, positions_[s], normals_[s], r);
+    free_[s] = probeFreeDisc(scene_, position(s), normals_[s], r);
   });
   maxReach_ = probeRadius_;
   for (float r : reach_) maxReach_ = std::max(maxReach_, r);
@@ -275,34 +380,41 @@ float AlaIrradianceOracle::searchRadius2() const {
 // query (a coplanar sensor beyond a wall standing on this floor would pass the other tests).
 // Sensors near an edge still serve the points they see, so the light near edges is not lost
 // to refusals.
-template <typename Value>
-AlaIrradianceOracle::Blend AlaIrradianceOracle::blend(const Vec3& p, const Vec3& n, int k,
-                                                      Value&& value) const {
-  Blend b;
-  if (index_.size() == 0) return b;
+void AlaIrradianceOracle::serving(const Vec3& p, const Vec3& n, int k, std::vector<Served>& out,
+                                  float* meanDistance) const {
+  out.clear();
+  if (index_.size() == 0) return;
   thread_local std::vector<Neighbour> near;
   index_.knn(p, k, searchRadius2(), near);
-  if (near.empty()) return b;
+  if (near.empty()) return;
   const float floor = kInterpolationDistanceFloor * scene_.radius();
   const SurfaceQuery q =
       surfaceQuery(p, n, std::sqrt(near.back().distance2), settings_.irradianceNormalCos - 1e-6f);
-  Rgb sum(0.0f);
   double weights = 0, distances = 0;
   for (const auto& nb : near) {
     if (!serves(q, p, nb.index, nb.distance2)) continue;
     const float d = std::sqrt(nb.distance2);
     const float w = 1.0f / std::max(d, floor);  // inverse-distance weights, guarded
-    sum += value(nb.index) * w;
+    out.push_back({nb.index, w});
     weights += w;
     distances += d;
-    ++b.used;
   }
   if (!(weights > 0)) {
-    b.used = 0;
-    return b;
+    out.clear();
+    return;
   }
-  b.value = sum / static_cast<float>(weights);
-  b.meanDistance = static_cast<float>(distances / b.used);
+  for (Served& v : out) v.weight = static_cast<float>(v.weight / weights);
+  if (meanDistance) *meanDistance = static_cast<float>(distances / static_cast<double>(out.size()));
+}
+
+template <typename Value>
+AlaIrradianceOracle::Blend AlaIrradianceOracle::blend(const Vec3& p, const Vec3& n, int k,
+                                                      Value&& value) const {
+  Blend b;
+  thread_local std::vector<Served> served;
+  serving(p, n, k, served, &b.meanDistance);
+  for (const Served& v : served) b.value += value(v.sensor) * v.weight;
+  b.used = static_cast<int>(served.size());
   return b;
 }
 
@@ -315,9 +427,9 @@ bool AlaIrradianceOracle::interpolate(const Vec3& p, const Vec3& n, Rgb& out, fl
 }
 
 bool AlaIrradianceOracle::serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const {
-  if (!onSameSurface(q, positions_[s], normals_[s])) return false;
+  if (!onSameSurface(q, position(s), normals_[s])) return false;
   return free_.empty() ||
-         (d2 <= reach_[s] * reach_[s] && free_[s].allows(normals_[s], p - positions_[s], reach_[s]));
+         (d2 <= reach_[s] * reach_[s] && free_[s].allows(normals_[s], p - position(s), reach_[s]));
 }
 
 bool AlaIrradianceOracle::total(const Vec3& p, const Vec3& n, Rgb& out) const {
@@ -328,15 +440,17 @@ bool AlaIrradianceOracle::total(const Vec3& p, const Vec3& n, Rgb& out) const {
   return true;
 }
 
-Rgb AlaIrradianceOracle::totalOrDirect(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const {
-  Rgb E(0.0f);
-  if (total(at.p, at.n, E)) return E;
-  return directIrradiance(scene_, at, 1, sampler, rays);
+// The total irradiance at `at`: the sensors' where they serve; elsewhere one light sample plus
+// a cosine ray onwards (final_gather.h's unservedIrradiance), so a region no sensor reaches (a
+// room lit only through a doorway) still passes its indirect light on.
+Rgb AlaIrradianceOracle::totalOrContinue(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const {
+  return unservedIrradiance(scene_, at.p, at.n, sampler, rays,
+                            [&](const Vec3& p, const Vec3& n, Rgb& E) { return total(p, n, E); });
 }
 
 Rgb AlaIrradianceOracle::irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
   std::uint64_t rays = 0;
-  const Rgb E = totalOrDirect(SensorSite{p, n}, sampler, &rays);
+  const Rgb E = totalOrContinue(SensorSite{p, n}, sampler, &rays);
   counts.indirect += rays;
   return E;
 }
@@ -346,7 +460,7 @@ Rgb AlaIrradianceOracle::gather(const Vec3& p, const Vec3& n, int rays, Sampler&
   // The sensors' gather (sensors.h), whose hits read the sensors' total irradiance where they
   // land (or one light sample where no sensor serves): one more bounce.
   return cosineGather(scene_, {p, n}, rays, rng, rayCount,
-                      [&](const SensorSite& at, Sampler& r) { return totalOrDirect(at, r, rayCount); });
+                      [&](const SensorSite& at, Sampler& r) { return totalOrContinue(at, r, rayCount); });
 }
 
 Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {
@@ -376,8 +490,9 @@ OracleAnswers AlaIrradianceOracle::answers() const {
 }
 
 std::size_t AlaIrradianceOracle::bytes() const {
-  return positions_.size() * (2 * sizeof(Vec3) + sizeof(Rgb)) + free_.size() * sizeof(FreeDisc) +
-         reach_.size() * sizeof(float) + index_.bytes();
+  return normals_.capacity() * sizeof(Vec3) + (direct_.capacity() + indirect_.capacity()) * sizeof(Rgb) +
+         free_.capacity() * sizeof(FreeDisc) +
+         reach_.capacity() * sizeof(float) + index_.bytes();
 }
 
 }  // namespace lighting

@@ -36,6 +36,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "framework/graph/spatial_index.h"
@@ -62,6 +63,18 @@ struct AlaOracleSettings {
   // sensors where it lands, so each pass adds one bounce.
   int refinePasses = 4;
   int refineRays = 8;
+  // true (AlaSettings::refinement "solve", the default): the sensors' light exchange is solved instead of iterated by passes.
+  // Each sensor casts `transportRays` gather rays once; where a ray lands, the sensors that
+  // serve that point (sourceLookup, inverse-distance weights) become the ones this sensor
+  // listens to, with the ray's weight x albedo / rays as the coefficient (where none serves,
+  // one light sample there is a constant term). The sensors then exchange their totals over
+  // that graph, step after step (no rays), until the indirect values change by less than
+  // `transportTolerance` (relative, summed over the sensors) or `transportSteps` steps: every
+  // bounce, no tail. false ("passes"): refinePasses passes of refineRays rays and a geometric tail.
+  bool solveTransport = true;
+  int transportRays = 32;
+  int transportSteps = 256;
+  float transportTolerance = 1e-5f;
   // Sensors looked at where a gather ray lands (the source of the final gather and of the
   // refinement): the closest ones on that surface, inverse-distance weighted.
   int sourceLookup = 4;
@@ -84,7 +97,8 @@ class AlaShadowOracle : public ShadowOracle {
   AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
   Visibility visibility(const SurfaceHit& hit, int light) const override;
   OracleAnswers answers() const;
-  std::size_t bytes() const;
+  std::size_t bytes() const;         // the voters
+  std::size_t networkBytes() const;  // their proximity network
 
  private:
   struct Voter {
@@ -103,6 +117,17 @@ class AlaShadowOracle : public ShadowOracle {
   mutable tbb::enumerable_thread_specific<OracleAnswers> answers_;
 };
 
+// What the sensors' light exchange did (AlaOracleSettings::refinement).
+struct TransportStats {
+  std::string method;           // "solve" or "passes"
+  std::uint64_t rays = 0;       // gather rays cast for it
+  std::uint64_t links = 0;      // sensor-to-sensor coefficients ("solve")
+  std::uint64_t unserved = 0;   // landing points no sensor served: a light sample, the ray went on ("solve")
+  int steps = 0;                // exchange steps (or passes)
+  double change = 0;            // relative change of the last step ("solve")
+  double tailShare = 0;         // share of the indirect light added as a tail ("passes")
+};
+
 class AlaIrradianceOracle : public GatherSource {
  public:
   AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
@@ -110,8 +135,9 @@ class AlaIrradianceOracle : public GatherSource {
   Rgb indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const;
   OracleAnswers answers() const;
   std::size_t bytes() const;
-  std::size_t sensors() const { return positions_.size(); }
+  std::size_t sensors() const { return index_.size(); }
   float medianDistance() const { return median_; }
+  const TransportStats& transport() const { return transport_; }
 
   // Inverse-distance interpolation of the closest sensors facing n; false if fewer than
   // irradianceMinSensors. `meanDistance` receives their mean distance.
@@ -121,8 +147,9 @@ class AlaIrradianceOracle : public GatherSource {
   Rgb gather(const Vec3& p, const Vec3& n, int rays, Sampler& rng, std::uint64_t* rayCount) const;
 
   // GatherSource: the total irradiance (direct + indirect) of the closest `sourceLookup`
-  // sensors of the surface at (p, n), inverse-distance weighted; where no sensor serves, the
-  // direct irradiance by one light sample (a shadow ray, counted in `counts.indirect`).
+  // sensors of the surface at (p, n), inverse-distance weighted; where no sensor serves, one
+  // light sample plus a cosine ray onwards to where sensors serve (totalOrContinue; its rays
+  // counted in `counts.indirect`).
   Rgb irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const override;
   // The same without the fallback; false where no sensor serves.
   bool total(const Vec3& p, const Vec3& n, Rgb& out) const;
@@ -135,13 +162,22 @@ class AlaIrradianceOracle : public GatherSource {
   };
   template <typename Value>
   Blend blend(const Vec3& p, const Vec3& n, int k, Value&& value) const;
-  // total(), or one light sample where no sensor serves.
-  Rgb totalOrDirect(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const;
+  // total(), or where no sensor serves one light sample plus a cosine ray onwards (oracle.cpp).
+  Rgb totalOrContinue(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const;
   // Does sensor `s` (at squared distance d2) serve the point p on the surface query q?
   bool serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const;
   // The bounces beyond the refinement passes, as the tail of a geometric series (oracle.cpp).
   static double totalLuminance(const std::vector<Rgb>& values);
   void addBounceTail(const std::vector<double>& totals);
+  void refineByPasses(std::uint64_t seed);
+  void solveTransport(std::uint64_t seed);
+  // The sensors serving (p, n), at most k, with their normalised inverse-distance weights.
+  struct Served {
+    std::uint32_t sensor;
+    float weight;
+  };
+  void serving(const Vec3& p, const Vec3& n, int k, std::vector<Served>& out, float* meanDistance) const;
+  TransportStats transport_;
   // The sensors' free discs (same_surface.h), probed once before the refinement.
   void probeSensors();
   std::vector<FreeDisc> free_;
@@ -150,15 +186,16 @@ class AlaIrradianceOracle : public GatherSource {
 
   const Scene& scene_;
   AlaOracleSettings settings_;
-  std::vector<Vec3> positions_, normals_;
+  std::vector<Vec3> normals_;
   std::vector<Rgb> direct_, indirect_;
   struct SensorPoint {
     Vec3 position;
   };
-  // Over positions_, in the same order; searches are bounded by the probe radius (a farther
+  // The sensors' positions, in the order of the other tables; searches are bounded by the probe radius (a farther
   // sensor never serves), which keeps a query far from every sensor cheap.
   PointKdTree<SensorPoint> index_;
   float searchRadius2() const;
+  const Vec3& position(std::size_t s) const { return index_.records()[s].position; }
   float median_ = 0;
   mutable tbb::enumerable_thread_specific<OracleAnswers> answers_;
 };

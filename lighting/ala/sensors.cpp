@@ -121,23 +121,7 @@ float measureGeometryGradient(const Scene& scene, const SensorSite& s, float rot
 
 Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, Sampler& rng,
                      std::uint64_t* rays) {
-  Rgb E(0.0f);
-  if (lightSamples <= 0) return E;
-  const SurfaceHit from = asHit(s);
-  for (int k = 0; k < lightSamples; ++k) {
-    float pmf = 0;
-    int light = scene.sampleLight(rng.next1D(), pmf);
-    Vec2 u = rng.next2D();
-    if (light < 0 || !(pmf > 0)) continue;
-    LightSample ls;
-    if (!scene.lights[static_cast<std::size_t>(light)].sampleLi(s.p, u, ls) || !(ls.pdf > 0)) continue;
-    float cosTheta = dot(ls.wi, s.n);
-    if (cosTheta <= 0) continue;
-    if (rays) ++*rays;
-    if (scene.occluded(scene.spawnRayTo(from, ls.point))) continue;
-    E += ls.radiance * (cosTheta / (pmf * ls.pdf));
-  }
-  return E / static_cast<float>(lightSamples);
+  return sampleDirectIrradiance(scene, s.p, s.n, lightSamples, rng, rays);
 }
 
 bool traceToDiffuse(const Scene& scene, Ray ray, Sampler& rng, int maxSpecular, SurfaceHit& hit, Vec3& n,

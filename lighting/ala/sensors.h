@@ -23,6 +23,7 @@
 #include "framework/graph/spatial_index.h"
 #include "lighting/ala/casting.h"
 #include "lighting/core/sampler.h"
+#include "lighting/photon/final_gather.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -59,7 +60,6 @@ struct IrradianceReading {
 // estimated elsewhere) or the chain ends.
 bool traceToDiffuse(const Scene& scene, Ray ray, Sampler& rng, int maxSpecular, SurfaceHit& hit, Vec3& n,
                     Rgb& weight, std::uint64_t* rays = nullptr);
-constexpr int kGatherSpecularDepth = 6;  // as the photon mapper's gather rays
 
 // Direct irradiance by light sampling (`lightSamples` shadow rays).
 Rgb directIrradiance(const Scene& scene, const SensorSite& s, int lightSamples, Sampler& rng,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "framework/io/model_json.h"
 #include "lighting/ala/sensors.h"
@@ -25,6 +26,18 @@ framework::ModelDescription loadAlaModel(const std::string& modelFile,
   return framework::loadModelString(builtInAlaModel(), name, registry);
 }
 }  // namespace
+
+framework::Simulation& AlaSwarm::simulation() {
+  if (!sim_) throw std::logic_error("the ALA swarm's simulation was released after the oracles were built");
+  return *sim_;
+}
+
+const framework::Simulation& AlaSwarm::simulation() const {
+  if (!sim_) throw std::logic_error("the ALA swarm's simulation was released after the oracles were built");
+  return *sim_;
+}
+
+void AlaSwarm::release() { sim_.reset(); }
 
 void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   begin(scene, o);

@@ -59,9 +59,14 @@ class AlaSwarm {
   framework::PhaseSequence& phases() { return phases_; }
   const framework::PhaseSequence& phases() const { return phases_; }
 
-  framework::Simulation& simulation() { return *sim_; }
-  const framework::Simulation& simulation() const { return *sim_; }
-  const framework::AgentPopulation& agents() const { return sim_->population("Agent"); }
+  // The simulation; throws std::logic_error after release().
+  framework::Simulation& simulation();
+  const framework::Simulation& simulation() const;
+  const framework::AgentPopulation& agents() const { return simulation().population("Agent"); }
+  // Frees the simulation (agents, sensor store, graphs, mailboxes) once the oracles hold what
+  // rendering reads; the cast's figures, the phase times and the agent kd-tree stay.
+  void release();
+  bool released() const { return !sim_; }
   const CastResult& cast() const { return cast_; }
   // The kd-tree over every cast agent (the environment's `agent_index`), shared with the
   // shadow oracle.

@@ -82,7 +82,7 @@ nlohmann::json simulate(const Scene& scene, const std::string& scenePath, const 
   }
   if (o.snapshots.empty()) throw std::invalid_argument("--snapshots: a directory is required");
   AlaSwarmOptions so;
-  so.agents = o.agents.value_or(scene.defaults.agents.value_or(AlaSettings{}.agents));
+  so.agents = o.agents.value_or(scene.defaults.agents.value_or(kDefaultAlaAgents));
   so.seed = o.seed.value_or(scene.defaults.seed);
   so.threads = o.threads;
   AlaSwarm swarm;

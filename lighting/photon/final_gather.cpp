@@ -1,9 +1,48 @@
 #include "lighting/photon/final_gather.h"
 
 #include "lighting/photon/camera_path.h"
+#include "lighting/core/sampling.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {
+
+Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples, Sampler& sampler,
+                           std::uint64_t* rays) {
+  Rgb E(0.0f);
+  if (lightSamples <= 0) return E;
+  SurfaceHit from;
+  from.p = p;
+  from.ng = from.ns = n;
+  for (int k = 0; k < lightSamples; ++k) {
+    float pmf = 0;
+    const int light = scene.sampleLight(sampler.next1D(), pmf);
+    const Vec2 u = sampler.next2D();
+    if (light < 0 || !(pmf > 0)) continue;
+    LightSample ls;
+    if (!scene.lights[static_cast<std::size_t>(light)].sampleLi(p, u, ls) || !(ls.pdf > 0)) continue;
+    const float cosTheta = dot(ls.wi, n);
+    if (cosTheta <= 0) continue;
+    if (rays) ++*rays;
+    if (scene.occluded(scene.spawnRayTo(from, ls.point))) continue;
+    E += ls.radiance * (cosTheta / (pmf * ls.pdf));
+  }
+  return E / static_cast<float>(lightSamples);
+}
+
+bool continueCosine(const Scene& scene, Vec3& p, Vec3& n, Sampler& sampler, std::uint64_t* rays, Rgb& f) {
+  SurfaceHit from;
+  from.p = p;
+  from.ng = from.ns = n;
+  const Vec3 dir = normalize(Frame(n).toWorld(sampleCosineHemisphere(sampler.next2D())));
+  SpecularWalk walk;
+  const bool diffuse = walkToDiffuse(scene, scene.spawnRay(from, dir), sampler, kGatherSpecularDepth + 1, walk);
+  if (rays) *rays += static_cast<std::uint64_t>(walk.segments);
+  if (!diffuse) return false;
+  f = f * walk.weight * scene.materials[static_cast<std::size_t>(walk.hit.material)].albedo;
+  p = walk.hit.p;
+  n = walk.n;
+  return true;
+}
 
 namespace {
 thread_local std::vector<float> tlsFlux;

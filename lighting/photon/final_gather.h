@@ -33,12 +33,43 @@ class GatherSource {
                              std::vector<float>& cells) const;
 };
 
+// Where a source has no estimate of its own at a gather ray's landing point (no radiance photon
+// or sensor serves it: a region few photons or agents reach, such as a room lit only through a
+// doorway), the ray goes on instead of returning nothing: one light sample there (the direct
+// part) plus one cosine ray onwards (the indirect part), at most kUnservedBounces times, until
+// the source serves. Written once for pm and ALA (unservedIrradiance, continueCosine).
+constexpr int kUnservedBounces = 4;
+// Mirror and glass bounces a continuing ray (and ALA's sensor gathers) follow, as the gather's.
+constexpr int kGatherSpecularDepth = 6;
+
+// Direct irradiance at (p, n) by `lightSamples` light samples, each with a shadow ray (counted
+// in `rays`).
+Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples, Sampler& sampler,
+                           std::uint64_t* rays = nullptr);
+// One cosine ray from (p, n), through mirrors and glass, to the next diffuse surface: p and n
+// move there and `f` takes the ray's weight x that surface's albedo (cosine and pi cancel).
+// False when the ray leaves the scene or meets an emitter.
+bool continueCosine(const Scene& scene, Vec3& p, Vec3& n, Sampler& sampler, std::uint64_t* rays, Rgb& f);
+// The irradiance at (p, n): `lookup(p, n, E)` where it serves; elsewhere as said above.
+template <typename Lookup>
+Rgb unservedIrradiance(const Scene& scene, Vec3 p, Vec3 n, Sampler& sampler, std::uint64_t* rays,
+                       Lookup&& lookup) {
+  Rgb sum(0.0f), f(1.0f);
+  for (int bounce = 0;; ++bounce) {
+    Rgb E(0.0f);
+    if (lookup(p, n, E)) return sum + f * E;
+    sum += f * sampleDirectIrradiance(scene, p, n, 1, sampler, rays);
+    if (bounce == kUnservedBounces || !continueCosine(scene, p, n, sampler, rays, f)) return sum;
+  }
+}
+
 // The photon mapper's source: radiance photons, and the global photons' flux as importance.
 class PhotonMapSource final : public GatherSource {
  public:
-  explicit PhotonMapSource(const PhotonMaps& maps) : maps_(maps) {}
-  Rgb irradiance(const Vec3& p, const Vec3& n, Sampler&, RayCounts&) const override {
-    return maps_.irradiance(p, n);
+  PhotonMapSource(const Scene& scene, const PhotonMaps& maps) : scene_(scene), maps_(maps) {}
+  Rgb irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const override {
+    return unservedIrradiance(scene_, p, n, sampler, &counts.indirect,
+                              [&](const Vec3& q, const Vec3& m, Rgb& E) { return maps_.lookupIrradiance(q, m, E); });
   }
   bool fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
                      std::vector<float>& cells) const override {
@@ -46,6 +77,7 @@ class PhotonMapSource final : public GatherSource {
   }
 
  private:
+  const Scene& scene_;
   const PhotonMaps& maps_;
 };
 

@@ -109,8 +109,8 @@ Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo)
   return albedo * E * kInvPi;
 }
 
-Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
-  if (radiance_.empty()) return Rgb(0.0f);
+bool PhotonMaps::lookupIrradiance(const Vec3& p, const Vec3& n, Rgb& out) const {
+  if (radiance_.empty()) return false;
   std::vector<Neighbour>& nb = tlsNeighbours;
   radiance_.knn(p, kRadianceLookup, irradianceRadius_ * irradianceRadius_, nb);
   for (const Neighbour& q : nb) {
@@ -121,9 +121,16 @@ Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
     const Vec3 offset = p - rp.position;
     if (std::fabs(dot(offset, rp.normal)) > kDiscThickness * rp.reach) continue;
     if (!rp.free.allows(rp.normal, offset, rp.reach)) continue;
-    return rp.irradiance;
+    out = rp.irradiance;
+    return true;
   }
-  return Rgb(0.0f);
+  return false;
+}
+
+Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
+  Rgb E(0.0f);
+  lookupIrradiance(p, n, E);
+  return E;
 }
 
 bool PhotonMaps::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,

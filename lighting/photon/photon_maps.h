@@ -25,7 +25,10 @@ class PhotonMaps {
   // Outgoing radiance of caustic photons at a diffuse point (albedo / pi times the
   // cone-filtered irradiance of the k nearest caustic photons on this side).
   Rgb causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const;
-  // Irradiance at a diffuse point from the nearest radiance photon with a similar normal.
+  // Irradiance at a diffuse point from the nearest radiance photon that serves it (its surface,
+  // its disc, its free polygon); false (out untouched) where none does.
+  bool lookupIrradiance(const Vec3& p, const Vec3& n, Rgb& out) const;
+  // The same, 0 where no radiance photon serves.
   Rgb irradiance(const Vec3& p, const Vec3& n) const;
   // Photon flux arriving at p from each cell of the (sin^2 theta, phi) grid around `frame`
   // (thetaCells * phiCells entries, row-major by theta). False if no global photon is near.

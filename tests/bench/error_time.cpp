@@ -33,6 +33,8 @@ std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& inte
     } else if (integrator == "ala") {
       b.spp = 1 << k;
       b.agents = scaled(sceneCount(scene, "ala", "agents"), k + countOffset);
+      // The caustic map's photons (scenes with mirrors or glass) scale as pm's photons do.
+      b.photons = scaled(sceneCount(scene, "ala", "photons"), k + countOffset);
     } else {
       throw std::invalid_argument("no ladder for integrator '" + integrator + "' (known: path, pm, ala)");
     }

@@ -43,6 +43,8 @@ TEST(ErrorTime, LaddersDoubleFromTheSceneDefaults) {
   EXPECT_EQ(pm.back().spp, 64);
   EXPECT_EQ(ala.front().agents, 1563);  // the scene's 12,500 / 8, rounded
   EXPECT_EQ(ala.back().agents, 100000);
+  EXPECT_EQ(ala.front().photons, 62500);  // the caustic map's, as pm's photons
+  EXPECT_EQ(ala.back().photons, 4000000);
   EXPECT_EQ(quickPm.front().photons, 31250);
   EXPECT_EQ(quickPm.back().spp, 32);
   for (std::size_t k = 1; k < pm.size(); ++k) {

@@ -13,7 +13,7 @@ std::string curvesCsv(const Curves& c) {
   std::ostringstream s;
   s.precision(9);
   s << "integrator,spp,photons,agents,seconds,prepare_s,render_s,memory_bytes,relmse,relmse_raw,rmse,"
-       "nonfinite_pixels,below_floor\n";
+       "nonfinite_pixels,below_floor,mean_bias\n";
   for (const LadderPoint& p : c.points) {
     const auto& b = p.run.budget;
     s << p.integrator << "," << b["spp"].get<int>() << ","
@@ -21,7 +21,7 @@ std::string curvesCsv(const Curves& c) {
       << (b.contains("agents") ? b["agents"].dump() : "") << "," << p.run.seconds << ","
       << p.run.prepareSeconds << "," << p.run.renderSeconds << "," << p.run.memoryBytes << ","
       << p.score.relmse << "," << p.score.relmseRaw << "," << p.score.rmse << "," << p.score.nonfinitePixels
-      << "," << (p.score.judgement.judgeable ? "false" : "true") << "\n";
+      << "," << (p.score.judgement.judgeable ? "false" : "true") << "," << p.score.meanBias << "\n";
   }
   return s.str();
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -92,6 +93,17 @@ nlohmann::json referenceJson(const Reference& r) {
           {"render_seconds", r.renderSeconds}};
 }
 
+double meanBias(const lighting::Image& test, const lighting::Image& reference) {
+  auto mean = [](const lighting::Image& img) {
+    double sum = 0;
+    for (const lighting::Rgb& p : img.pixels)
+      if (std::isfinite(lighting::luminance(p))) sum += lighting::luminance(p);
+    return img.pixels.empty() ? 0.0 : sum / static_cast<double>(img.pixels.size());
+  };
+  const double r = mean(reference);
+  return r > 0 ? mean(test) / r - 1.0 : 0.0;
+}
+
 Score scoreAgainst(const lighting::Image& test, const Reference& reference, const std::string& what) {
   lighting::ImageError e = lighting::compareImages(test, reference.image);
   Score s;
@@ -99,6 +111,7 @@ Score scoreAgainst(const lighting::Image& test, const Reference& reference, cons
   s.relmse = c.corrected;
   s.relmseRaw = c.raw;
   s.rmse = e.rmse;
+  s.meanBias = meanBias(test, reference.image);
   s.nonfinitePixels = e.nonfinitePixels;
   s.judgement = judgeAgainstFloor(c.corrected, reference.floor, reference.spp, what);
   return s;
@@ -108,6 +121,7 @@ nlohmann::json scoreJson(const Score& s) {
   return {{"relmse", s.relmse},
           {"relmse_raw", s.relmseRaw},
           {"rmse", s.rmse},
+          {"mean_bias", s.meanBias},
           {"nonfinite_pixels", s.nonfinitePixels},
           {"below_floor", !s.judgement.judgeable}};
 }

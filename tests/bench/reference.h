@@ -44,11 +44,15 @@ nlohmann::json referenceJson(const Reference& reference);
 // pixels, and whether the error may be judged (>= 5 x floor).
 struct Score {
   double relmse = 0, relmseRaw = 0, rmse = 0;
+  // Energy: the image's mean luminance over the reference's, minus 1 (-0.05: 5% too dark).
+  double meanBias = 0;
   std::int64_t nonfinitePixels = 0;
   FloorJudgement judgement;
 };
 Score scoreAgainst(const lighting::Image& test, const Reference& reference, const std::string& what);
-// relmse, relmse_raw, rmse, nonfinite_pixels, below_floor.
+// Mean luminance of `test` over that of `reference`, minus 1 (non-finite pixels count 0).
+double meanBias(const lighting::Image& test, const lighting::Image& reference);
+// relmse, relmse_raw, rmse, mean_bias, nonfinite_pixels, below_floor.
 nlohmann::json scoreJson(const Score& score);
 
 std::string referenceCacheDir();

@@ -52,7 +52,7 @@ std::int64_t sceneCount(const lighting::Scene& scene, const std::string& integra
 std::string describeBudget(const std::string& integrator, const nlohmann::json& budget) {
   std::string s = integrator;
   if (budget.contains("agents")) s += " " + std::to_string(budget["agents"].get<std::int64_t>()) + " agents";
-  if (integrator == "pm" && budget.contains("photons"))
+  if (budget.contains("photons"))
     s += " " + std::to_string(budget["photons"].get<std::int64_t>()) + " photons";
   return s + " " + std::to_string(budget["spp"].get<int>()) + " spp";
 }

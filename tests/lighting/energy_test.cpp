@@ -33,12 +33,13 @@ TEST(Energy, CornellBoxMeanAgainstTheShippedReference) {
   EXPECT_LT(std::fabs(la), 0.02);
 }
 
-// Measured (64x64, 4 spp): two rooms (lit view) pm +0.5%, ala -0.5%; doorway pm -4.5%, ala
-// -16.5% (it was -21% before the agents were reflected and the sensors fed the final gather).
-// The doorway's loss is open (docs/ala.md): its bounds catch a regression, they do not meet the
-// issue's 2%.
+// Measured (64x64, 4 spp): two rooms (lit view) pm +0.8%, ala -0.04%; doorway pm -1.4%, ala
+// -1.3%. The doorway lost 4.5% (pm) and 16.5% (ala) while a gather ray landing where no radiance
+// photon or sensor serves returned nothing (pm) or direct light only (ala), and ALA's sensors
+// stopped after 4 refinement passes; both now go on from such points (final_gather.h) and ALA's
+// sensors solve their light exchange (oracle.h).
 TEST(Energy, TestScenesMeanAgainstThePathTracer) {
-  const Case cases[] = {{"leak-two-rooms.json", 0.02, 0.05}, {"leak-doorway.json", 0.06, 0.20}};
+  const Case cases[] = {{"leak-two-rooms.json", 0.02, 0.02}, {"leak-doorway.json", 0.02, 0.02}};
   for (const Case& c : cases) {
     auto scene = lighting::loadScene(testutil::sourcePath(std::string("tests/lighting/data/") + c.name));
     if (std::string(c.name) == "leak-two-rooms.json")  // the lit room

@@ -98,7 +98,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   cache_.reset();
   cacheSeconds_ = 0;
   if (plan_.indirect) {
-    source_ = std::make_unique<PhotonMapSource>(maps_);
+    source_ = std::make_unique<PhotonMapSource>(scene, maps_);
     gather_ = std::make_unique<FinalGather>(scene, *source_, settings_);
     if (settings_.irradianceCache) {
       auto t2 = std::chrono::steady_clock::now();
