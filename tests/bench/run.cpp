@@ -24,6 +24,8 @@ RunResult runIntegrator(const lighting::Scene& scene, const std::string& name, c
     std::int64_t n = count == "photons" ? budget.photons : count == "agents" ? budget.agents : 0;
     if (n > 0) counts[count] = n;
   }
+  // A kept ALA integrator keeps its swarm too (the LUDD figures read the agents).
+  if (settings.keepIntegrator && name == "ala") counts["keep_swarm"] = true;
 
   RunResult run;
   auto t0 = std::chrono::steady_clock::now();
