@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "framework/expr/expression_program.h"
 #include "framework/sim/agent_context.h"
@@ -41,6 +43,8 @@ class Builder {
     }
     if (auto birth = root.find("birth")) forEachRule(*birth, [&](const json::Node& b) { addBirth(b); });
     if (auto send = root.find("send")) forEachRule(*send, [&](const json::Node& m) { addSend(m); });
+    if (auto evaluation = root.find("evaluation"))
+      p_->blocks = evaluation->oneOf({"columns", "per_agent"}) == "columns";
     if (p_->updates.empty() && p_->die < 0 && p_->births.empty() && p_->sends.empty())
       root.fail("an expression behaviour needs at least one of \"update\", \"die\", \"birth\" or \"send\"");
     p_->finish();
@@ -502,12 +506,178 @@ void run(const Program& p, std::unique_ptr<Evaluator>& state, AgentContext& a) {
   e.rng = nullptr;
 }
 
+const std::vector<Assignment>& ruleValues(const BirthRule& b) { return b.values; }
+const std::vector<Assignment>& ruleValues(const SendRule& s) { return s.fields; }
+
+// The column of slot i read from the agents' storage, for the rows' agents `index`.
+void readColumn(const Slot& s, const AgentContext& a, const std::uint32_t* index, std::size_t rows,
+                double* out) {
+  switch (s.kind) {
+    case SlotKind::Variable:
+      withType(s.type, [&](auto tag) {
+        using T = decltype(tag);
+        const StorageOf<T>* column = a.column(VarRead<T>{s.index});
+        for (std::size_t r = 0; r < rows; ++r)
+          out[r] = toNumber(static_cast<T>(column[index[r]]), s.component);
+      });
+      break;
+    case SlotKind::Id:
+      for (std::size_t r = 0; r < rows; ++r) out[r] = static_cast<double>(a.idAt(index[r]).value());
+      break;
+    default: {
+      double v = readSlot(s, a);  // the environment and the step: the same for every agent
+      std::fill(out, out + rows, v);
+    }
+  }
+}
+
+// One assignment's values (three columns for a vec3) for the listed rows (all when null).
+void evaluateColumns(const Program& p, Evaluator& e, const Assignment& u, std::size_t rows,
+                     const std::uint32_t* active, double* out) {
+  int components = u.type == ValueType::Vec3 ? 3 : 1;
+  for (int c = 0; c < components; ++c) {
+    int i = u.expr[c];
+    e.evalColumn(i, p.expressions[static_cast<std::size_t>(i)].componentwise ? c : -1, rows, active,
+                 out + static_cast<std::size_t>(c) * Evaluator::kBlockRows);
+  }
+}
+
+// The value of row r from an assignment's columns.
+template <typename T>
+T valueAt(const double* columns, std::size_t r) {
+  double v[3] = {columns[r], 0, 0};
+  if constexpr (std::is_same_v<T, Vec3>) {
+    v[1] = columns[Evaluator::kBlockRows + r];
+    v[2] = columns[2 * Evaluator::kBlockRows + r];
+  }
+  return valueOf<T>(v);
+}
+
+// The rows where a rule's `when` holds (all of them without one), into `active`.
+std::size_t selectRows(Evaluator& e, int when, std::size_t rows, std::uint32_t* active, double* scratch) {
+  if (when >= 0) e.evalColumn(when, -1, rows, nullptr, scratch);
+  std::size_t n = 0;
+  for (std::size_t r = 0; r < rows; ++r)
+    if (when < 0 || scratch[r] != 0.0) active[n++] = static_cast<std::uint32_t>(r);
+  return n;
+}
+
+// Up to kBlockRows agents at once: what run() does to each, expression by expression over
+// columns. Each agent reads, draws and writes what run() would, in the same order, and its
+// births and messages are made in one binding of the context (so their order keys match).
+void runRows(const Program& p, Evaluator& e, AgentContext& a, const std::uint32_t* index, std::size_t rows) {
+  constexpr std::size_t B = Evaluator::kBlockRows;
+  if (e.usesRandom())
+    for (std::size_t r = 0; r < rows; ++r) {
+      a.bind(index[r]);
+      e.rngs[r] = a.random();
+    }
+  for (int i : p.agentSlots) readColumn(p.slots[static_cast<std::size_t>(i)], a, index, rows, e.column(i));
+  for (std::size_t g = 0; g < p.inputs.size(); ++g) {
+    if (p.inputSlots[g].empty()) continue;
+    for (std::size_t r = 0; r < rows; ++r) {
+      a.bind(index[r]);
+      aggregate(p, g, a, e);
+      for (int i : p.inputSlots[g]) e.column(i)[r] = e.slots[static_cast<std::size_t>(i)];
+    }
+  }
+  for (std::size_t l = 0; l < p.lets.size(); ++l)
+    e.evalColumn(p.lets[l], -1, rows, nullptr, e.column(p.letSlots[l]));
+
+  if (!p.updates.empty()) {
+    e.results.resize(3 * B * p.updates.size());
+    for (std::size_t k = 0; k < p.updates.size(); ++k)
+      evaluateColumns(p, e, p.updates[k], rows, nullptr, &e.results[3 * B * k]);
+    for (std::size_t k = 0; k < p.updates.size(); ++k) {
+      const Assignment& u = p.updates[k];
+      withType(u.type, [&](auto tag) {
+        using T = decltype(tag);
+        StorageOf<T>* column = a.column(VarWrite<T>{u.target});
+        const double* values = &e.results[3 * B * k];
+        for (std::size_t r = 0; r < rows; ++r)
+          column[index[r]] = static_cast<StorageOf<T>>(valueAt<T>(values, r));
+      });
+    }
+    if (p.die >= 0 || !p.births.empty() || !p.sends.empty())  // they see the updated values
+      for (int i : p.refreshAfterUpdate)
+        readColumn(p.slots[static_cast<std::size_t>(i)], a, index, rows, e.column(i));
+  }
+
+  std::vector<double> scratch(B);
+  if (p.die >= 0) {
+    e.evalColumn(p.die, -1, rows, nullptr, scratch.data());
+    for (std::size_t r = 0; r < rows; ++r)
+      if (scratch[r] != 0.0) {
+        a.bind(index[r]);
+        a.die();
+      }
+  }
+  // Rules of one kind: each rule's rows and values, then every row's requests in rule order.
+  auto rules = [&](const auto& list, auto&& request) {
+    if (list.empty()) return;
+    std::size_t n = list.size();
+    std::vector<std::uint32_t> active(n * B);
+    std::vector<std::size_t> counts(n);
+    std::vector<std::vector<double>> values(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& rule = list[k];
+      counts[k] = selectRows(e, rule.when, rows, &active[k * B], scratch.data());
+      const auto& assignments = ruleValues(rule);
+      values[k].resize(3 * B * assignments.size());
+      for (std::size_t v = 0; v < assignments.size(); ++v)
+        evaluateColumns(p, e, assignments[v], counts[k], &active[k * B], &values[k][3 * B * v]);
+    }
+    std::vector<std::size_t> next(n, 0);
+    for (std::size_t r = 0; r < rows; ++r) {
+      bool bound = false;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (next[k] >= counts[k] || active[k * B + next[k]] != r) continue;
+        ++next[k];
+        if (!bound) a.bind(index[r]);
+        bound = true;
+        request(list[k], values[k], r);
+      }
+    }
+  };
+  rules(p.births, [&](const BirthRule& b, const std::vector<double>& values, std::size_t r) {
+    NewAgent child = a.spawn(BirthType{b.agentType});
+    for (std::size_t v = 0; v < b.values.size(); ++v) {
+      const Assignment& u = b.values[v];
+      withType(u.type, [&](auto tag) {
+        using T = decltype(tag);
+        child.set<T>(u.name, valueAt<T>(&values[3 * B * v], r));
+      });
+    }
+  });
+  rules(p.sends, [&](const SendRule& s, const std::vector<double>& values, std::size_t r) {
+    MessageWriter w = a.send(MessageOutput{s.graph});
+    for (std::size_t v = 0; v < s.fields.size(); ++v) {
+      const Assignment& u = s.fields[v];
+      withType(u.type, [&](auto tag) {
+        using T = decltype(tag);
+        w.set(MessageField<T>{static_cast<std::uint32_t>(u.target)}, valueAt<T>(&values[3 * B * v], r));
+      });
+    }
+  });
+}
+
+void runBlock(const Program& p, std::unique_ptr<Evaluator>& state, AgentContext& a,
+              std::span<const std::uint32_t> agents) {
+  if (!state) state = std::make_unique<Evaluator>(p);
+  for (std::size_t start = 0; start < agents.size(); start += Evaluator::kBlockRows)
+    runRows(p, *state, a, agents.data() + start, std::min(Evaluator::kBlockRows, agents.size() - start));
+}
+
 }  // namespace
 
 AgentFunction expressionBehaviour(BehaviourSetup& setup) {
   std::shared_ptr<const Program> program = Builder(setup).build();
   // One evaluator (slot values and parsers) per thread, made on the thread's first agent.
   auto evaluators = std::make_shared<tbb::enumerable_thread_specific<std::unique_ptr<Evaluator>>>();
+  if (program->blocks)
+    setup.setBlockFunction([program, evaluators](AgentContext& a, std::span<const std::uint32_t> agents) {
+      runBlock(*program, evaluators->local(), a, agents);
+    });
   return [program, evaluators](AgentContext& a) { run(*program, evaluators->local(), a); };
 }
 

@@ -82,6 +82,7 @@ struct Program {
   int die = -1;
   std::vector<BirthRule> births;
   std::vector<SendRule> sends;
+  bool blocks = true;  // evaluate over columns of agents ("evaluation": "columns"), else per agent
 
   // Filled in by finish(): the slots to fill per agent, grouped.
   std::vector<int> agentSlots;               // Variable, Environment, Id, Step
@@ -101,11 +102,40 @@ struct Evaluator {
   // A componentwise expression for component c: sets its Bare slots first.
   double eval(int expression, int component);
 
+  // Column evaluation, for a block of up to kBlockRows agents (rows 0 .. n-1): each slot has a
+  // column of values, one per row, and an expression runs muparser's compiled bytecode one
+  // token at a time over the whole column (a ternary splits the rows between its branches).
+  // Every row gets the value, and draws the random numbers, that eval() would give that agent
+  // with the slots set to the row's values; an expression whose bytecode holds a token this
+  // does not know is evaluated row by row through its parser.
+  static constexpr std::size_t kBlockRows = 256;
+  double* column(int slot) { return &columns[static_cast<std::size_t>(slot) * kBlockRows]; }
+  // Expression `expression` (for a componentwise one, component `component`; else -1) over
+  // rows [0, rows), or over the `rows` rows listed in `active` (ascending) if not null.
+  void evalColumn(int expression, int component, std::size_t rows, const std::uint32_t* active, double* out);
+  // Whether some expression calls uniform() or normal() (then rngs holds each row's stream).
+  bool usesRandom() const { return usesRandom_; }
+
   const Program* program;
   std::vector<double> slots;
   std::vector<std::unique_ptr<mu::Parser>> parsers;
-  std::vector<double> results;  // the update values, written after all are computed
-  CounterRng* rng = nullptr;    // the agent's stream, set per agent
+  std::vector<double> results;   // the update values, written after all are computed
+  CounterRng* rng = nullptr;     // the agent's stream, set per agent
+  std::vector<double> columns;   // kBlockRows values per slot
+  std::vector<CounterRng> rngs;  // per row
+
+  struct Code;  // one expression's bytecode, translated for columns
+
+ private:
+  template <bool Dense>
+  void runColumn(const Code& code, std::size_t from, std::size_t to, std::size_t rows,
+                 const std::uint32_t* active, int& top, int depth);
+  void evalRows(int expression, int component, std::size_t rows, const std::uint32_t* active, double* out);
+  std::vector<std::unique_ptr<Code>> code_;  // per expression and component (3 per expression)
+  std::vector<double> stack_;                // kBlockRows values per stack level
+  std::vector<const double*> top_;           // per stack level: its values (its own or a slot column)
+  std::vector<std::uint32_t> split_;         // row lists of the ternaries' branches, per depth
+  bool usesRandom_ = false;
 };
 
 // A parser for expression i of the program, reading `slots` (sized to the program's slots)

@@ -16,6 +16,14 @@ std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const 
   std::size_t row = 0;
   std::vector<float> d2;
   std::vector<std::uint32_t> table = index.kNearestOfEach(k, row, &d2);
+  return knnEdgesFromTable(table, row, d2, ids, directed);
+}
+
+std::vector<GraphEdge> knnEdgesFromTable(std::span<const std::uint32_t> table, std::size_t row,
+                                         std::span<const float> d2, std::span<const AgentId> ids,
+                                         bool directed) {
+  if (table.size() != ids.size() * row || d2.size() != table.size())
+    throw std::invalid_argument("knnEdgesFromTable: table, distances and ids differ in size");
   std::vector<GraphEdge> edges;
   edges.reserve(table.size());
   for (std::size_t i = 0; i < ids.size(); ++i)

@@ -17,6 +17,12 @@ namespace framework {
 std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const AgentId> ids, std::size_t k,
                                      bool directed);
 
+// The same edges from a table of each point's nearest others (row-major, `rowLength` per point,
+// with their squared distances), e.g. SpatialIndex::kNearestOfEach or KnnUpkeep.
+std::vector<GraphEdge> knnEdgesFromTable(std::span<const std::uint32_t> table, std::size_t rowLength,
+                                         std::span<const float> distances2, std::span<const AgentId> ids,
+                                         bool directed);
+
 // Undirected edges {i, j} (listed once, i < j by id; weight: distance) for every pair within
 // `radius`. On an axis with period L > 0 distances are taken to the nearest image (positions
 // in [0, L)). Parallel over points with TBB; the result does not depend on the threads.

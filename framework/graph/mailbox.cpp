@@ -98,4 +98,33 @@ void Mailbox::remap(const std::vector<std::uint32_t>* survivors, std::size_t bor
   offsets_.insert(offsets_.end(), born, offsets_.back());
 }
 
+void Mailbox::saveState(ByteWriter& out) const {
+  out.put<std::uint64_t>(layout_.recordSize());
+  out.putVector(payloads_);
+  out.putVector(offsets_);
+  // Field by field: a Delivered has padding, whose bytes are not part of the state.
+  std::vector<AgentId> senders;
+  std::vector<std::uint32_t> messages;
+  for (const Delivered& d : entries_) {
+    senders.push_back(d.sender);
+    messages.push_back(d.message);
+  }
+  out.putVector(senders);
+  out.putVector(messages);
+  out.put<std::uint64_t>(sentCount_);
+}
+
+void Mailbox::loadState(ByteReader& in) {
+  if (in.get<std::uint64_t>() != layout_.recordSize()) in.fail("a message layout differs from the model's");
+  payloads_ = in.getVector<std::byte>();
+  offsets_ = in.getVector<std::uint32_t>();
+  std::vector<AgentId> senders = in.getVector<AgentId>();
+  std::vector<std::uint32_t> messages = in.getVector<std::uint32_t>();
+  if (senders.size() != messages.size()) in.fail("inconsistent mailbox");
+  entries_.clear();
+  for (std::size_t i = 0; i < senders.size(); ++i) entries_.push_back({senders[i], messages[i]});
+  sentCount_ = static_cast<std::size_t>(in.get<std::uint64_t>());
+  if (offsets_.empty() || offsets_.back() != entries_.size()) in.fail("inconsistent mailbox");
+}
+
 }  // namespace framework

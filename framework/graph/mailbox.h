@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "framework/core/byte_stream.h"
 #include "framework/graph/message_graph.h"
 #include "framework/graph/message_layout.h"
 
@@ -58,6 +59,9 @@ class Mailbox {
   // gives `born` newcomers empty inboxes.
   void remap(const std::vector<std::uint32_t>* survivors, std::size_t born);
   void reset(std::size_t receivers);  // empty inboxes
+  // The delivered inboxes as bytes, and back (a checkpoint; the layout must be the same).
+  void saveState(ByteWriter& out) const;
+  void loadState(ByteReader& in);
   // Bytes allocated for the delivered inboxes (capacities: payloads, offsets, entries).
   std::size_t bytes() const {
     return payloads_.capacity() + offsets_.capacity() * sizeof(std::uint32_t) +

@@ -165,10 +165,11 @@ void readBehaviour(ModelDescription& model, const json::Node& b) {
         body[key] = k->raw();
         k->markSubtreeRead();
       }
-    if (auto p = b.find("parameters")) {
-      body["parameters"] = p->raw();
-      p->markSubtreeRead();
-    }
+    for (const char* key : {"parameters", "evaluation"})
+      if (auto p = b.find(key)) {
+        body[key] = p->raw();
+        p->markSubtreeRead();
+      }
     d->setParameters(body, ParameterOrigin{b.file(), b.path()});
   } else {
     std::string function = b.at("function").string();
@@ -251,6 +252,26 @@ ModelDescription loadModel(const json::Document& doc, const BehaviourRegistry& r
       std::vector<std::string> names;
       for (const auto& e : layer.elements()) names.push_back(e.string());
       declare(layer, [&] { model.newLayer(names); });
+    }
+  if (auto collect = root.find("collect"))
+    for (const auto& c : collect->elements()) {
+      ModelDescription::Collection d;
+      json::Node agent = c.at("agent");
+      d.agentType = agent.string();
+      if (!model.findAgent(d.agentType)) agent.fail("unknown agent type '" + d.agentType + "'");
+      if (auto vars = c.find("variables"))
+        for (const auto& v : vars->elements()) {
+          d.variables.push_back(v.string());
+          if (model.agent(d.agentType).variableIndex(d.variables.back()) < 0)
+            v.fail("agent '" + d.agentType + "' has no variable '" + d.variables.back() + "'");
+        }
+      if (auto every = c.find("every"))
+        d.every =
+            static_cast<std::uint64_t>(every->integerInRange(1, std::numeric_limits<std::int64_t>::max()));
+      json::Node file = c.at("file");
+      d.file = file.string();
+      if (d.file.empty()) file.fail("a file name is needed");
+      declare(c, [&] { model.addCollection(d); });
     }
   doc.requireAllRead();
 

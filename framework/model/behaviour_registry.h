@@ -5,8 +5,10 @@
 // declared, and returns the per-agent function the scheduler runs. So one compiled function
 // serves many behaviours wired differently in a model file.
 
+#include <cstdint>
 #include <functional>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,12 @@ class BehaviourSetup;
 
 using AgentFunction = std::function<void(AgentContext&)>;
 using BehaviourFactory = std::function<AgentFunction(BehaviourSetup&)>;
+// Optional, beside the per-agent function: the same behaviour over many agents at once. The
+// context is unbound; `agents` are the live agents' indices, ascending. A factory offers one
+// through BehaviourSetup::setBlockFunction; the scheduler then calls it instead of the
+// per-agent function, and it must have the same effects (the expression behaviours use it to
+// evaluate each expression over a column of agents).
+using BlockFunction = std::function<void(AgentContext&, std::span<const std::uint32_t> agents)>;
 
 class BehaviourRegistry {
  public:

@@ -16,7 +16,8 @@ ModelDescription::ModelDescription(const ModelDescription& other)
       environment_(other.environment_),
       graphs_(other.graphs_),
       behaviours_(other.behaviours_),
-      layers_(other.layers_) {
+      layers_(other.layers_),
+      collections_(other.collections_) {
   repoint();
 }
 
@@ -29,6 +30,7 @@ ModelDescription& ModelDescription::operator=(const ModelDescription& other) {
   graphs_ = other.graphs_;
   behaviours_ = other.behaviours_;
   layers_ = other.layers_;
+  collections_ = other.collections_;
   repoint();
   return *this;
 }
@@ -219,6 +221,17 @@ std::vector<std::string> ModelDescription::initBehaviours() const {
   for (const auto& b : behaviours_)
     if (b.phase() == BehaviourPhase::Init) out.push_back(b.name());
   return out;
+}
+
+ModelDescription& ModelDescription::addCollection(Collection c) {
+  const AgentDescription* a = findAgent(c.agentType);
+  if (!a) fail("collect: unknown agent type '" + c.agentType + "'");
+  for (const std::string& v : c.variables)
+    if (a->variableIndex(v) < 0) fail("collect: agent '" + c.agentType + "' has no variable '" + v + "'");
+  if (c.every < 1) fail("collect: every must be at least 1");
+  if (c.file.empty()) fail("collect: a file name is needed");
+  collections_.push_back(std::move(c));
+  return *this;
 }
 
 }  // namespace framework

@@ -81,6 +81,19 @@ class ModelDescription {
   // A dependency cycle as "a, b, c, a", or empty. Used by dependsOn() to refuse a cycle at once.
   std::vector<std::string> findDependencyCycle() const;
 
+  // Per-agent data collection: every agent of `agentType`, the chosen variables (all when
+  // empty), every `every` steps, to a CSV file (framework/io/agent_log.h writes it; a model
+  // file declares it under "collect"). Unknown agents or variables, every < 1 or an empty file
+  // name are ModelErrors.
+  struct Collection {
+    std::string agentType;
+    std::vector<std::string> variables;
+    std::uint64_t every = 1;
+    std::string file;
+  };
+  ModelDescription& addCollection(Collection collection);
+  const std::vector<Collection>& collections() const { return collections_; }
+
   // Checks that need the whole model: the order, message graphs received from but never sent
   // on, and behaviours of one layer that touch the same variable with at least one writing.
   void validate() const;
@@ -97,6 +110,7 @@ class ModelDescription {
   std::deque<MessageGraphDescription> graphs_;
   std::deque<BehaviourDescription> behaviours_;
   std::vector<std::vector<std::string>> layers_;
+  std::vector<Collection> collections_;
 };
 
 }  // namespace framework

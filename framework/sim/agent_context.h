@@ -97,6 +97,17 @@ class AgentContext {
   void set(VarWrite<T> h, T value) {
     static_cast<StorageOf<T>*>(columns_[h.column])[index_] = static_cast<StorageOf<T>>(value);
   }
+  // Whole columns, for block functions (BlockFunction) that work on many agents at once; the
+  // handles carry the declared access, as for get and set.
+  template <typename T>
+  const StorageOf<T>* column(VarRead<T> h) const {
+    return static_cast<const StorageOf<T>*>(columns_[h.column]);
+  }
+  template <typename T>
+  StorageOf<T>* column(VarWrite<T> h) const {
+    return static_cast<StorageOf<T>*>(columns_[h.column]);
+  }
+  AgentId idAt(std::size_t index) const { return ids_[index]; }
   // By name: checked against the declaration on every call (convenient, slower).
   template <typename T>
   T get(const std::string& variable) const {

@@ -21,6 +21,7 @@ BoundBehaviour bindBehaviour(const ModelDescription& model, const BehaviourDescr
   if (!b.function)
     throw ModelError("behaviour '" + d.name() + "' of agent '" + d.agentType() + "': function '" +
                      d.function() + "' returned no agent function");
+  b.block = setup.takeBlockFunction();
   setup.requireAllParametersRead();  // an unused parameter is a typo until proven otherwise
   return b;
 }

@@ -4,6 +4,7 @@
 // the issuing of typed handles, each refused unless the declaration allows the access.
 
 #include <string>
+#include <utility>
 
 #include "framework/core/strict_json.h"
 #include "framework/graph/message_layout.h"
@@ -84,6 +85,10 @@ class BehaviourSetup {
   }
   BirthType birth(const std::string& agentType) const;
 
+  // A block function (see BlockFunction) the scheduler calls instead of the per-agent one.
+  void setBlockFunction(BlockFunction block) { block_ = std::move(block); }
+  BlockFunction takeBlockFunction() { return std::move(block_); }
+
   // Throws ModelError "behaviour 'b' of agent 'A': <message>".
   [[noreturn]] void fail(const std::string& message) const;
 
@@ -112,6 +117,7 @@ class BehaviourSetup {
   const BehaviourDescription* behaviour_;
   const AgentDescription* agent_;
   json::Document parameters_;
+  BlockFunction block_;
 };
 
 }  // namespace framework

@@ -1,5 +1,6 @@
 // Keeping message graphs in step with the population: building kNN and chain topologies from
 // agent variables, and rebinding graphs after births, deaths and user edits.
+#include <memory>
 #include <stdexcept>
 
 #include "framework/graph/graph_builders.h"
@@ -7,11 +8,24 @@
 
 namespace framework {
 
-void Simulation::buildTopology(int g) {
+void Simulation::buildTopology(int g, bool incremental) {
   const MessageGraphDescription& d = model_->graphs()[g];
   const AgentPopulation& pop = populations_[model_->agentIndex(d.agentType())];
   switch (d.topology()) {
     case GraphTopology::Knn: {
+      if (incremental) {
+        // Updated from the last step's neighbours (the same edges as a rebuild; knn_upkeep.h).
+        std::unique_ptr<KnnUpkeep>& upkeep = knn_[static_cast<std::size_t>(g)];
+        if (!upkeep) upkeep = std::make_unique<KnnUpkeep>(d.k());
+        std::vector<GraphEdge> edges;
+        inArena([&] {
+          upkeep->update(pop.column<Vec3>(d.positionVariable()), pop.ids());
+          edges = knnEdgesFromTable(upkeep->table(), upkeep->rowLength(), upkeep->distances2(), pop.ids(),
+                                    d.directed());
+        });
+        graphs_[g].setEdges(std::move(edges));
+        break;
+      }
       SpatialIndex index;
       std::vector<GraphEdge> edges;
       inArena([&] {
@@ -61,7 +75,7 @@ void Simulation::bindGraphs(bool endOfStep) {
     const MessageGraphDescription& d = model_->graphs()[g];
     int t = model_->agentIndex(d.agentType());
     bool rebuild = endOfStep && d.rebuild() == GraphRebuild::EveryStep;
-    if (rebuild) buildTopology(static_cast<int>(g));
+    if (rebuild) buildTopology(static_cast<int>(g), true);
     if (rebuild || populationChanged_[t] || graphs_[g].dirty()) graphs_[g].bind(populations_[t].ids());
   }
   std::fill(populationChanged_.begin(), populationChanged_.end(), false);

@@ -3,6 +3,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 
 #include "framework/sim/agent_context.h"
 #include "framework/sim/scratch_pool.h"
@@ -59,7 +61,16 @@ void Simulation::runBehaviour(const BoundBehaviour& b) {
   const std::uint8_t* dead = dead_[t].data();
   inArena([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
-      AgentContext ctx(*this, b, scratch_->local.local());
+      ThreadScratch& scratch = scratch_->local.local();
+      AgentContext ctx(*this, b, scratch);
+      if (b.block) {
+        std::vector<std::uint32_t>& live = scratch.live;
+        live.clear();
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+          if (!dead[i]) live.push_back(static_cast<std::uint32_t>(i));
+        if (!live.empty()) b.block(ctx, live);
+        return;
+      }
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         if (dead[i]) continue;  // died earlier in this step: takes no further part
         ctx.bind(i);

@@ -50,6 +50,7 @@ Simulation::Simulation(const ModelDescription& model, SimulationConfig config)
   for (const auto& g : model_->graphs()) {
     graphs_.emplace_back(g);
     mailboxes_.emplace_back(g);
+    knn_.emplace_back();
   }
   scratch_ = std::make_unique<ScratchPool>(model_->graphs().size(), model_->agents().size());
   bindBehaviours();

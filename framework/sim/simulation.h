@@ -16,10 +16,12 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "framework/core/agent_id.h"
+#include "framework/graph/knn_upkeep.h"
 #include "framework/graph/mailbox.h"
 #include "framework/graph/message_graph.h"
 #include "framework/graph/spatial_index.h"
@@ -93,6 +95,16 @@ class Simulation {
   std::uint64_t runUntil(const std::function<bool(const Simulation&)>& done, std::uint64_t maxSteps);
   std::size_t addObserver(Observer observer);  // called after every step, in order added
 
+  // A checkpoint: the whole state between steps (step count, seed, ids issued, environment
+  // properties, every agent's variables and sensors, every graph's edges and the messages
+  // delivered at the last boundary) as bytes. loadState puts it into a simulation made from the
+  // same model (checked: names and types of agents, variables, sensor kinds, graphs, fields,
+  // environment, behaviours), which then continues to the same bytes as the one saved, on any
+  // thread count; the seed becomes the checkpoint's. Environment objects (C++ values) are not
+  // in it: set them again after loading. Saving an uninitialised simulation initialises it.
+  std::vector<std::byte> saveState();
+  void loadState(std::span<const std::byte> bytes, const std::string& what = "checkpoint");
+
  private:
   friend class AgentContext;
   struct ScratchPool;  // per-thread ThreadScratch (tbb::enumerable_thread_specific)
@@ -101,7 +113,8 @@ class Simulation {
   void runBehaviour(const BoundBehaviour& b);
   void endOfStep(bool inStep);
   void bindGraphs(bool endOfStep);
-  void buildTopology(int graph);
+  void buildTopology(int graph, bool incremental = false);
+  std::string signature() const;  // what a checkpoint must match
   template <typename F>
   void inArena(F&& f) {
     arena_->execute(std::forward<F>(f));
@@ -121,6 +134,7 @@ class Simulation {
   std::vector<std::vector<BoundBehaviour>> layers_;
   std::unique_ptr<ScratchPool> scratch_;
   std::vector<std::optional<SpatialIndex>> spatial_;  // per type, cached
+  std::vector<std::unique_ptr<KnnUpkeep>> knn_;       // per graph: kNN graphs rebuilt every step
   std::vector<Observer> observers_;
   std::vector<bool> populationChanged_;  // per type, since graphs were last bound
   std::uint64_t step_ = 0;

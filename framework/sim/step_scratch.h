@@ -29,6 +29,7 @@ struct ThreadScratch {
   std::vector<std::vector<SensorEdit>> sensorEdits;   // per agent type
   std::vector<std::vector<std::byte>> sensorRecords;  // per agent type: the added sensors' fields
   std::vector<PendingBirth> births;
+  std::vector<std::uint32_t> live;  // a block function's agents
 };
 
 struct VariableAccess {
@@ -45,6 +46,7 @@ struct BoundBehaviour {
   std::vector<VariableAccess> variables;
   std::vector<int> inputs, outputs, births;  // graph and agent type indices
   AgentFunction function;
+  BlockFunction block;  // empty: the scheduler calls `function` per agent
 };
 
 }  // namespace framework

@@ -141,4 +141,33 @@ std::size_t SensorStore::bytes() const {
   return n;
 }
 
+void SensorStore::saveState(ByteWriter& out) const {
+  out.putVector(kinds_);
+  out.putVector(owners_);
+  out.putVector(positions_);
+  out.putVector(slots_);
+  out.putVector(offsets_);
+  out.put<std::uint64_t>(tables_.size());
+  for (const KindTable& t : tables_) {
+    out.putString(t.name);
+    out.putVector(t.records);
+  }
+}
+
+void SensorStore::loadState(ByteReader& in) {
+  kinds_ = in.getVector<std::uint16_t>();
+  owners_ = in.getVector<std::uint32_t>();
+  positions_ = in.getVector<Vec3>();
+  slots_ = in.getVector<std::uint32_t>();
+  offsets_ = in.getVector<std::uint32_t>();
+  if (in.get<std::uint64_t>() != tables_.size()) in.fail("the sensor kinds differ from the model's");
+  for (KindTable& t : tables_) {
+    if (in.getString() != t.name) in.fail("the sensor kinds differ from the model's");
+    t.records = in.getVector<std::byte>();
+  }
+  if (offsets_.empty() || kinds_.size() != owners_.size() || kinds_.size() != positions_.size() ||
+      kinds_.size() != slots_.size() || offsets_.back() != kinds_.size())
+    in.fail("inconsistent sensor store");
+}
+
 }  // namespace framework

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/byte_stream.h"
 #include "framework/model/agent_description.h"
 #include "framework/storage/record_layout.h"
 
@@ -114,6 +115,10 @@ class SensorStore {
   // Bytes allocated by the store's containers (capacities, not sizes: what the process holds):
   // the four per-sensor arrays, the offsets and every kind's record table.
   std::size_t bytes() const;
+
+  // The whole store as bytes, and back (a checkpoint; the kinds must be the same).
+  void saveState(ByteWriter& out) const;
+  void loadState(ByteReader& in);
 
  private:
   struct KindTable {

@@ -7,15 +7,26 @@
 //   expression_agent_steps_per_s  the same behaviour as an expression behaviour
 //                      ("position": "position + dt * velocity"), beside cxx_agent_steps_per_s
 //                      (= agent_steps_per_s) and their ratio expression_over_cxx
+//   knn_rebuild_s      per point count in --knn-agents (uniform in a cube, one point per unit
+//                      volume): a kNN table (k = --k) from scratch, kd-tree and queries and the
+//                      graph's edge list, as a graph rebuilt every step did each step
+//   knn_update_s       the same table kept by KnnUpkeep after every point moved by up to
+//                      0.01 per axis (mean of --knn-updates updates), with the edge list; and
+//                      knn_upkeep_rows_verified, the fraction of rows verified without a query
 // Prints one JSON object on stdout.
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include <tbb/task_arena.h>
+
 #include "framework/expr/expression_behaviour.h"
+#include "framework/graph/graph_builders.h"
+#include "framework/graph/knn_upkeep.h"
 #include "framework/sim/agent_context.h"
 #include "framework/sim/behaviour_setup.h"
 #include "framework/sim/simulation.h"
@@ -36,6 +47,8 @@ struct FrameworkArgs {
   int steps = 100;
   int threads = 2;
   std::uint64_t seed = 1;
+  std::vector<std::size_t> knnAgents = {100000, 1000000};
+  int knnUpdates = 5;
 };
 
 framework::BehaviourRegistry benchRegistry() {
@@ -169,6 +182,48 @@ void runFramework(const FrameworkArgs& args) {
     out["knn_network_s"] = seconds(t0);
     out["knn_edges"] = sim.graph("proximity").edgeCount();
   }
+  {
+    tbb::task_arena arena(args.threads);
+    nlohmann::json rebuild = nlohmann::json::object(), update = nlohmann::json::object(),
+                   verified = nlohmann::json::object();
+    for (std::size_t n : args.knnAgents) {
+      const float side = std::cbrt(static_cast<float>(n));
+      framework::CounterRng rng(args.seed, n);
+      std::vector<Vec3> points(n);
+      std::vector<framework::AgentId> ids(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        points[i] = Vec3(rng.nextFloat(), rng.nextFloat(), rng.nextFloat()) * side;
+        ids[i] = framework::AgentId(i);
+      }
+      std::string key = std::to_string(n);
+      arena.execute([&] {
+        auto t0 = std::chrono::steady_clock::now();
+        framework::SpatialIndex index;
+        index.build(points, ids);
+        std::vector<framework::GraphEdge> edges = framework::buildKnnEdges(index, ids, args.k, true);
+        rebuild[key] = seconds(t0);
+        framework::KnnUpkeep upkeep(args.k);
+        upkeep.update(points, ids);  // its first call builds the candidates
+        double total = 0;
+        for (int u = 0; u < args.knnUpdates; ++u) {
+          for (Vec3& p : points)
+            p = p + Vec3(rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f, rng.nextFloat() - 0.5f) * 0.02f;
+          t0 = std::chrono::steady_clock::now();
+          upkeep.update(points, ids);
+          edges = framework::knnEdgesFromTable(upkeep.table(), upkeep.rowLength(), upkeep.distances2(), ids,
+                                               true);
+          total += seconds(t0);
+        }
+        update[key] = total / std::max(1, args.knnUpdates);
+        const auto& c = upkeep.counts();
+        verified[key] = static_cast<double>(c.verified) /
+                        static_cast<double>(std::max<std::size_t>(1, c.verified + c.requeried));
+      });
+    }
+    out["knn_rebuild_s"] = rebuild;
+    out["knn_update_s"] = update;
+    out["knn_upkeep_rows_verified"] = verified;
+  }
   std::cout << out.dump(2) << std::endl;
 }
 
@@ -177,12 +232,17 @@ void runFramework(const FrameworkArgs& args) {
 void registerFramework(CLI::App& app) {
   auto args = std::make_shared<FrameworkArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "framework", "agent runtime: agent-steps/s, kNN network build time, parallel speed-up");
+      "framework",
+      "agent runtime: agent-steps/s (C++, expressions), kNN build and update times, parallel speed-up");
   cmd->add_option("--agents", args->agents, "number of agents")->capture_default_str();
   cmd->add_option("--k", args->k, "neighbours in the proximity network")->capture_default_str();
   cmd->add_option("--steps", args->steps, "timed steps per thread count")->capture_default_str();
   cmd->add_option("--threads", args->threads, "threads of the parallel run")->capture_default_str();
   cmd->add_option("--seed", args->seed, "random seed")->capture_default_str();
+  cmd->add_option("--knn-agents", args->knnAgents, "point counts of the kNN rebuild and update timings")
+      ->capture_default_str();
+  cmd->add_option("--knn-updates", args->knnUpdates, "timed kNN updates per point count")
+      ->capture_default_str();
   cmd->callback([args] { runFramework(*args); });
 }
 
