@@ -89,7 +89,8 @@ ModelDescription walkers() {
       // Newborns near, not at, the parent: two points at one place are equally far from every
       // other, a tie at the k-th place that a rebuild breaks by the kd-tree's layout.
       if (a.step() % 6 == 2 && rng.nextFloat() < 0.01f)
-        a.spawn(BirthType{0}).set("position", a.get(pos) + Vec3(rng.nextFloat(), rng.nextFloat(), 0.5f) * 0.01f);
+        a.spawn(BirthType{0})
+            .set("position", a.get(pos) + Vec3(rng.nextFloat(), rng.nextFloat(), 0.5f) * 0.01f);
     });
   });
   r.add("place", [](BehaviourSetup& s) {
