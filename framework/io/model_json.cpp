@@ -4,6 +4,7 @@
 
 #include "framework/expr/expression_behaviour.h"
 #include "framework/sim/behaviour_binding.h"
+#include "framework/sim/simulation.h"
 
 namespace framework {
 
@@ -80,8 +81,14 @@ void readAgent(ModelDescription& model, const json::Node& a) {
       declare(s.at("kind"), [&] { agent->newSensorKind(kind, fields, params); });
     }
   if (auto pos = a.find("position")) declare(*pos, [&] { agent->setPositionVariable(pos->string()); });
-  if (auto count = a.find("population"))
+  if (auto count = a.find("population")) {
     agent->setInitialCount(static_cast<std::size_t>(count->integerInRange(0, 1LL << 32)));
+    try {
+      requirePopulationFits(*agent);  // at its path, before anything is allocated
+    } catch (const std::runtime_error& e) {
+      count->fail(e.what());
+    }
+  }
 }
 
 void readGraph(ModelDescription& model, const json::Node& g) {

@@ -14,7 +14,6 @@
 
 namespace framework {
 
-namespace {
 // A population whose columns cannot fit is refused before they are allocated (a model file's
 // "population": 4294967296 ended in a bare std::bad_alloc).
 void requirePopulationFits(const AgentDescription& a) {
@@ -32,7 +31,6 @@ void requirePopulationFits(const AgentDescription& a) {
     throw std::runtime_error(buf);
   }
 }
-}  // namespace
 
 Simulation::Simulation(const ModelDescription& model, SimulationConfig config)
     : model_(std::make_unique<ModelDescription>(model)), config_(config) {

@@ -30,6 +30,11 @@
 
 namespace framework {
 
+// Throws std::runtime_error when the columns of `agents`' initial population cannot fit in
+// memory (90% of the machine's); the model reader calls it at the "population" key, and every
+// Simulation before it allocates them.
+void requirePopulationFits(const AgentDescription& agents);
+
 struct SimulationConfig {
   std::uint64_t seed = 0;
   int threads = 0;  // 0: all hardware threads

@@ -3,6 +3,8 @@
 
 #include <chrono>
 
+#include "lighting/ala/model_file.h"
+#include "lighting/core/interrupt.h"
 #include "lighting/core/memory_budget.h"
 #include "lighting/photon/camera_path.h"
 #include "lighting/photon/photon_tracer.h"
@@ -16,7 +18,28 @@ namespace {
 // docs/ala.md). A scene whose rays escape stores less per cast, so the guard may refuse a count
 // that would just have fitted; it refuses only beyond 90% of the machine's memory.
 constexpr double kBytesPerCast = 1000.0;
+// The caustic map's worst case: every photon emitted leaves at most one caustic record (the
+// first diffuse hit after only mirrors and glass), and the records are held twice while the
+// tracer joins its blocks (photon_tracer.cpp).
+constexpr double kWorstBytesPerCausticPhoton = 2.0 * sizeof(Photon);
 }  // namespace
+
+void AlaIntegrator::preflight(const Scene& scene, const RenderOptions& options,
+                              const SettingOrigin& origin) const {
+  TileIntegrator::preflight(scene, options, origin);
+  requireMemory(static_cast<double>(settings_.agents) * kBytesPerCast,
+                origin("agents") + ": the agents and their sensors");
+  if (scene.hasSpecular())
+    requireMemory(static_cast<double>(settings_.photons) * kWorstBytesPerCausticPhoton,
+                  origin("photons") + ": the caustic map (at most one record per photon emitted)");
+  loadAlaModel(settings_.modelFile);  // throws InputError with the file and the JSON path
+}
+
+std::vector<RunInput> AlaIntegrator::inputFiles() const {
+  const std::string name = alaModelName(settings_.modelFile);
+  if (name == kBuiltInAlaModelName) return {};
+  return {{settings_.modelFile.empty() ? "ALA_MODEL_FILE" : "the ALA model file (model_file)", name}};
+}
 
 void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
@@ -30,9 +53,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   indirect_ = maxDepth_ >= 3;
   if (!indirect_) skipped_.emplace_back("indirect", "max_depth < 3 leaves no segment for indirect light");
 
-  // Refuse what cannot fit before casting (kBytesPerCast, above).
-  requireMemory(static_cast<double>(settings_.agents) * kBytesPerCast,
-                "--agents " + std::to_string(settings_.agents) + ": the agents and their sensors");
+  // What cannot fit was refused by preflight() (TileIntegrator::render calls it first).
   swarm_ = std::make_unique<AlaSwarm>();
   AlaSwarmOptions so;
   so.agents = settings_.agents;
@@ -41,7 +62,9 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   so.maxCrossings = settings_.maxCrossings;
   so.maxBounces = settings_.maxBounces;
   so.modelFile = settings_.modelFile;
+  so.stop = options.stop;
   swarm_->build(scene, so);
+  throwIfStopped(options.stop, "deploying the sensors");
   shadow_.reset();
   if (settings_.shadowOracle)
     shadow_ = std::make_unique<AlaShadowOracle>(scene, *swarm_, settings_.oracle);
@@ -49,6 +72,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     skipped_.emplace_back("shadow_oracle", "disabled by the settings");
   auto tr = std::chrono::steady_clock::now();
   irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracle);
+  throwIfStopped(options.stop, "refining the irradiance sensors");
   refineSeconds_ = secondsSince(tr);
   gather_.reset();
   cache_.reset();
@@ -58,7 +82,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     auto tc = std::chrono::steady_clock::now();
     gather_ = std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather);
     cache_ = std::make_unique<IrradianceCache>(settings_.gather);
-    cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_);
+    cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_, options.stop);
     cacheSeconds_ = secondsSince(tc);
   }
 
@@ -75,6 +99,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     po.seed = options.seed;
     po.maxDepth = maxDepth_;
     po.storeDirect = po.storeGlobal = po.storeShadow = false;
+    po.stop = options.stop;
     TracedPhotons traced = tracePhotons(scene, po);
     causticEmitted_ = traced.emitted;
     caustics_ = !traced.caustic.empty();

@@ -30,6 +30,12 @@ class AlaIntegrator : public TileIntegrator {
   explicit AlaIntegrator(AlaSettings settings = {}) : settings_(std::move(settings)) {}
   std::string name() const override { return "ala"; }
   nlohmann::json settings() const override { return settings_.toJson(); }
+  // Before any work: the agents' and the caustic photons' memory, and the model file (read as
+  // the swarm will read it, with ALA's limits: model_file.h).
+  void preflight(const Scene& scene, const RenderOptions& options,
+                 const SettingOrigin& origin) const override;
+  // The model file, unless the built-in model is used.
+  std::vector<RunInput> inputFiles() const override;
 
   const AlaSwarm& swarm() const { return *swarm_; }
   const AlaShadowOracle* shadowOracle() const { return shadow_.get(); }

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "lighting/core/interrupt.h"
 #include "lighting/core/sampler.h"
 #include "lighting/core/sampling.h"
 #include "lighting/photon/camera_path.h"
@@ -95,6 +96,7 @@ CastResult castAgents(const Scene& scene, const CastOptions& o) {
   const std::int64_t blocks = (o.agents + kBlock - 1) / kBlock;
   std::vector<Part> parts(static_cast<std::size_t>(blocks));
   tbb::parallel_for(std::int64_t{0}, blocks, [&](std::int64_t b) {
+    throwIfStopped(o.stop, "casting the agents");
     Part& part = parts[static_cast<std::size_t>(b)];
     part.perLight.assign(scene.lights.size(), 0);
     std::int64_t end = std::min(o.agents, (b + 1) * kBlock);

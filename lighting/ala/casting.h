@@ -22,6 +22,7 @@
 // Cast i takes every random number from Sampler(seed, Agent, i), and casts are joined in
 // index order, so the agents do not depend on the thread count.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -48,8 +49,9 @@ constexpr int kMaxAgentBounces = 3;
 struct CastOptions {
   std::int64_t agents = 50000;  // rays cast in all (the paper's 50,000)
   std::uint64_t seed = 0;
-  int maxCrossings = kMaxCrossings;   // surfaces one ray is followed through
-  int maxBounces = kMaxAgentBounces;  // reflections of the first-hit agent (0: none)
+  int maxCrossings = kMaxCrossings;         // surfaces one ray is followed through
+  int maxBounces = kMaxAgentBounces;        // reflections of the first-hit agent (0: none)
+  const std::atomic<bool>* stop = nullptr;  // polled per block of casts (core/interrupt.h)
 };
 
 struct CastResult {
@@ -59,7 +61,7 @@ struct CastResult {
   std::vector<std::uint64_t> castPerLight;
 };
 
-// Runs tbb::parallel_for in the caller's arena.
+// Runs tbb::parallel_for in the caller's arena. Throws Interrupted once options.stop is set.
 CastResult castAgents(const Scene& scene, const CastOptions& options);
 
 }  // namespace lighting

@@ -4,8 +4,10 @@
 #include <cstdlib>
 
 #include "framework/io/model_json.h"
+#include "lighting/ala/model_file.h"
 #include "lighting/ala/sensors.h"
 #include "lighting/ala/vec_bridge.h"
+#include "lighting/core/interrupt.h"
 
 namespace lighting {
 
@@ -13,17 +15,6 @@ namespace {
 // The proximity sensors' radius never exceeds this fraction of the scene radius (few agents on
 // a large scene would otherwise make it span the scene).
 constexpr float kMaxProximityRadius = 0.25f;
-// The model named by `modelFile`, else by $ALA_MODEL_FILE, else the built-in one; `name` says
-// which (for messages).
-framework::ModelDescription loadAlaModel(const std::string& modelFile,
-                                         const framework::BehaviourRegistry& registry, std::string& name) {
-  const char* env = std::getenv("ALA_MODEL_FILE");
-  name = !modelFile.empty() ? modelFile
-         : (env && *env)    ? std::string(env)
-                            : std::string(kBuiltInAlaModelName);
-  if (!modelFile.empty() || (env && *env)) return framework::loadModelFile(name, registry);
-  return framework::loadModelString(builtInAlaModel(), name, registry);
-}
 }  // namespace
 
 void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
@@ -32,15 +23,20 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
 }
 
 void AlaSwarm::begin(const Scene& scene, const AlaSwarmOptions& o) {
-  framework::BehaviourRegistry registry;
-  registerAlaBehaviours(registry);
-  framework::ModelDescription model = loadAlaModel(o.modelFile, registry, modelName_);
+  modelName_ = alaModelName(o.modelFile);
+  framework::ModelDescription model = loadAlaModel(o.modelFile);  // model_file.h: ALA's limits too
   sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
   phases_ = framework::PhaseSequence();
   // The options are copied: the phases run later.
   phases_.add(kAlaPhases[0], [this, &scene, o] { castPhase(scene, o); });
-  phases_.add(kAlaPhases[1], [this] { sim_->initialise(); });
-  phases_.add(kAlaPhases[2], [this] { sim_->step(); });
+  phases_.add(kAlaPhases[1], [this, o] {
+    throwIfStopped(o.stop, "building the agents' networks");
+    sim_->initialise();
+  });
+  phases_.add(kAlaPhases[2], [this, o] {
+    throwIfStopped(o.stop, "deploying the sensors");
+    sim_->step();
+  });
 }
 
 void AlaSwarm::castPhase(const Scene& scene, const AlaSwarmOptions& o) {
@@ -49,6 +45,7 @@ void AlaSwarm::castPhase(const Scene& scene, const AlaSwarmOptions& o) {
   co.seed = o.seed;
   co.maxCrossings = o.maxCrossings;
   co.maxBounces = o.maxBounces;
+  co.stop = o.stop;
   cast_ = castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
 

@@ -27,7 +27,8 @@ struct AlaSwarmOptions {
   int threads = 0;
   int maxCrossings = kMaxCrossings;
   int maxBounces = kMaxAgentBounces;
-  std::string modelFile;  // empty: $ALA_MODEL_FILE if set, else the built-in model
+  std::string modelFile;                    // empty: $ALA_MODEL_FILE if set, else the built-in model
+  const std::atomic<bool>* stop = nullptr;  // polled by casting and before each phase (core/interrupt.h)
 };
 
 // The model lighting/ala/ala_model.json as it was when the program was built (embedded, so an

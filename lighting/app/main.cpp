@@ -17,6 +17,7 @@
 #include "lighting/app/registry.h"
 #include "lighting/app/show.h"
 #include "lighting/app/simulate.h"
+#include "lighting/core/interrupt.h"
 #include "lighting/film/false_colour.h"
 #include "lighting/film/image.h"
 #include "lighting/film/staged_outputs.h"
@@ -54,9 +55,11 @@ struct FileRole {
   bool output;
 };
 
-// One place decides every file of a run, before any work: no two roles may name the same
-// file (`--stats x.exr -o x.exr` would leave JSON in the image; `-o scene.exr` on a scene
-// named scene.exr would overwrite it), and no output may be an existing directory.
+// One place decides every file of a run, before any work: no output may name the same file
+// as another role (`--stats x.exr -o x.exr` would leave JSON in the image; `-o scene.exr` on a
+// scene named scene.exr, or `--stats bunny.obj`, would overwrite an input), and no output may
+// be an existing directory. Paths are compared after `..` and symlinks are resolved, and by
+// device and inode (hard links); two inputs may be one file (a mesh used twice).
 void checkFiles(const std::vector<FileRole>& files) {
   namespace fs = std::filesystem;
   std::vector<fs::path> keys;
@@ -67,12 +70,14 @@ void checkFiles(const std::vector<FileRole>& files) {
     if (f.output && fs::is_directory(f.path, ec))
       throw std::runtime_error(f.flag + " '" + f.path + "': is a directory");
     for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (!f.output && !files[i].output) continue;
       bool same = keys[i] == key ||
                   (fs::exists(keys[i], ec) && fs::exists(key, ec) && fs::equivalent(keys[i], key, ec));
-      if (same)
-        throw std::runtime_error(f.flag + " '" + f.path + "': names the same file as " + files[i].flag +
-                                 " '" + files[i].path +
-                                 "'; every input and output of a run must be a different file");
+      if (!same) continue;
+      const FileRole& out = f.output ? f : files[i];  // the message starts with an output
+      const FileRole& other = f.output ? files[i] : f;
+      throw std::runtime_error(out.flag + " '" + out.path + "': names the same file as " + other.flag + " '" +
+                               other.path + "'; every input and output of a run must be a different file");
     }
     keys.push_back(key);
   }
@@ -99,6 +104,9 @@ int runRender(const RenderArgs& a) {
   std::vector<FileRole> files = {
       {"scene", a.scene, false}, {"--output", a.output, true}, {"the PNG", png, true}};
   if (!a.statsPath.empty()) files.push_back({"--stats", a.statsPath, true});
+  lighting::AovSelection aovs;
+  if (!a.aov.empty()) aovs = lighting::AovSelection::parse(a.aov);
+  for (const std::string& p : lighting::aovPngPaths(a.output, aovs)) files.push_back({"--aov", p, true});
   checkFiles(files);
 
   auto scene = lighting::loadScene(a.scene);
@@ -110,7 +118,7 @@ int runRender(const RenderArgs& a) {
   o.maxDepth = a.maxDepth.value_or(scene->defaults.maxDepth);
   o.threads = a.threads;
   o.progress = !a.quiet;
-  if (!a.aov.empty()) o.aovs = lighting::AovSelection::parse(a.aov);
+  o.aovs = aovs;
   // Counts are integrator settings: the flags override the scene's for the integrator used.
   const std::string name = a.integrator.value_or(scene->defaults.integrator);
   const std::vector<std::string> counts = lighting::integratorCounts(name);
@@ -126,6 +134,12 @@ int runRender(const RenderArgs& a) {
     overrides["agents"] = *a.agents;
   }
   auto integrator = lighting::makeIntegrator(name, *scene, overrides);
+  // The inputs found by loading (the meshes, the model file) join the check; then the
+  // integrator refuses what cannot fit or is invalid (the model file), all before any output.
+  for (const auto& m : scene->meshFiles) files.push_back({a.scene + ": " + m.jsonPath, m.file, false});
+  for (const auto& in : integrator->inputFiles()) files.push_back({in.what, in.file, false});
+  checkFiles(files);
+  integrator->preflight(*scene, o, lighting::settingOrigins(*integrator, *scene, overrides));
 
   // Everything is valid: the output directories and temporaries are created now, so that an
   // unwritable place is found before the render, and the outputs land together or not at all.
@@ -137,7 +151,16 @@ int runRender(const RenderArgs& a) {
   static std::atomic<bool> stop{false};
   o.stop = &stop;
   lighting::setInterruptFlag(&stop);
-  lighting::RenderResult r = integrator->render(*scene, o);
+  lighting::RenderResult r;
+  try {
+    r = integrator->render(*scene, o);
+  } catch (const lighting::Interrupted& e) {
+    // Before the pixels: no image exists, so nothing is written (the temporaries and the
+    // directories staging created are removed as `staged` goes).
+    lighting::setInterruptFlag(nullptr);
+    std::cerr << "ala: interrupted while " << e.what() << ", before any pixel was rendered: wrote nothing\n";
+    return 128 + lighting::interruptSignal();
+  }
   r.stats["scene"] = a.scene;
   lighting::writeImageTo(staged.temporary(0), r.image);
   lighting::writePngSrgbTo(staged.temporary(1), r.image);

@@ -111,6 +111,25 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene&
   return create(entry, settings, scene.sourceFile, "render." + name);
 }
 
+SettingOrigin settingOrigins(const Integrator& integrator, const Scene& scene,
+                             const nlohmann::json& overrides) {
+  const std::string name = integrator.name();
+  const nlohmann::json values = integrator.settings();
+  nlohmann::json own = nlohmann::json::object();
+  auto it = scene.defaults.integratorSettings.find(name);
+  if (it != scene.defaults.integratorSettings.end()) own = it->second;
+  const bool photons = scene.defaults.photons.has_value(), agents = scene.defaults.agents.has_value();
+  const std::string file = scene.sourceFile;
+  return [=](const std::string& key) {
+    const std::string value = values.contains(key) ? values[key].dump() : "?";
+    if (overrides.is_object() && overrides.contains(key)) return "--" + key + " " + value;
+    if (own.is_object() && own.contains(key)) return file + ": render." + name + "." + key + " = " + value;
+    if ((key == "photons" && photons) || (key == "agents" && agents))
+      return file + ": render." + key + " = " + value;
+    return "the default " + name + " setting " + key + " = " + value;
+  };
+}
+
 std::vector<std::string> integratorCounts(const std::string& name) { return find(name).counts; }
 
 void validateIntegratorSettings(const std::string& name, const Node& settings) {

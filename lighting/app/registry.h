@@ -27,6 +27,12 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name,
 //   integrator takes (else std::invalid_argument).
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene,
                                            const nlohmann::json& overrides = nlohmann::json::object());
+// Where each setting of `integrator` (created as above, from `scene` and `overrides`) was
+// given, for Integrator::preflight's messages: "--photons 2000000000" (an override),
+// "scene.json: render.ala.photons = 2000000000", "scene.json: render.photons = ...", or "the
+// default ala setting agents = 50000".
+SettingOrigin settingOrigins(const Integrator& integrator, const Scene& scene,
+                             const nlohmann::json& overrides = nlohmann::json::object());
 // The count settings an integrator takes: {"photons"} for pm, {"agents", "photons"} for ala.
 std::vector<std::string> integratorCounts(const std::string& name);
 std::string knownIntegrators();  // "path, pm, ala"

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "lighting/core/interrupt.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {
@@ -77,7 +78,7 @@ CacheRecord IrradianceCache::makeRecord(const SurfaceHit& hit, const Vec3& n, fl
 }
 
 void IrradianceCache::build(const Scene& scene, const FinalGather& gather, int width, int height,
-                            std::uint64_t seed, int maxDepth) {
+                            std::uint64_t seed, int maxDepth, const std::atomic<bool>* stop) {
   stats_ = CacheBuildStats();
   std::vector<CacheRecord> records;
   const float tanHalf = std::tan(0.5f * scene.camera.verticalFovDeg() * kPi / 180.0f);
@@ -116,6 +117,7 @@ void IrradianceCache::build(const Scene& scene, const FinalGather& gather, int w
     std::vector<CacheRecord> fresh(needed.size());
     std::vector<int> rays(needed.size(), 0);
     tbb::parallel_for(std::size_t{0}, needed.size(), [&](std::size_t i) {
+      throwIfStopped(stop, "computing the irradiance cache");
       const Candidate& c = candidates[needed[i]];
       Sampler sampler(seed, RandomDomain::Irradiance, c.pixel, 1);
       RayCounts counts;

@@ -9,6 +9,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -51,8 +52,9 @@ class IrradianceCache {
 
   // Places and computes the records for an image of width x height (runs in the caller's
   // arena). Candidates are the first diffuse camera hits through pixel centres.
+  // Throws Interrupted (core/interrupt.h) once `stop` is set.
   void build(const Scene& scene, const FinalGather& gather, int width, int height, std::uint64_t seed,
-             int maxDepth);
+             int maxDepth, const std::atomic<bool>* stop = nullptr);
 
   // Ward's interpolation with gradients; false if no record serves (p, n).
   bool interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance) const;

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "lighting/core/interrupt.h"
 #include "lighting/core/sampler.h"
 #include "lighting/photon/emission.h"
 #include "lighting/render/bsdf.h"
@@ -86,6 +87,7 @@ TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& o) {
   const std::int64_t blocks = (o.photons + kBlock - 1) / kBlock;
   std::vector<TracedPhotons> parts(static_cast<std::size_t>(blocks));
   tbb::parallel_for(std::int64_t{0}, blocks, [&](std::int64_t b) {
+    throwIfStopped(o.stop, "tracing photons");
     TracedPhotons& part = parts[static_cast<std::size_t>(b)];
     std::int64_t end = std::min(o.photons, (b + 1) * kBlock);
     for (std::int64_t i = b * kBlock; i < end; ++i) traceOne(scene, o, static_cast<std::uint64_t>(i), part);

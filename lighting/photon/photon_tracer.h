@@ -8,6 +8,7 @@
 // Photon i's random numbers come from Sampler(seed, Photon, i) alone, and the records are
 // concatenated in photon order, so the maps are the same for any number of threads.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -30,9 +31,10 @@ struct PhotonTraceOptions {
   int maxDepth = 32;  // segments, as in RenderOptions
   bool storeDirect = true, storeCaustic = true, storeGlobal = true, storeShadow = true;
   int shadowPhotonDepth = 4;
+  const std::atomic<bool>* stop = nullptr;  // polled per block of photons (core/interrupt.h)
 };
 
-// Runs tbb::parallel_for inside the caller's arena.
+// Runs tbb::parallel_for inside the caller's arena. Throws Interrupted once options.stop is set.
 TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& options);
 
 }  // namespace lighting

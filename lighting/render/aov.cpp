@@ -9,6 +9,15 @@
 
 namespace lighting {
 
+namespace {
+const std::vector<std::string> kOracleChannels = {"shadow_traced",
+                                                  "shadow_visible",
+                                                  "shadow_occluded",
+                                                  "irradiance_interpolated",
+                                                  "irradiance_recomputed_few_sensors",
+                                                  "irradiance_recomputed_far"};
+}  // namespace
+
 AovSelection AovSelection::parse(const std::string& list) {
   AovSelection s;
   std::stringstream in(list);
@@ -76,14 +85,11 @@ std::vector<AovLayer> AovFilm::layers(int samples) const {
     layer("normal", {"X", "Y", "Z"}, [&](const double* s, std::size_t c) { return s[3 + c] * inv; });
   if (selection_.depth) layer("depth", {"Z"}, [&](const double* s, std::size_t) { return s[6] * inv; });
   if (selection_.oracle)
-    layer("oracle",
-          {"shadow_traced", "shadow_visible", "shadow_occluded", "irradiance_interpolated",
-           "irradiance_recomputed_few_sensors", "irradiance_recomputed_far"},
-          [](const double* s, std::size_t c) {
-            const double* group = c < 3 ? s + 7 : s + 10;
-            double total = group[0] + group[1] + group[2];
-            return total > 0 ? group[c % 3] / total : 0.0;
-          });
+    layer("oracle", kOracleChannels, [](const double* s, std::size_t c) {
+      const double* group = c < 3 ? s + 7 : s + 10;
+      double total = group[0] + group[1] + group[2];
+      return total > 0 ? group[c % 3] / total : 0.0;
+    });
   return out;
 }
 
@@ -131,6 +137,17 @@ std::vector<std::string> writeImageWithAovs(const std::string& exrPath, const Im
     }
   }
   return written;
+}
+
+std::vector<std::string> aovPngPaths(const std::string& exrPath, const AovSelection& selection) {
+  const std::string stem = replaceExtension(exrPath, "");
+  std::vector<std::string> paths;
+  if (selection.albedo) paths.push_back(stem + ".albedo.png");
+  if (selection.normal) paths.push_back(stem + ".normal.png");
+  if (selection.depth) paths.push_back(stem + ".depth.png");
+  if (selection.oracle)
+    for (const std::string& c : kOracleChannels) paths.push_back(stem + ".oracle." + c + ".png");
+  return paths;
 }
 
 }  // namespace lighting

@@ -64,5 +64,8 @@ class AovFilm {
 // (film/false_colour.h). Returns the PNGs written.
 std::vector<std::string> writeImageWithAovs(const std::string& exrPath, const Image& image,
                                             const std::vector<AovLayer>& layers);
+// The PNGs writeImageWithAovs will write for `selection`, known before the render (the output
+// check of `ala render`).
+std::vector<std::string> aovPngPaths(const std::string& exrPath, const AovSelection& selection);
 
 }  // namespace lighting

@@ -2,11 +2,20 @@
 
 #include <chrono>
 
+#include "lighting/core/interrupt.h"
 #include "lighting/core/stopwatch.h"
 
 namespace lighting {
 
+void TileIntegrator::preflight(const Scene&, const RenderOptions& options, const SettingOrigin&) const {
+  TileDriver::requireFilmFits(options);
+}
+
 RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& options) {
+  const nlohmann::json values = settings();
+  preflight(scene, options, [&](const std::string& key) {
+    return "the " + name() + " setting " + key + (values.contains(key) ? " = " + values[key].dump() : "");
+  });
   TileDriver driver(options);
   RenderResult result;
   nlohmann::json& stats = result.stats;
@@ -22,6 +31,9 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
 
   auto t0 = std::chrono::steady_clock::now();
   driver.execute([&] { prepare(scene, options); });
+  // A stop during the preparation ends the run without an image (core/interrupt.h), even when
+  // it came after the preparation's last check.
+  throwIfStopped(options.stop, "preparing the render");
   double prepareSeconds = secondsSince(t0);
 
   auto t1 = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,15 @@ struct RenderResult {
   std::vector<AovLayer> aovs;  // the layers RenderOptions::aovs asked for (aov.h)
 };
 
+// Where a setting of the run was given, for messages: "--photons 2000000000" or
+// "scene.json: render.ala.photons = 2000000000" (app/registry.h: settingOrigins).
+using SettingOrigin = std::function<std::string(const std::string& key)>;
+
+// A file a run reads besides the scene, with what names it (for the output check of `ala render`).
+struct RunInput {
+  std::string what, file;
+};
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -38,10 +48,21 @@ class Integrator {
   virtual nlohmann::json settings() const = 0;
   // Renders the image; the same seed gives the same image whatever `options.threads` is.
   virtual RenderResult render(const Scene& scene, const RenderOptions& options) = 0;
+  // Refuses, before any work, what this run cannot do: a count whose memory cannot fit, a model
+  // file that is invalid or beyond the integrator's limits. Throws std::runtime_error naming the
+  // setting as origin(key) says, or framework::json::InputError (file and JSON path). `ala
+  // render` calls it before it stages any output; TileIntegrator::render calls it first too.
+  virtual void preflight(const Scene& scene, const RenderOptions& options,
+                         const SettingOrigin& origin) const {}
+  // The files the run will read besides the scene and its meshes (ALA: its model file).
+  virtual std::vector<RunInput> inputFiles() const { return {}; }
 };
 
 class TileIntegrator : public Integrator, protected SampleEstimator {
  public:
+  // The film (and the AOV layers) must fit; an override calls this too.
+  void preflight(const Scene& scene, const RenderOptions& options,
+                 const SettingOrigin& origin) const override;
   // Prepares (timed as prepare_s), renders every pixel with the TileDriver (render_s) and
   // collects statistics.
   RenderResult render(const Scene& scene, const RenderOptions& options) override;

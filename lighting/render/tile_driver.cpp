@@ -46,21 +46,24 @@ struct TileDriver::Arena {
   tbb::task_arena arena;
 };
 
-TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
+void TileDriver::requireFilmFits(const RenderOptions& options) {
   // The sums (3 doubles per pixel) and the image (3 floats) both live at the end.
   requireMemory(static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(Rgb)),
                 "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
                     ": the film");
-  threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-  arena_ = std::make_unique<Arena>(threads_);
-  sums_.assign(static_cast<std::size_t>(options.width) * options.height * 3, 0.0);
-  if (options.aovs.any()) {
+  if (options.aovs.any())
     requireMemory(
         static_cast<double>(options.width) * options.height * (13 * sizeof(double) + 16 * sizeof(float)),
         "--aov: the AOV layers of " + std::to_string(options.width) + "x" + std::to_string(options.height) +
             " pixels");
-    aovs_ = std::make_unique<AovFilm>(options.width, options.height, options.aovs);
-  }
+}
+
+TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
+  requireFilmFits(options);
+  threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  arena_ = std::make_unique<Arena>(threads_);
+  sums_.assign(static_cast<std::size_t>(options.width) * options.height * 3, 0.0);
+  if (options.aovs.any()) aovs_ = std::make_unique<AovFilm>(options.width, options.height, options.aovs);
 }
 
 TileDriver::~TileDriver() = default;

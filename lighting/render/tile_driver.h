@@ -80,6 +80,8 @@ class TileDriver {
 
   // Refuses a film that cannot fit in memory (before anything is allocated).
   explicit TileDriver(const RenderOptions& options);
+  // Throws std::runtime_error naming --width/--height (or --aov) when the film cannot fit.
+  static void requireFilmFits(const RenderOptions& options);
   ~TileDriver();
   TileDriver(const TileDriver&) = delete;
   TileDriver& operator=(const TileDriver&) = delete;

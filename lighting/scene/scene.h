@@ -119,6 +119,12 @@ class Scene {
   const Accel& accel() const { return *accel_; }  // the Embree scene, for benchmarks
 
   std::string sourceFile;
+  // The OBJ files the scene read, with the JSON path that names each (for the output check
+  // of `ala render`: no output may overwrite an input).
+  struct InputFile {
+    std::string jsonPath, file;
+  };
+  std::vector<InputFile> meshFiles;
   std::string description;  // free text from the file's optional "description"
   Camera camera;
   int width = 256, height = 256;

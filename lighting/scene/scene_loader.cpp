@@ -224,7 +224,8 @@ std::string checkObjLines(const std::string& file) {
   return "";
 }
 
-void loadMesh(const ParsedScene& ps, const Node& fileNode, Shape& shape) {
+// Returns the path of the OBJ file read.
+std::string loadMesh(const ParsedScene& ps, const Node& fileNode, Shape& shape) {
   std::filesystem::path rel = fileNode.string();
   std::filesystem::path full = rel.is_absolute() ? rel : ps.baseDir / rel;
   std::error_code ec;
@@ -263,6 +264,7 @@ void loadMesh(const ParsedScene& ps, const Node& fileNode, Shape& shape) {
     }
   }
   if (shape.indices.empty()) fileNode.fail("mesh '" + full.string() + "' has no triangles");
+  return full.string();
 }
 
 void readShape(ParsedScene& ps, const Node& s) {
@@ -287,7 +289,7 @@ void readShape(ParsedScene& ps, const Node& s) {
   } else {
     shape.kind = ShapeKind::Mesh;
     Node fileNode = s.at("file");
-    loadMesh(ps, fileNode, shape);
+    ps.scene.meshFiles.push_back({fileNode.path(), loadMesh(ps, fileNode, shape)});
     std::optional<Node> t = s.find("transform");
     if (t) {
       MeshTransform x = readTransform(*t);

@@ -2,6 +2,7 @@
 // allocated (issue 12, item 5: "population": 4294967296 ended in a bare std::bad_alloc).
 #include <gtest/gtest.h>
 
+#include "framework/io/model_json.h"
 #include "framework/model/model_description.h"
 #include "framework/sim/simulation.h"
 
@@ -18,6 +19,25 @@ TEST(PopulationLimit, AbsurdPopulationIsRefusedBeforeAllocation) {
     FAIL() << "a population of 2^32 was allocated";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("agents 'P': a population of 4294967296 needs at least 5"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// From a model file: refused while the file is read, at the key's path.
+TEST(PopulationLimit, AbsurdPopulationInAModelFileIsRefusedAtItsPath) {
+  std::string vars;
+  for (int i = 0; i < 10; ++i)
+    vars += std::string(i ? "," : "") + R"({"name": "v)" + std::to_string(i) + R"(", "type": "vec3"})";
+  const std::string text =
+      R"({"model": "huge", "agents": [{"name": "P", "population": 4294967296, "variables": [)" + vars +
+      "]}]}";
+  try {
+    loadModelString(text, "huge.json", BehaviourRegistry());
+    FAIL() << "a population of 2^32 was accepted";
+  } catch (const json::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "huge.json: agents[0].population: agents 'P': a population of 4294967296 needs at least 5"),
               std::string::npos)
         << e.what();
   }

@@ -2,9 +2,11 @@
 # -DALA_FUZZ=ON and clang it is linked with libFuzzer (fuzz_<name>), and always with the plain
 # replay driver (replay_<name>), which the test suite runs over the seed corpus in a few
 # seconds (Fuzz.Replay*): every input that once crashed stays in the corpus as a regression.
-set(ALA_FUZZ_TARGETS strict_json scene)
+set(ALA_FUZZ_TARGETS strict_json scene model obj)
 set(fuzz_strict_json_LIBS ala_framework_core)
 set(fuzz_scene_LIBS ala_lighting)
+set(fuzz_model_LIBS ala_lighting)
+set(fuzz_obj_LIBS ala_lighting)
 foreach(name ${ALA_FUZZ_TARGETS})
   add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)
   target_link_libraries(replay_${name} PRIVATE ${fuzz_${name}_LIBS} ala_build_options)

@@ -1,7 +1,9 @@
-// The `ala` program against hostile arguments (issue 12, items 2, 4, 5 and 7): no two roles
-// of a run may name the same file, all outputs land together or not at all, directories are
-// created only for a valid run, a signal leaves no temporary, and special files and absurd
-// numbers are refused with a message instead of hanging or being silently reinterpreted.
+// The `ala` program against hostile arguments (issue 12, items 2, 4, 5 and 7): no output may
+// name the same file as another role (the scene, its meshes, the model file, the other
+// outputs), all outputs land together or not at all, directories are created only for a valid
+// run, a signal leaves no temporary (and, before the pixels, no output), and special files and
+// absurd numbers are refused with a message, before any work, instead of hanging or being
+// silently reinterpreted.
 
 #include <signal.h>
 #include <spawn.h>
@@ -11,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "tests/lighting/test_util.h"
@@ -201,6 +204,143 @@ TEST(CliReliability, NumbersOutOfRangeAreRefusedNotWrapped) {
   r = run("compare " + exr + " " + exr + " --max-relmse nan");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("--max-relmse: expected a finite number >= 0"), std::string::npos) << r.output;
+}
+
+// Every count an integrator allocates from, and the model file's counts, are refused before any
+// work (no output directory, no temporary), naming the flag or the file and JSON path.
+TEST(CliReliability, AbsurdCountsAreRefusedBeforeAnyWork) {
+  auto dir = testutil::tempDir("counts");
+  const std::string out = " -q -o " + (dir / "out" / "x.exr").string();
+  auto expectRefused = [&](const std::string& args, const std::string& message) {
+    auto t0 = std::chrono::steady_clock::now();
+    CommandResult r = run(args);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    EXPECT_LT(seconds, 20.0) << args << ": refused only after work";
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << args << ": left an output directory";
+  };
+  // The caustic photons of ALA (the Cornell box has a glass ball): was traced for hours.
+  expectRefused("render " + cornell() + " --integrator ala --photons 2000000000" + out,
+                "ala: error: --photons 2000000000: the caustic map (at most one record per photon emitted): "
+                "needs at least");
+  expectRefused("render " + cornell() + " --integrator ala --agents 2000000000" + out,
+                "ala: error: --agents 2000000000: the agents and their sensors: needs at least");
+  expectRefused("render " + cornell() + " --integrator pm --photons 2000000000" + out,
+                "ala: error: --photons 2000000000: the photon maps: needs at least");
+  // The same count from the scene names the scene file and its JSON path.
+  nlohmann::json scene = testutil::readJson(cornell());
+  scene["render"]["ala"] = {{"photons", 2000000000}};
+  scene["shapes"][5]["file"] = testutil::sourcePath("scenes/meshes/bunny.obj");
+  std::string scenePath = testutil::writeFile(dir / "scene.json", scene.dump());
+  expectRefused("render " + scenePath + " --integrator ala" + out,
+                scenePath + ": render.ala.photons = 2000000000: the caustic map");
+  // The model file: a kNN k of 1024, a population (ALA's agents come from casting).
+  nlohmann::json model = nlohmann::json::parse(slurp(testutil::sourcePath("lighting/ala/ala_model.json")));
+  ASSERT_EQ(model["graphs"][1]["topology"], "knn");
+  model["graphs"][1]["k"] = 1024;
+  std::string bigK = testutil::writeFile(dir / "k1024.json", model.dump());
+  model["graphs"][1]["k"] = 8;
+  model["agents"][0]["population"] = 4294967296LL;
+  std::string population = testutil::writeFile(dir / "population.json", model.dump());
+  const std::string ala = "render " + cornell() + " --integrator ala --width 8 --height 8 --spp 1";
+  ::setenv("ALA_MODEL_FILE", bigK.c_str(), 1);
+  expectRefused(ala + out, bigK + ": graphs[1].k: expected an integer in [1, 64] for ALA, got 1024");
+  ::setenv("ALA_MODEL_FILE", population.c_str(), 1);
+  expectRefused(ala + out, population + ": agents[0].population: ");
+  ::unsetenv("ALA_MODEL_FILE");
+  std::filesystem::remove(dir / "scene.json");
+  EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"k1024.json", "population.json"}));
+}
+
+// No output may overwrite an input found by loading the scene (its meshes) or the model file,
+// nor another output (the AOV PNGs), whichever spelling names it: a symlink, `..`.
+TEST(CliReliability, OutputsThatNameAnInputOrAnAovAreRefused) {
+  auto dir = testutil::tempDir("inputs");
+  std::filesystem::create_directories(dir / "meshes");
+  std::filesystem::create_directories(dir / "sub");
+  std::string mesh = testutil::writeFile(dir / "meshes" / "tri.obj", "v 1 0 1\nv 2 0 1\nv 1 1 1\nf 1 2 3\n");
+  nlohmann::json scene = testutil::readJson(cornell());
+  ASSERT_EQ(scene["shapes"][5]["type"], "mesh");
+  scene["shapes"][5]["file"] = "meshes/tri.obj";
+  std::string scenePath = testutil::writeFile(dir / "scene.json", scene.dump());
+  std::filesystem::create_symlink(dir / "meshes" / "tri.obj", dir / "link.obj");
+  const std::string exr = " -o " + (dir / "x.exr").string();
+  for (const std::string& stats :
+       {mesh, (dir / "link.obj").string(), (dir / "sub" / ".." / "meshes" / "tri.obj").string()}) {
+    CommandResult r = run("render " + scenePath + kSmall + exr + " --stats " + stats);
+    EXPECT_EQ(r.status, 1) << stats << "\n" << r.output;
+    EXPECT_NE(r.output.find("--stats '" + stats + "': names the same file as " + scenePath +
+                            ": shapes[5].file '" + mesh + "'"),
+              std::string::npos)
+        << r.output;
+  }
+  EXPECT_EQ(slurp(mesh), "v 1 0 1\nv 2 0 1\nv 1 1 1\nf 1 2 3\n");
+  // The model file, by ALA_MODEL_FILE and by the scene's render.ala.model_file.
+  std::string model =
+      testutil::writeFile(dir / "model.json", slurp(testutil::sourcePath("lighting/ala/ala_model.json")));
+  const std::string ala = " --integrator ala --spp 1 --width 8 --height 8 -q";
+  ::setenv("ALA_MODEL_FILE", model.c_str(), 1);
+  CommandResult r =
+      run("render " + scenePath + ala + exr + " --stats " + (dir / "sub" / ".." / "model.json").string());
+  ::unsetenv("ALA_MODEL_FILE");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("names the same file as ALA_MODEL_FILE '" + model + "'"), std::string::npos)
+      << r.output;
+  scene["render"]["ala"] = {{"model_file", model}};
+  std::string withModel = testutil::writeFile(dir / "with-model.json", scene.dump());
+  r = run("render " + withModel + ala + exr + " --stats " + model);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("names the same file as the ALA model file (model_file) '" + model + "'"),
+            std::string::npos)
+      << r.output;
+  // An AOV PNG as the stats.
+  r = run("render " + scenePath + kSmall + exr + " --aov depth --stats " + (dir / "x.depth.png").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("--aov '" + (dir / "x.depth.png").string() + "': names the same file as --stats"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(slurp(model), slurp(testutil::sourcePath("lighting/ala/ala_model.json")));
+  EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"link.obj", "meshes", "meshes/tri.obj", "model.json",
+                                                    "scene.json", "sub", "with-model.json"}));
+}
+
+// A signal while the photons are traced (long before the pixels) ends the run with 128 + the
+// signal, and writes nothing: no image, no PNG, no stats, no temporary, no directory.
+TEST(CliReliability, InterruptBeforeThePixelsWritesNothing) {
+  auto dir = testutil::tempDir("interrupt-photons");
+  std::string ala = std::string(ALA_BINARY_DIR) + "/ala";
+  // 20 million photons take many seconds to trace on any machine (and fit: about 3.4 GB if
+  // they were all traced); the image is 8x8.
+  std::vector<std::string> args = {ala,        "render",
+                                   cornell(),  "--integrator",
+                                   "pm",       "--photons",
+                                   "20000000", "--width",
+                                   "8",        "--height",
+                                   "8",        "--spp",
+                                   "1",        "-q",
+                                   "-o",       (dir / "out" / "x.exr").string(),
+                                   "--stats",  (dir / "s.json").string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, ala.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  // The temporaries are staged just before the preparation starts.
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (filesIn(dir).size() < 4 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(filesIn(dir).size(), 4u) << "the temporaries never appeared";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto t0 = std::chrono::steady_clock::now();
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_LT(seconds, 10.0) << "the tracing did not stop";
+  EXPECT_EQ(filesIn(dir), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -105,8 +105,9 @@ TEST(Stress, AbsurdPhotonCountIsRefusedBeforeAllocating) {
     lighting::makeIntegrator("pm", {{"photons", 2000000000}})->render(*s, o);
     FAIL() << "2e9 photons were accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--photons 2000000000: the photon maps: needs at least"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("the pm setting photons = 2000000000: the photon maps: needs at least"),
+        std::string::npos)
         << e.what();
   }
 }
@@ -121,7 +122,8 @@ TEST(Stress, AbsurdAgentCountIsRefusedBeforeCasting) {
     lighting::makeIntegrator("ala", {{"agents", 2000000000}})->render(*s, o);
     FAIL() << "2e9 agents were accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--agents 2000000000: the agents and their sensors: needs at least"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "the ala setting agents = 2000000000: the agents and their sensors: needs at least"),
               std::string::npos)
         << e.what();
   }

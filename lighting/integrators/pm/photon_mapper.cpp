@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "lighting/core/interrupt.h"
 #include "lighting/core/memory_budget.h"
 #include "lighting/render/direct_light.h"
 
@@ -36,11 +37,16 @@ void describeMap(nlohmann::json& stats, const std::string& name, const PointKdTr
 
 PhotonMapper::PhotonMapper(PmSettings settings) : settings_(settings) { settings_.validate(); }
 
+void PhotonMapper::preflight(const Scene& scene, const RenderOptions& options,
+                             const SettingOrigin& origin) const {
+  TileIntegrator::preflight(scene, options, origin);
+  requireMemory(static_cast<double>(settings_.photons) * kBytesPerPhoton,
+                origin("photons") + ": the photon maps");
+}
+
 void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
-  // Refuse what cannot fit before tracing (kBytesPerPhoton, above).
-  requireMemory(static_cast<double>(settings_.photons) * kBytesPerPhoton,
-                "--photons " + std::to_string(settings_.photons) + ": the photon maps");
+  // What cannot fit was refused by preflight() (TileIntegrator::render calls it first).
   lookups_.clear();
   plan_ = Plan();
   plan_.caustics = settings_.caustics;
@@ -73,6 +79,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   po.storeGlobal = plan_.indirect;
   po.storeShadow = plan_.shadowPhotons;
   po.shadowPhotonDepth = settings_.shadowPhotonDepth;
+  po.stop = options.stop;
   TracedPhotons traced = tracePhotons(scene, po);
   castSeconds_ = secondsSince(t0);
   emitted_ = traced.emitted;
@@ -103,7 +110,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
     if (settings_.irradianceCache) {
       auto t2 = std::chrono::steady_clock::now();
       cache_ = std::make_unique<IrradianceCache>(settings_);
-      cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_);
+      cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_, options.stop);
       cacheSeconds_ = secondsSince(t2);
     }
   }

@@ -27,6 +27,9 @@ class PhotonMapper : public TileIntegrator {
   explicit PhotonMapper(PmSettings settings = {});
   std::string name() const override { return "pm"; }
   nlohmann::json settings() const override { return settings_.toJson(); }
+  // Before any work: the photon maps' memory (kBytesPerPhoton in photon_mapper.cpp).
+  void preflight(const Scene& scene, const RenderOptions& options,
+                 const SettingOrigin& origin) const override;
 
   const PhotonMaps& maps() const { return maps_; }
   const IrradianceCache* cache() const { return cache_.get(); }
