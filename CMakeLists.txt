@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
-project(ala VERSION 0.1 LANGUAGES CXX)
+# C only for FindMPI's C component (the MPI C API, called from C++: framework/distributed/).
+project(ala VERSION 0.1 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

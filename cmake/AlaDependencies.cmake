@@ -29,3 +29,22 @@ if(NOT ALA_FROM_INSTALLED_PACKAGE)
   target_link_libraries(flann_headers INTERFACE PkgConfig::LZ4)
   find_package(CLI11 REQUIRED)  # the programs only
 endif()
+# MPI (Open MPI's C API) is optional: -DALA_MPI=ON by default when it is found; without it the
+# program runs as one process (framework/distributed/, docs/distributed.md). The installed
+# package finds it again when the build had it (ALA_MPI is set by alaConfig.cmake).
+if(ALA_FROM_INSTALLED_PACKAGE)
+  if(ALA_MPI)
+    get_property(_ala_languages GLOBAL PROPERTY ENABLED_LANGUAGES)
+    if(NOT "C" IN_LIST _ala_languages)
+      enable_language(C)  # FindMPI's C component needs it
+    endif()
+    find_dependency(MPI COMPONENTS C)
+  endif()
+else()
+  find_package(MPI COMPONENTS C QUIET)
+  option(ALA_MPI "Build with MPI: mpirun -np N ala render / ala sweep split over ranks" ${MPI_C_FOUND})
+  if(ALA_MPI AND NOT MPI_C_FOUND)
+    message(FATAL_ERROR "ALA_MPI=ON but MPI (C) was not found: install libopenmpi-dev or pass -DALA_MPI=OFF")
+  endif()
+  message(STATUS "ala: MPI ${ALA_MPI}")
+endif()

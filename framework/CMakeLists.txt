@@ -6,6 +6,7 @@
 #   sim      the scheduler, behaviour binding, agent contexts
 #   expr     expression behaviours: bodies written in the model file (muparser)
 #   io       model files, snapshots, reduction logs
+#   distributed  the ranks of a run (MPI behind framework::Comm, or one rank); depends on nothing
 ala_layer(ala_framework_core core LINKS nlohmann_json::nlohmann_json)
 ala_layer(ala_framework_model model LINKS ala_framework_core)
 ala_layer(ala_framework_storage storage LINKS ala_framework_model)
@@ -13,10 +14,16 @@ ala_layer(ala_framework_graph graph LINKS ala_framework_storage Boost::boost fla
 ala_layer(ala_framework_sim sim LINKS ala_framework_graph TBB::tbb)
 ala_layer(ala_framework_expr expr LINKS ala_framework_sim TBB::tbb PRIVATE_LINKS PkgConfig::MUPARSER)
 ala_layer(ala_framework_io io LINKS ala_framework_expr)
+if(ALA_MPI)
+  ala_layer(ala_framework_distributed distributed PRIVATE_LINKS MPI::MPI_C)
+  target_compile_definitions(ala_framework_distributed PRIVATE ALA_HAVE_MPI=1)
+else()
+  ala_layer(ala_framework_distributed distributed)
+endif()
 
 # The whole runtime, for users: ala::framework.
 add_library(ala_framework INTERFACE)
-target_link_libraries(ala_framework INTERFACE ala_framework_io)
+target_link_libraries(ala_framework INTERFACE ala_framework_io ala_framework_distributed)
 add_library(ala::framework ALIAS ala_framework)
 set_target_properties(ala_framework PROPERTIES EXPORT_NAME framework)
 set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ala_framework PARENT_SCOPE)

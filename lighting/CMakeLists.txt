@@ -11,7 +11,7 @@
 ala_layer(ala_lighting_core core LINKS ala_framework_core)
 ala_layer(ala_lighting_scene scene LINKS ala_lighting_core embree PRIVATE_LINKS tinyobjloader::tinyobjloader)
 ala_layer(ala_lighting_film film LINKS ala_lighting_core PRIVATE_LINKS PkgConfig::OIIO)
-ala_layer(ala_lighting_render render LINKS ala_lighting_scene ala_lighting_film TBB::tbb)
+ala_layer(ala_lighting_render render LINKS ala_lighting_scene ala_lighting_film ala_framework_distributed TBB::tbb)
 ala_layer(ala_lighting_photon photon LINKS ala_lighting_render flann_headers TBB::tbb)
 ala_layer(ala_lighting_integrators integrators RECURSE LINKS ala_lighting_photon)
 ala_layer(ala_lighting_ala ala LINKS ala_lighting_photon ala_framework)

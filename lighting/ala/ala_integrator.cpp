@@ -41,6 +41,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   so.maxCrossings = settings_.maxCrossings;
   so.maxBounces = settings_.maxBounces;
   so.modelFile = settings_.modelFile;
+  so.comm = options.comm;
   swarm_->build(scene, so);
   shadow_.reset();
   if (settings_.shadowOracle)
@@ -75,6 +76,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     po.seed = options.seed;
     po.maxDepth = maxDepth_;
     po.storeDirect = po.storeGlobal = po.storeShadow = false;
+    po.comm = options.comm;
     TracedPhotons traced = tracePhotons(scene, po);
     causticEmitted_ = traced.emitted;
     caustics_ = !traced.caustic.empty();

@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include "lighting/core/sampler.h"
 #include "lighting/core/sampling.h"
 #include "lighting/photon/camera_path.h"
@@ -91,14 +93,17 @@ CastResult castAgents(const Scene& scene, const CastOptions& o) {
   CastResult all;
   all.castPerLight.assign(scene.lights.size(), 0);
   if (o.agents <= 0 || scene.lights.empty()) return all;
-  all.cast = static_cast<std::uint64_t>(o.agents);
-  const std::int64_t blocks = (o.agents + kBlock - 1) / kBlock;
+  const std::int64_t first = std::clamp<std::int64_t>(o.first, 0, o.agents);
+  const std::int64_t last = o.end < 0 ? o.agents : std::clamp<std::int64_t>(o.end, first, o.agents);
+  all.cast = static_cast<std::uint64_t>(last - first);
+  // Blocks of kBlock casts from `first` (a range's blocks; the join is in cast order anyway).
+  const std::int64_t blocks = (last - first + kBlock - 1) / kBlock;
   std::vector<Part> parts(static_cast<std::size_t>(blocks));
   tbb::parallel_for(std::int64_t{0}, blocks, [&](std::int64_t b) {
     Part& part = parts[static_cast<std::size_t>(b)];
     part.perLight.assign(scene.lights.size(), 0);
-    std::int64_t end = std::min(o.agents, (b + 1) * kBlock);
-    for (std::int64_t i = b * kBlock; i < end; ++i) castOne(scene, o, i, part);
+    std::int64_t end = std::min(last, first + (b + 1) * kBlock);
+    for (std::int64_t i = first + b * kBlock; i < end; ++i) castOne(scene, o, i, part);
   });
   std::size_t n = 0;
   for (const Part& p : parts) n += p.agents.size();
@@ -110,6 +115,15 @@ CastResult castAgents(const Scene& scene, const CastOptions& o) {
     p = Part();
   }
   return all;
+}
+
+void appendCasts(CastResult& all, CastResult&& part) {
+  all.agents.insert(all.agents.end(), part.agents.begin(), part.agents.end());
+  all.cast += part.cast;
+  all.rays += part.rays;
+  all.castPerLight.resize(std::max(all.castPerLight.size(), part.castPerLight.size()), 0);
+  for (std::size_t l = 0; l < part.castPerLight.size(); ++l) all.castPerLight[l] += part.castPerLight[l];
+  part = CastResult();
 }
 
 }  // namespace lighting

@@ -50,6 +50,9 @@ struct CastOptions {
   std::uint64_t seed = 0;
   int maxCrossings = kMaxCrossings;   // surfaces one ray is followed through
   int maxBounces = kMaxAgentBounces;  // reflections of the first-hit agent (0: none)
+  // The casts [first, end) of the `agents` (end < 0: to the last), for a split over ranks:
+  // the results of consecutive ranges joined in order (appendCasts) are the whole cast's.
+  std::int64_t first = 0, end = -1;
 };
 
 struct CastResult {
@@ -61,5 +64,7 @@ struct CastResult {
 
 // Runs tbb::parallel_for in the caller's arena.
 CastResult castAgents(const Scene& scene, const CastOptions& options);
+// Appends the casts of the range after `all`'s (castPerLight sized as the scene's lights).
+void appendCasts(CastResult& all, CastResult&& part);
 
 }  // namespace lighting

@@ -49,7 +49,7 @@ void AlaSwarm::castPhase(const Scene& scene, const AlaSwarmOptions& o) {
   co.seed = o.seed;
   co.maxCrossings = o.maxCrossings;
   co.maxBounces = o.maxBounces;
-  cast_ = castAgents(scene, co);
+  cast_ = o.comm ? castAgentsOver(*o.comm, scene, co) : castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
 
   sim_->addAgents("Agent", n);

@@ -17,6 +17,7 @@
 #include "framework/sim/phase_sequence.h"
 #include "framework/sim/simulation.h"
 #include "lighting/ala/casting.h"
+#include "lighting/ala/distributed_cast.h"
 #include "lighting/ala/gold_miner.h"
 
 namespace lighting {
@@ -28,6 +29,8 @@ struct AlaSwarmOptions {
   int maxCrossings = kMaxCrossings;
   int maxBounces = kMaxAgentBounces;
   std::string modelFile;  // empty: $ALA_MODEL_FILE if set, else the built-in model
+  // The ranks the casting is split over (distributed_cast.h); the deployment is replicated.
+  const framework::Comm* comm = nullptr;
 };
 
 // The model lighting/ala/ala_model.json as it was when the program was built (embedded, so an

@@ -13,7 +13,9 @@
 #include <sstream>
 
 #include "framework/core/strict_json.h"
+#include "framework/distributed/comm.h"
 #include "lighting/app/ludd_map.h"
+#include "lighting/app/ranks.h"
 #include "lighting/app/registry.h"
 #include "lighting/app/show.h"
 #include "lighting/app/simulate.h"
@@ -89,7 +91,7 @@ void ensureParentDirectory(const std::string& path, const char* what) {
                              parent.string() + "'" + (ec ? ": " + ec.message() : ""));
 }
 
-int runRender(const RenderArgs& a) {
+int runRender(const RenderArgs& a, const framework::Comm& world) {
   if (std::filesystem::path(a.output).extension() != ".exr")
     throw std::runtime_error("--output '" + a.output + "': expected a path ending in .exr");
   if (a.integrator && a.integrator->empty())
@@ -111,6 +113,7 @@ int runRender(const RenderArgs& a) {
   o.threads = a.threads;
   o.progress = !a.quiet;
   if (!a.aov.empty()) o.aovs = lighting::AovSelection::parse(a.aov);
+  o.comm = &world;  // under mpirun: the ranks share the work, rank 0 writes (docs/distributed.md)
   // Counts are integrator settings: the flags override the scene's for the integrator used.
   const std::string name = a.integrator.value_or(scene->defaults.integrator);
   const std::vector<std::string> counts = lighting::integratorCounts(name);
@@ -131,18 +134,20 @@ int runRender(const RenderArgs& a) {
   // unwritable place is found before the render, and the outputs land together or not at all.
   std::vector<std::string> targets = {a.output, png};
   if (!a.statsPath.empty()) targets.push_back(a.statsPath);
-  lighting::StagedOutputs staged(targets);
+  std::optional<lighting::StagedOutputs> staged;
+  if (world.isRoot()) staged.emplace(targets);
   // The first SIGINT or SIGTERM stops the workers at a tile boundary; what they did is written
   // (marked partial) and the exit status says the run was interrupted. A second one exits at once.
   static std::atomic<bool> stop{false};
   o.stop = &stop;
   lighting::setInterruptFlag(&stop);
   lighting::RenderResult r = integrator->render(*scene, o);
+  if (!world.isRoot()) return stop.load() ? 128 + lighting::interruptSignal() : 0;
   r.stats["scene"] = a.scene;
-  lighting::writeImageTo(staged.temporary(0), r.image);
-  lighting::writePngSrgbTo(staged.temporary(1), r.image);
-  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged.temporary(2), r.stats.dump(2) + "\n");
-  staged.commit();
+  lighting::writeImageTo(staged->temporary(0), r.image);
+  lighting::writePngSrgbTo(staged->temporary(1), r.image);
+  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged->temporary(2), r.stats.dump(2) + "\n");
+  staged->commit();
   // The AOV layers (--aov): the EXR rewritten with them (atomically) and one PNG per layer,
   // after the plain outputs are committed; the stats then list them.
   std::vector<std::string> aovPngs;
@@ -256,6 +261,8 @@ int runLudd(const std::string& scenePath, const lighting::LuddMapOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  framework::MpiSession mpi(argc, argv);  // one rank unless started by mpirun
+  const framework::Comm& world = mpi.world();
   CLI::App app{"ala: photon mapping with Autonomous Lighting Agents (Herubel, Biri, Deverly, ISVC 2009)"};
   app.require_subcommand(1);
 
@@ -384,6 +391,7 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    lighting::checkRanks(world, app.get_subcommands().front()->get_name());
     if (*luddCmd) {
       std::stringstream cs(luddCriteria);
       for (std::string c; std::getline(cs, c, ',');) lo.criteria.push_back(c);
@@ -397,13 +405,12 @@ int main(int argc, char** argv) {
       return runSimulate(simScene, so);
     }
     if (*info) return runInfo(infoScene);
-    if (*render) return runRender(ra);
+    if (*render) return runRender(ra, world);
     if (*compare) return runCompare(ca, cb, maxRelmse, diffPath, diffScale);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
-    std::cerr << "ala: error: " << e.what() << "\n";
-    return 1;
+    return lighting::reportError(world, e);
   }
   return 0;
 }

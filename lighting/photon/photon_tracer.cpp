@@ -77,19 +77,29 @@ void traceOne(const Scene& scene, const PhotonTraceOptions& o, std::uint64_t ind
     ray = scene.spawnRay(hit, bs.wi);
   }
 }
-}  // namespace
 
-TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& o) {
-  TracedPhotons all;
-  all.emitted = static_cast<std::uint64_t>(std::max<std::int64_t>(0, o.photons));
-  if (o.photons <= 0 || scene.lights.empty()) return all;
-  const std::int64_t blocks = (o.photons + kBlock - 1) / kBlock;
-  std::vector<TracedPhotons> parts(static_cast<std::size_t>(blocks));
-  tbb::parallel_for(std::int64_t{0}, blocks, [&](std::int64_t b) {
-    TracedPhotons& part = parts[static_cast<std::size_t>(b)];
+// Appends `part`'s records after `all`'s (photon order is kept when parts come in order).
+void append(TracedPhotons& all, TracedPhotons&& part) {
+  all.direct.insert(all.direct.end(), part.direct.begin(), part.direct.end());
+  all.caustic.insert(all.caustic.end(), part.caustic.begin(), part.caustic.end());
+  all.global.insert(all.global.end(), part.global.begin(), part.global.end());
+  all.shadow.insert(all.shadow.end(), part.shadow.begin(), part.shadow.end());
+  all.rays += part.rays;
+  all.specularHits += part.specularHits;
+  part = TracedPhotons();
+}
+
+// The photons of blocks [firstBlock, endBlock), joined in block order.
+TracedPhotons traceBlocks(const Scene& scene, const PhotonTraceOptions& o, std::int64_t firstBlock,
+                          std::int64_t endBlock) {
+  std::vector<TracedPhotons> parts(
+      static_cast<std::size_t>(std::max<std::int64_t>(0, endBlock - firstBlock)));
+  tbb::parallel_for(firstBlock, endBlock, [&](std::int64_t b) {
+    TracedPhotons& part = parts[static_cast<std::size_t>(b - firstBlock)];
     std::int64_t end = std::min(o.photons, (b + 1) * kBlock);
     for (std::int64_t i = b * kBlock; i < end; ++i) traceOne(scene, o, static_cast<std::uint64_t>(i), part);
   });
+  TracedPhotons all;
   std::size_t nd = 0, nc = 0, ng = 0, ns = 0;
   for (const TracedPhotons& p : parts) {
     nd += p.direct.size();
@@ -101,15 +111,48 @@ TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& o) {
   all.caustic.reserve(nc);
   all.global.reserve(ng);
   all.shadow.reserve(ns);
-  for (TracedPhotons& p : parts) {
-    all.direct.insert(all.direct.end(), p.direct.begin(), p.direct.end());
-    all.caustic.insert(all.caustic.end(), p.caustic.begin(), p.caustic.end());
-    all.global.insert(all.global.end(), p.global.begin(), p.global.end());
-    all.shadow.insert(all.shadow.end(), p.shadow.begin(), p.shadow.end());
-    all.rays += p.rays;
-    all.specularHits += p.specularHits;
-    p = TracedPhotons();
+  for (TracedPhotons& p : parts) append(all, std::move(p));
+  return all;
+}
+
+// Every rank's blocks, joined in rank order on every rank.
+TracedPhotons allgatherPhotons(const framework::Comm& comm, TracedPhotons&& mine) {
+  framework::ByteWriter out;
+  out.putVector(mine.direct).putVector(mine.caustic).putVector(mine.global).putVector(mine.shadow);
+  out.put(mine.rays).put(mine.specularHits);
+  mine = TracedPhotons();
+  std::vector<framework::Bytes> blobs = comm.allgather(out.bytes());
+  TracedPhotons all;
+  for (framework::Bytes& blob : blobs) {
+    framework::ByteReader in(blob);
+    in.appendVector(all.direct);
+    in.appendVector(all.caustic);
+    in.appendVector(all.global);
+    in.appendVector(all.shadow);
+    all.rays += in.get<std::uint64_t>();
+    all.specularHits += in.get<std::uint64_t>();
+    blob = framework::Bytes();
   }
+  return all;
+}
+}  // namespace
+
+TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& o) {
+  const std::uint64_t emitted = static_cast<std::uint64_t>(std::max<std::int64_t>(0, o.photons));
+  if (o.photons <= 0 || scene.lights.empty()) {
+    TracedPhotons none;
+    none.emitted = emitted;
+    return none;
+  }
+  const std::int64_t blocks = (o.photons + kBlock - 1) / kBlock;
+  TracedPhotons all;
+  if (o.comm && o.comm->distributed()) {
+    const framework::IndexRange mine = o.comm->share(blocks);
+    all = allgatherPhotons(*o.comm, traceBlocks(scene, o, mine.begin, mine.end));
+  } else {
+    all = traceBlocks(scene, o, 0, blocks);
+  }
+  all.emitted = emitted;
   return all;
 }
 

@@ -6,11 +6,12 @@
 //   global   L .* D D diffuse hit after at least one diffuse bounce (indirect)
 //   shadow   the first hit's ray continued through the surface (Jensen and Christensen 1995)
 // Photon i's random numbers come from Sampler(seed, Photon, i) alone, and the records are
-// concatenated in photon order, so the maps are the same for any number of threads.
+// concatenated in photon order, so the maps are the same for any number of threads or ranks.
 
 #include <cstdint>
 #include <vector>
 
+#include "framework/distributed/comm.h"
 #include "lighting/photon/photon.h"
 #include "lighting/scene/scene.h"
 
@@ -30,6 +31,9 @@ struct PhotonTraceOptions {
   int maxDepth = 32;  // segments, as in RenderOptions
   bool storeDirect = true, storeCaustic = true, storeGlobal = true, storeShadow = true;
   int shadowPhotonDepth = 4;
+  // Over several ranks, each traces a contiguous range of the photon blocks and the ranks'
+  // records are joined in rank order: every rank then holds the maps one process traces.
+  const framework::Comm* comm = nullptr;
 };
 
 // Runs tbb::parallel_for inside the caller's arena.

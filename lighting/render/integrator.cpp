@@ -6,6 +6,30 @@
 
 namespace lighting {
 
+namespace {
+// Every rank's times, on rank 0 (the others get null): the stats' "ranks" list. comm_s is the
+// time inside the collectives, waiting for the slowest rank included.
+nlohmann::json rankTimes(const framework::Comm& comm, int threads, double prepareSeconds,
+                         double renderSeconds, double commSeconds) {
+  framework::ByteWriter out;
+  out.put<double>(threads).put(prepareSeconds).put(renderSeconds).put(commSeconds);
+  std::vector<framework::Bytes> all = comm.gather(out.bytes());
+  if (!comm.isRoot()) return nullptr;
+  nlohmann::json ranks = nlohmann::json::array();
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    framework::ByteReader in(all[r]);
+    const double t = in.get<double>(), p = in.get<double>(), d = in.get<double>(), c = in.get<double>();
+    ranks.push_back({{"rank", r},
+                     {"threads", static_cast<int>(t)},
+                     {"prepare_s", p},
+                     {"render_s", d},
+                     {"total_s", p + d},
+                     {"comm_s", c}});
+  }
+  return ranks;
+}
+}  // namespace
+
 RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& options) {
   TileDriver driver(options);
   RenderResult result;
@@ -20,6 +44,7 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
   stats["settings"] = settings();
   stats["skipped"] = nlohmann::json::array();
 
+  const double commBefore = options.comm ? options.comm->seconds() : 0.0;
   auto t0 = std::chrono::steady_clock::now();
   driver.execute([&] { prepare(scene, options); });
   double prepareSeconds = secondsSince(t0);
@@ -40,6 +65,9 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
                    {"total", result.rays.total()},
                    {"per_second", renderSeconds > 0 ? result.rays.total() / renderSeconds : 0.0}};
   stats["nonfinite_samples"] = result.rays.nonfiniteSamples;
+  if (options.comm && options.comm->distributed())
+    stats["ranks"] = rankTimes(*options.comm, driver.threads(), prepareSeconds, renderSeconds,
+                               options.comm->seconds() - commBefore);
   if (driver.tilesSkipped() > 0) {
     // Interrupted: what was done is kept and said (the tiles done hold all their samples).
     result.partial = true;

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdio>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 #include "lighting/core/memory_budget.h"
@@ -51,6 +52,12 @@ TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
   requireMemory(static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(Rgb)),
                 "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
                     ": the film");
+  if (options.comm && options.comm->distributed() && options.aovs.any())
+    throw std::runtime_error(
+        "--aov: the AOV layers are not gathered over several ranks yet; render them in "
+        "one process (without mpirun)");
+  // Only rank 0 draws the progress of its own tiles (the others would write over it).
+  if (options.comm && !options.comm->isRoot()) options_.progress = false;
   threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   arena_ = std::make_unique<Arena>(threads_);
   sums_.assign(static_cast<std::size_t>(options.width) * options.height * 3, 0.0);
@@ -72,7 +79,10 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
   const int width = options_.width, height = options_.height;
   const int tilesX = (width + kTileSize - 1) / kTileSize;
   const int tilesY = (height + kTileSize - 1) / kTileSize;
-  const int tileCount = tilesX * tilesY;
+  std::vector<int> tiles;  // this rank's
+  for (int tile = 0; tile < tilesX * tilesY; ++tile)
+    if (ownsTile(tile)) tiles.push_back(tile);
+  const int tileCount = static_cast<int>(tiles.size());
   tbb::enumerable_thread_specific<RayCounts> counts;
   std::atomic<int> skipped{0};
   ProgressBar progress(options_.progress, tileCount);
@@ -81,13 +91,13 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
         tbb::blocked_range<int>(0, tileCount, 1),
         [&](const tbb::blocked_range<int>& range) {
           RayCounts& local = counts.local();
-          for (int tile = range.begin(); tile != range.end(); ++tile) {
+          for (int t = range.begin(); t != range.end(); ++t) {
             if (options_.stop && options_.stop->load(std::memory_order_relaxed)) {
               ++skipped;
               continue;
             }
-            int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-            int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+            int x0, y0, x1, y1;
+            tileBounds(tiles[static_cast<std::size_t>(t)], x0, y0, x1, y1);
             for (int y = y0; y < y1; ++y)
               for (int x = x0; x < x1; ++x) {
                 std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
@@ -121,7 +131,58 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
   tilesSkipped_ += skipped.load();
   RayCounts total;
   counts.combine_each([&](const RayCounts& c) { total.add(c); });
+  if (options_.comm && options_.comm->distributed()) gatherTiles(total, skipped.load());
   return total;
+}
+
+bool TileDriver::ownsTile(int tile) const {
+  return !options_.comm || tile % options_.comm->size() == options_.comm->rank();
+}
+
+void TileDriver::tileBounds(int tile, int& x0, int& y0, int& x1, int& y1) const {
+  const int tilesX = (options_.width + kTileSize - 1) / kTileSize;
+  x0 = (tile % tilesX) * kTileSize;
+  y0 = (tile / tilesX) * kTileSize;
+  x1 = std::min(x0 + kTileSize, options_.width);
+  y1 = std::min(y0 + kTileSize, options_.height);
+}
+
+// Each pixel belongs to one rank, which computed its whole sum: rank 0 copies the sums, so the
+// film is the one a single process computes, bit for bit.
+void TileDriver::gatherTiles(RayCounts& counts, int skipped) {
+  const framework::Comm& comm = *options_.comm;
+  std::vector<double> mine;
+  for (int tile = 0; tile < tileCount(); ++tile) {
+    if (!ownsTile(tile)) continue;
+    int x0, y0, x1, y1;
+    tileBounds(tile, x0, y0, x1, y1);
+    for (int y = y0; y < y1; ++y) {
+      const double* row = &sums_[3 * (static_cast<std::size_t>(y) * options_.width + x0)];
+      mine.insert(mine.end(), row, row + 3 * (x1 - x0));
+    }
+  }
+  framework::ByteWriter out;
+  out.put(counts).put<std::int32_t>(skipped).putVector(mine);
+  std::vector<framework::Bytes> all = comm.gather(out.bytes());
+  for (int rank = 1; rank < static_cast<int>(all.size()); ++rank) {
+    framework::ByteReader in(all[static_cast<std::size_t>(rank)]);
+    counts.add(in.get<RayCounts>());
+    tilesSkipped_ += in.get<std::int32_t>();
+    std::vector<double> theirs;
+    in.appendVector(theirs);
+    std::size_t at = 0;
+    for (int tile = rank; tile < tileCount(); tile += comm.size()) {
+      int x0, y0, x1, y1;
+      tileBounds(tile, x0, y0, x1, y1);
+      const std::size_t n = 3 * static_cast<std::size_t>(x1 - x0);
+      for (int y = y0; y < y1; ++y) {
+        if (at + n > theirs.size())
+          throw std::runtime_error("rank " + std::to_string(rank) + " sent too few pixels");
+        std::copy_n(theirs.data() + at, n, &sums_[3 * (static_cast<std::size_t>(y) * options_.width + x0)]);
+        at += n;
+      }
+    }
+  }
 }
 
 int TileDriver::tileCount() const {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "framework/distributed/comm.h"
 #include "lighting/core/sampler.h"
 #include "lighting/film/image.h"
 #include "lighting/render/aov.h"
@@ -31,6 +32,9 @@ struct RenderOptions {
   // boundary: the tiles done keep all their samples, the others stay black.
   const std::atomic<bool>* stop = nullptr;
   AovSelection aovs;  // extra per-pixel layers (aov.h); none by default
+  // The ranks the render is split over (docs/distributed.md); none: this process alone. Each
+  // rank computes the tiles it owns (round robin by tile index) and rank 0 gathers the film.
+  const framework::Comm* comm = nullptr;
 };
 
 // Why an integrator's indirect-irradiance oracle (ALA) answered as it did at one point.
@@ -93,18 +97,28 @@ class TileDriver {
 
   // Adds samples [firstSample, firstSample + count) of every pixel to the running sums (RGB per
   // pixel, double) and returns the rays they traced. Samples that come out NaN or infinite are
-  // counted in nonfiniteSamples and left out of the sums.
+  // counted in nonfiniteSamples and left out of the sums. Over several ranks (options.comm),
+  // each rank adds the samples of its own tiles, then rank 0 receives the other ranks' tiles
+  // (their whole sums so far) and every rank's counts: on rank 0 the sums and the counts
+  // returned are those of the whole image, on the others those of their own tiles.
   RayCounts addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample, int count);
   // The sums divided by `samples` (the image after that many samples per pixel).
   Image image(int samples) const;
   // Tiles of the image, and tiles that addSamples skipped because options.stop was set.
   int tileCount() const;
   int tilesSkipped() const { return tilesSkipped_; }
+  // Whether this rank computes `tile` (every tile without a Comm).
+  bool ownsTile(int tile) const;
   // The AOV layers asked for in the options, after `samples` samples per pixel (empty if none).
   std::vector<AovLayer> aovLayers(int samples) const;
 
  private:
   void executeImpl(const std::function<void()>& f);
+  // Rank 0 receives the other ranks' tiles and adds their counts (of this call) to `counts` and
+  // their skipped tiles to tilesSkipped_ (options.comm).
+  void gatherTiles(RayCounts& counts, int skipped);
+  // The pixel rectangle [x0, x1) x [y0, y1) of a tile.
+  void tileBounds(int tile, int& x0, int& y0, int& x1, int& y1) const;
 
   RenderOptions options_;
   int threads_ = 1;

@@ -73,6 +73,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   po.storeGlobal = plan_.indirect;
   po.storeShadow = plan_.shadowPhotons;
   po.shadowPhotonDepth = settings_.shadowPhotonDepth;
+  po.comm = options.comm;
   TracedPhotons traced = tracePhotons(scene, po);
   castSeconds_ = secondsSince(t0);
   emitted_ = traced.emitted;

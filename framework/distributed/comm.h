@@ -1,0 +1,152 @@
+#pragma once
+// The distributed engine behind one small interface, so that nothing else includes mpi.h.
+// A Comm is a group of ranks (processes) that run the same program on the same input: each
+// rank knows its number and the group's size, and the ranks exchange byte blobs (allgather,
+// gather to rank 0) and meet at barriers. Under mpirun (and in a build with MPI, the CMake
+// option ALA_MPI) it is MPI_COMM_WORLD through the MPI C API; otherwise it is one rank, whose
+// collectives return at once what it gave them, so a program written against Comm behaves as
+// a single process does. The time spent inside the collectives (waiting for the slowest rank
+// included) is summed in seconds(), for the statistics.
+//
+// Every collective must be called by every rank, in the same order (as in MPI).
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace framework {
+
+using Bytes = std::vector<std::byte>;
+
+// [begin, end) of a count split over ranks.
+struct IndexRange {
+  std::int64_t begin = 0, end = 0;
+  std::int64_t size() const { return end - begin; }
+};
+
+class Comm {
+ public:
+  // One rank, no MPI (what a program started without mpirun, or built without MPI, gets).
+  Comm() = default;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool isRoot() const { return rank_ == 0; }
+  bool distributed() const { return size_ > 1; }
+
+  // Every rank's blob, in rank order, on every rank.
+  std::vector<Bytes> allgather(std::span<const std::byte> mine) const;
+  // Every rank's blob, in rank order, on rank 0; the other ranks get an empty vector.
+  std::vector<Bytes> gather(std::span<const std::byte> mine) const;
+  void barrier() const;
+  // Ends every rank of the group with this status (MPI_Abort); one rank: std::exit.
+  [[noreturn]] void abort(int status) const;
+
+  // The contiguous share of [0, count) that this rank takes: `count` split in whole blocks of
+  // `block` items (the last block may be short), the blocks dealt in order so that the ranks'
+  // ranges, concatenated in rank order, are [0, count) again.
+  IndexRange share(std::int64_t count, std::int64_t block = 1) const { return shareOf(rank_, count, block); }
+  IndexRange shareOf(int rank, std::int64_t count, std::int64_t block = 1) const;
+
+  // Seconds spent in this Comm's collectives so far.
+  double seconds() const { return seconds_; }
+
+ private:
+  friend class MpiSession;
+  int rank_ = 0, size_ = 1;
+  bool mpi_ = false;
+  mutable double seconds_ = 0;
+};
+
+// Initialises MPI when the program was started by mpirun (and MPI is built in), finalises it
+// when destroyed; world() is the group of all ranks, or one rank without mpirun.
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  const Comm& world() const { return world_; }
+
+  // Whether this build has MPI (the CMake option ALA_MPI).
+  static bool builtWithMpi();
+  // Whether the environment says an MPI launcher (mpirun, mpiexec, srun) started this process
+  // as one of several ranks: the Open MPI, PMIx, PMI and Slurm variables.
+  static bool launchedAsRanks();
+  // The number of ranks the launcher started (0 when none says).
+  static int launcherSize();
+  // The message for a build without MPI asked for several ranks.
+  static std::string noMpiMessage();
+
+ private:
+  Comm world_;
+  bool initialised_ = false;
+};
+
+// A blob written and read field by field, for trivially copyable values and vectors of them
+// (the records the ranks exchange: photons, agents, pixel sums, counters).
+class ByteWriter {
+ public:
+  template <typename T>
+  ByteWriter& put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    append(&value, sizeof(T));
+    return *this;
+  }
+  template <typename T>
+  ByteWriter& putVector(const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put<std::uint64_t>(values.size());
+    append(values.data(), values.size() * sizeof(T));
+    return *this;
+  }
+  const Bytes& bytes() const { return bytes_; }
+
+ private:
+  void append(const void* data, std::size_t n) {
+    const std::size_t at = bytes_.size();
+    bytes_.resize(at + n);
+    if (n > 0) std::memcpy(bytes_.data() + at, data, n);
+  }
+  Bytes bytes_;
+};
+
+class ByteReader {
+ public:
+  explicit ByteReader(std::span<const std::byte> bytes) : bytes_(bytes) {}
+  template <typename T>
+  T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T value;
+    take(&value, sizeof(T));
+    return value;
+  }
+  // Appends the vector's elements to `into` (so that blobs of several ranks join in order).
+  template <typename T>
+  void appendVector(std::vector<T>& into) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto n = get<std::uint64_t>();
+    if (n > (bytes_.size() - at_) / (sizeof(T) > 0 ? sizeof(T) : 1))
+      throw std::runtime_error("a blob from another rank is shorter than its header says");
+    const std::size_t old = into.size();
+    into.resize(old + n);
+    take(into.data() + old, n * sizeof(T));
+  }
+  bool done() const { return at_ == bytes_.size(); }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (n > bytes_.size() - at_) throw std::runtime_error("a blob from another rank ended early");
+    if (n > 0) std::memcpy(out, bytes_.data() + at_, n);
+    at_ += n;
+  }
+  std::span<const std::byte> bytes_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace framework

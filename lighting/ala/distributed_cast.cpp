@@ -1,0 +1,41 @@
+#include "lighting/ala/distributed_cast.h"
+
+#include <type_traits>
+
+namespace lighting {
+
+static_assert(std::is_trivially_copyable_v<CastAgent>, "agents travel between ranks as bytes");
+
+CastResult castAgentsOver(const framework::Comm& comm, const Scene& scene, const CastOptions& options) {
+  if (!comm.distributed()) {
+    CastOptions all = options;
+    all.first = 0;
+    all.end = -1;
+    return castAgents(scene, all);
+  }
+  CastOptions mine = options;
+  const framework::IndexRange range = comm.share(options.agents, kCastShareBlock);
+  mine.first = range.begin;
+  mine.end = range.end;
+  CastResult part = castAgents(scene, mine);
+  framework::ByteWriter out;
+  out.putVector(part.agents).put(part.rays).putVector(part.castPerLight);
+  part = CastResult();
+  std::vector<framework::Bytes> blobs = comm.allgather(out.bytes());
+  CastResult all;
+  all.castPerLight.assign(scene.lights.size(), 0);
+  for (framework::Bytes& blob : blobs) {
+    framework::ByteReader in(blob);
+    CastResult theirs;
+    in.appendVector(theirs.agents);
+    theirs.rays = in.get<std::uint64_t>();
+    in.appendVector(theirs.castPerLight);
+    appendCasts(all, std::move(theirs));
+    blob = framework::Bytes();
+  }
+  // Every cast index was cast by one rank; castAgents counts a range empty of lights as 0.
+  all.cast = options.agents > 0 && !scene.lights.empty() ? static_cast<std::uint64_t>(options.agents) : 0;
+  return all;
+}
+
+}  // namespace lighting
