@@ -25,6 +25,25 @@ foreach(module framework lighting project)
   endif()
 endforeach()
 
+# Runs over several ranks (tests/mpi/): only when the build has MPI and mpiexec is there, so
+# that a machine without them skips these tests visibly (they are not registered) rather than
+# passing them. Each test launches `mpiexec -np 2` itself, with Open MPI's run-as-root variables
+# in its own command line (tests/mpi/render_ranks_test.cpp).
+if(ALA_MPI AND MPIEXEC_EXECUTABLE)
+  file(GLOB MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*_test.cpp)
+  add_executable(mpi_tests ${MPI_TEST_SOURCES})
+  target_link_libraries(mpi_tests PRIVATE ala_lighting ala_build_options GTest::gtest GTest::gtest_main)
+  target_include_directories(mpi_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(mpi_tests PRIVATE ${ALA_WARNINGS})
+  target_compile_definitions(mpi_tests PRIVATE ALA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ALA_BINARY_DIR="${PROJECT_BINARY_DIR}" ALA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests ala)
+  gtest_discover_tests(mpi_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
+else()
+  message(STATUS "ala: the Mpi.* tests are not registered (no MPI in this build, or no mpiexec)")
+endif()
+
 # The benchmarks' pieces (reference floor, curve reading, refusal): fast tests on synthetic
 # data; the benchmarks themselves stay out of the suite (ala-bench).
 file(GLOB BENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_test.cpp)

@@ -18,7 +18,9 @@ namespace {
 // Seconds spent in a collective, added to the Comm's total when the scope ends.
 class CommTimer {
  public:
-  explicit CommTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  CommTimer(double& total, std::uint64_t& calls) : total_(total), start_(std::chrono::steady_clock::now()) {
+    ++calls;
+  }
   ~CommTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
  private:
@@ -104,7 +106,7 @@ std::vector<Bytes> exchange(std::span<const std::byte> mine, int size, bool all)
 }  // namespace
 
 std::vector<Bytes> Comm::allgather(std::span<const std::byte> mine) const {
-  CommTimer timer(seconds_);
+  CommTimer timer(seconds_, collectives_);
 #if ALA_HAVE_MPI
   if (mpi_) return exchange(mine, size_, true);
 #endif
@@ -112,7 +114,7 @@ std::vector<Bytes> Comm::allgather(std::span<const std::byte> mine) const {
 }
 
 std::vector<Bytes> Comm::gather(std::span<const std::byte> mine) const {
-  CommTimer timer(seconds_);
+  CommTimer timer(seconds_, collectives_);
 #if ALA_HAVE_MPI
   if (mpi_) return exchange(mine, size_, false);
 #endif
@@ -120,7 +122,7 @@ std::vector<Bytes> Comm::gather(std::span<const std::byte> mine) const {
 }
 
 void Comm::barrier() const {
-  CommTimer timer(seconds_);
+  CommTimer timer(seconds_, collectives_);
 #if ALA_HAVE_MPI
   if (mpi_) check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
 #endif
@@ -133,12 +135,12 @@ void Comm::abort(int status) const {
   std::exit(status);
 }
 
-IndexRange Comm::shareOf(int rank, std::int64_t count, std::int64_t block) const {
+IndexRange Comm::shareOf(int rank, int size, std::int64_t count, std::int64_t block) {
   if (count <= 0) return {};
   block = std::max<std::int64_t>(1, block);
   const std::int64_t blocks = (count + block - 1) / block;
   // The first (blocks % size) ranks take one block more.
-  const std::int64_t base = blocks / size_, extra = blocks % size_;
+  const std::int64_t base = blocks / size, extra = blocks % size;
   const std::int64_t first = rank * base + std::min<std::int64_t>(rank, extra);
   const std::int64_t n = base + (rank < extra ? 1 : 0);
   return {std::min(count, first * block), std::min(count, (first + n) * block)};

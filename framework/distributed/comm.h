@@ -50,17 +50,22 @@ class Comm {
   // The contiguous share of [0, count) that this rank takes: `count` split in whole blocks of
   // `block` items (the last block may be short), the blocks dealt in order so that the ranks'
   // ranges, concatenated in rank order, are [0, count) again.
-  IndexRange share(std::int64_t count, std::int64_t block = 1) const { return shareOf(rank_, count, block); }
-  IndexRange shareOf(int rank, std::int64_t count, std::int64_t block = 1) const;
+  IndexRange share(std::int64_t count, std::int64_t block = 1) const {
+    return shareOf(rank_, size_, count, block);
+  }
+  // The share of `rank` in a group of `size` ranks.
+  static IndexRange shareOf(int rank, int size, std::int64_t count, std::int64_t block = 1);
 
-  // Seconds spent in this Comm's collectives so far.
+  // Seconds spent in this Comm's collectives so far, and how many were called.
   double seconds() const { return seconds_; }
+  std::uint64_t collectives() const { return collectives_; }
 
  private:
   friend class MpiSession;
   int rank_ = 0, size_ = 1;
   bool mpi_ = false;
   mutable double seconds_ = 0;
+  mutable std::uint64_t collectives_ = 0;
 };
 
 // Initialises MPI when the program was started by mpirun (and MPI is built in), finalises it

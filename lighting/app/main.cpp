@@ -19,6 +19,7 @@
 #include "lighting/app/registry.h"
 #include "lighting/app/show.h"
 #include "lighting/app/simulate.h"
+#include "lighting/app/sweep.h"
 #include "lighting/film/false_colour.h"
 #include "lighting/film/image.h"
 #include "lighting/film/staged_outputs.h"
@@ -389,6 +390,27 @@ int main(int argc, char** argv) {
   luddCmd->add_option("--seed", lo.seed, "Random seed (default: the scene's)");
   luddCmd->add_option("--threads", lo.threads, "Worker threads, 0 for all cores")->check(CLI::Range(0, 4096));
 
+  lighting::SweepOptions swo;
+  CLI::App* sweepCmd = app.add_subcommand(
+      "sweep",
+      "A parameter study: every combination of the --param values, --runs times each, as whole "
+      "renders (scene) or simulations (model file), spread over the ranks of mpirun; one CSV row per "
+      "member (docs/distributed.md)");
+  sweepCmd->add_option("file", swo.file, "Scene or framework model file (JSON)")->required();
+  sweepCmd->add_option("--param", swo.params, "PATH=v1,v2,...: a JSON path into the file and its values")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  sweepCmd->add_option("--runs", swo.runs, "Runs of each combination, seeds base, base+1, ...")
+      ->check(CLI::Range(1, 1000000));
+  sweepCmd->add_option("--seed", swo.seed, "Base seed (default: the scene's, or 0 for a model)");
+  sweepCmd->add_option("--reference", swo.reference, "EXR: each render's relMSE against it");
+  sweepCmd->add_option("-o,--output", swo.output, "CSV file (default: standard output)");
+  sweepCmd->add_option("--threads", swo.threads, "Worker threads per rank, 0 for all cores")
+      ->check(CLI::Range(0, 4096));
+  sweepCmd->add_option("--steps", swo.steps, "Steps of each simulation (model files)")
+      ->check(CLI::Range(0, 100000000));
+
   try {
     app.parse(argc, argv);
     lighting::checkRanks(world, app.get_subcommands().front()->get_name());
@@ -406,6 +428,7 @@ int main(int argc, char** argv) {
     }
     if (*info) return runInfo(infoScene);
     if (*render) return runRender(ra, world);
+    if (*sweepCmd) return lighting::runSweep(swo, world);
     if (*compare) return runCompare(ca, cb, maxRelmse, diffPath, diffScale);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -20,7 +20,10 @@ int reportError(const framework::Comm& world, const std::exception& e) {
     std::cerr << "ala: error: " << e.what() << std::endl;
   else
     std::cerr << "ala: rank " << world.rank() << ": error: " << e.what() << std::endl;
-  if (world.distributed()) world.abort(1);
+  // Before the first collective the ranks have all checked the same input and failed alike
+  // (a bad scene, a bad flag): they end normally. Later, the others may be waiting for this
+  // one inside a collective: only MPI_Abort ends them.
+  if (world.distributed() && world.collectives() > 0) world.abort(1);
   return 1;
 }
 

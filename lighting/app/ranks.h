@@ -15,8 +15,11 @@ namespace lighting {
 void checkRanks(const framework::Comm& world, const std::string& command);
 
 // Prints `e` ("ala: error: ...", "ala: rank N: error: ..." on the other ranks) and returns
-// the exit status 1; over several ranks it ends them all (MPI_Abort), since the others may be
-// waiting for this one in a collective.
+// the exit status 1. Over several ranks, once a collective has run, it ends them all
+// (MPI_Abort), since the others may be waiting for this one inside a collective; before the
+// first one (input checks, which every rank makes alike) each rank ends normally. A rank that
+// alone fails before the first collective (a memory guard on a smaller node) leaves the
+// others waiting: docs/distributed.md.
 int reportError(const framework::Comm& world, const std::exception& e);
 
 }  // namespace lighting

@@ -15,6 +15,7 @@ void registerAla(CLI::App& app);        // ala-bench ala SCENE
 void registerErrorTime(CLI::App& app);  // ala-bench error-time SCENE
 void registerPaper(CLI::App& app);      // ala-bench paper SCENE
 void registerScaling(CLI::App& app);    // ala-bench scaling SCENE
+void registerMpi(CLI::App& app);        // ala-bench mpi SCENE
 
 // Thrown after a benchmark has printed its JSON when it refuses to judge a result (an error
 // below 5 x the reference floor, reference_floor.h): ala-bench exits with kRefusedExitCode.

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   bench::registerErrorTime(app);
   bench::registerPaper(app);
   bench::registerScaling(app);
+  bench::registerMpi(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
