@@ -1,5 +1,5 @@
-// `ala sweep` over two ranks writes the CSV one process writes (but the times), and refuses a
-// bad parameter path before any work.
+// `ala sweep` over two ranks writes the CSV one process writes (but the measured columns), and
+// refuses a bad parameter path before any work.
 
 #include <sstream>
 
@@ -42,7 +42,7 @@ TEST(Mpi, SweepCsvIsTheSameOnOneAndTwoRanks) {
   auto a = withoutTimes(one), b = withoutTimes(two);
   ASSERT_EQ(a.size(), 5u);  // the header and four members
   EXPECT_EQ(a[0], (std::vector<std::string>{"member", "film.width", "film.height", "render.integrator",
-                                            "render.spp", "run", "seed", "memory_bytes", "mean_luminance"}));
+                                            "render.spp", "run", "seed", "mean_luminance"}));
   EXPECT_EQ(a, b) << "the CSV of 2 ranks differs from one process's";
   // Member order, the seeds (the scene's render.seed is 1), and figures that tell members apart.
   for (int m = 0; m < 4; ++m) {
@@ -50,8 +50,8 @@ TEST(Mpi, SweepCsvIsTheSameOnOneAndTwoRanks) {
     EXPECT_EQ(a[1 + m][4], m < 2 ? "1" : "2");
     EXPECT_EQ(a[1 + m][6], m % 2 ? "2" : "1");
   }
-  EXPECT_NE(a[1][8], a[2][8]) << "two seeds gave the same image";
-  EXPECT_NE(a[1][8], a[3][8]) << "1 and 2 spp gave the same image";
+  EXPECT_NE(a[1][7], a[2][7]) << "two seeds gave the same image";
+  EXPECT_NE(a[1][7], a[3][7]) << "1 and 2 spp gave the same image";
 }
 
 TEST(Mpi, SweepRefusesABadPathBeforeAnyWork) {
