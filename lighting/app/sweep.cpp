@@ -37,6 +37,24 @@ std::vector<std::string> split(const std::string& text, char by) {
   return out;
 }
 
+// "v1,v2,...": split at the commas outside brackets and quotes, so that a value may be a JSON
+// array or object ("[0.5,0.1,0.1]").
+std::vector<std::string> splitValues(const std::string& text) {
+  std::vector<std::string> out(1);
+  int depth = 0;
+  bool quoted = false;
+  for (char c : text) {
+    if (c == '"') quoted = !quoted;
+    if (!quoted && (c == '[' || c == '{')) ++depth;
+    if (!quoted && (c == ']' || c == '}')) --depth;
+    if (c == ',' && depth == 0 && !quoted)
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
 // The node at `segments`, or throws naming where the path left the file.
 nlohmann::json& resolve(nlohmann::json& root, const Param& p, const std::string& file) {
   nlohmann::json* node = &root;
@@ -101,7 +119,7 @@ std::vector<Param> parseParams(const std::vector<std::string>& texts, nlohmann::
       if (s.empty())
         throw std::runtime_error("--param '" + text + "': empty key in the path '" + p.path + "'");
     const nlohmann::json& old = resolve(root, p, file);
-    for (const std::string& v : split(text.substr(eq + 1), ',')) {
+    for (const std::string& v : splitValues(text.substr(eq + 1))) {
       if (v.empty()) throw std::runtime_error("--param '" + text + "': an empty value");
       nlohmann::json value = parseValue(v);
       if (!sameType(old, value))
@@ -284,6 +302,11 @@ class Study {
     std::string row = std::to_string(m);
     for (const nlohmann::json& v : member.values) {
       std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+      if (text.find_first_of(",\"\n") != std::string::npos) {  // RFC 4180: quoted, quotes doubled
+        std::string quoted = "\"";
+        for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+        text = quoted + "\"";
+      }
       row += "," + text;
     }
     row += "," + std::to_string(member.run) + "," + std::to_string(member.seed);

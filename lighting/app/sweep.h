@@ -7,7 +7,8 @@
 // or a framework model file (a member is a whole simulation of `steps` steps). PATH is a JSON
 // path into FILE: keys and array indices separated by dots (`render.agents`,
 // `shapes.3.material`), an array of named objects also by name (`behaviours.steer.parameters.
-// cohesion`); it must exist, and each value must have its JSON type. Every member is checked
+// cohesion`); it must exist, and each value must have its JSON type (an array value is written
+// as JSON: `materials.red.albedo=[0.5,0.1,0.1],[0.6,0.1,0.1]`). Every member is checked
 // (its file loaded) before any runs. Rank 0 writes one CSV row per member, in member order.
 
 #include <cstdint>
