@@ -7,20 +7,21 @@
 
 namespace {
 
-// The CSV without its time_s column (the one figure that differs run to run).
+// The CSV without its measured columns: time_s, and memory_bytes (it includes what Embree
+// allocated for the BVH, which varies from run to run even on one thread).
 std::vector<std::vector<std::string>> withoutTimes(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
-  int timeColumn = -1;
+  std::vector<std::size_t> measured;  // last first
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
     if (rows.empty())
-      for (std::size_t i = 0; i < cells.size(); ++i)
-        if (cells[i] == "time_s") timeColumn = static_cast<int>(i);
-    if (timeColumn >= 0 && timeColumn < static_cast<int>(cells.size()))
-      cells.erase(cells.begin() + timeColumn);
+      for (std::size_t i = cells.size(); i-- > 0;)
+        if (cells[i] == "time_s" || cells[i] == "memory_bytes") measured.push_back(i);
+    for (std::size_t i : measured)
+      if (i < cells.size()) cells.erase(cells.begin() + static_cast<std::ptrdiff_t>(i));
     rows.push_back(cells);
   }
   return rows;
