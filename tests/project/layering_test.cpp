@@ -29,12 +29,24 @@ struct Layer {
 // Lowest first. Equal ranks are siblings: neither may include the other.
 const std::vector<Layer>& layers() {
   static const std::vector<Layer> table = {
-      {"framework/core/", 0},           {"framework/distributed/", 0}, {"framework/model/", 1},
-      {"framework/storage/", 2},        {"framework/graph/", 3},       {"framework/sim/", 4},
-      {"framework/expr/", 5},           {"framework/io/", 6},          {"framework/examples/", 7},
-      {"lighting/core/", 10},           {"lighting/scene/", 11},       {"lighting/film/", 11},
-      {"lighting/render/", 12},         {"lighting/photon/", 13},      {"lighting/integrators/path/", 14},
-      {"lighting/integrators/pm/", 14}, {"lighting/ala/", 14},         {"lighting/app/", 15},
+      {"framework/core/", 0},
+      {"framework/distributed/", 0},  // MPI behind framework::Comm; includes nothing of ours
+      {"framework/model/", 1},
+      {"framework/storage/", 2},
+      {"framework/graph/", 3},
+      {"framework/sim/", 4},
+      {"framework/expr/", 5},
+      {"framework/io/", 6},
+      {"framework/examples/", 7},
+      {"lighting/core/", 10},
+      {"lighting/scene/", 11},
+      {"lighting/film/", 11},
+      {"lighting/render/", 12},
+      {"lighting/photon/", 13},
+      {"lighting/integrators/path/", 14},
+      {"lighting/integrators/pm/", 14},
+      {"lighting/ala/", 14},
+      {"lighting/app/", 15},
   };
   return table;
 }
