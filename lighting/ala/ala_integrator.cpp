@@ -63,6 +63,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   so.maxBounces = settings_.maxBounces;
   so.modelFile = settings_.modelFile;
   so.stop = options.stop;
+  so.comm = options.comm;
   swarm_->build(scene, so);
   throwIfStopped(options.stop, "deploying the sensors");
   shadow_.reset();
@@ -102,6 +103,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     po.maxDepth = maxDepth_;
     po.storeDirect = po.storeGlobal = po.storeShadow = false;
     po.stop = options.stop;
+    po.comm = options.comm;
     TracedPhotons traced = tracePhotons(scene, po);
     causticEmitted_ = traced.emitted;
     caustics_ = !traced.caustic.empty();
@@ -157,12 +159,9 @@ void AlaIntegrator::summariseSwarm() {
   const framework::Simulation& sim = swarm_->simulation();
   const framework::MessageGraph& proximity = sim.graph("proximity");
   const framework::MessageGraph& paths = sim.graph("light_path");
-  swarmFigures_ = {{"agents_cast", swarm_->cast().cast},
-                   {"agents", pop.size()},
-                   {"cast_rays", swarm_->cast().rays},
-                   {"sensors", sensors.size()},
-                   {"sensors_per_kind", perKind},
-                   {"network_edges", proximity.edgeCount()},
+  swarmFigures_ = {{"agents_cast", swarm_->cast().cast},   {"agents", pop.size()},
+                   {"cast_rays", swarm_->cast().rays},     {"sensors", sensors.size()},
+                   {"sensors_per_kind", perKind},          {"network_edges", proximity.edgeCount()},
                    {"light_path_edges", paths.edgeCount()}};
   swarmBuiltBytes_ = pop.variableBytes() + sensors.bytes() + proximity.bytes() + paths.bytes() +
                      sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes();
@@ -194,9 +193,9 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
       {"irradiance",
        {{"mode", settings_.irradianceMode}, {"recomputed", i.recomputed}, {"interpolated", i.interpolated}}}};
   const TransportStats& t = irradiance_->transport();
-  stats["oracle"]["irradiance"]["transport"] = {{"method", t.method},     {"rays", t.rays},
-                                                {"links", t.links},       {"unserved", t.unserved}, {"steps", t.steps},
-                                                {"change", t.change},     {"tail_share", t.tailShare}};
+  stats["oracle"]["irradiance"]["transport"] = {
+      {"method", t.method}, {"rays", t.rays},     {"links", t.links},         {"unserved", t.unserved},
+      {"steps", t.steps},   {"change", t.change}, {"tail_share", t.tailShare}};
   // Counted by the containers themselves (capacities): what the pixel loop reads, the oracles'
   // own tables (the agents' kd-tree, the voters and their network; the irradiance sensors and
   // their index), and the framework's simulation only when it is kept (keep_swarm). What the

@@ -25,12 +25,12 @@ inline constexpr std::int64_t kDefaultAlaAgents = 50000;
 
 struct AlaSettings {
   std::int64_t agents = kDefaultAlaAgents;  // agent rays cast from the lights
-  std::int64_t photons = 200000;      // photons of the caustic map (scenes with mirrors or glass)
-  std::string modelFile;              // empty: $ALA_MODEL_FILE if set, else the built-in model
-  int maxCrossings = kMaxCrossings;   // surfaces one agent ray is followed through (casting.h)
-  int maxBounces = kMaxAgentBounces;  // reflections of an agent, as a photon (casting.h; 0: none)
-  int directSamples = 2;              // light samples per camera hit and per sample
-  bool shadowOracle = true;           // off: trace every shadow ray (tests)
+  std::int64_t photons = 200000;            // photons of the caustic map (scenes with mirrors or glass)
+  std::string modelFile;                    // empty: $ALA_MODEL_FILE if set, else the built-in model
+  int maxCrossings = kMaxCrossings;         // surfaces one agent ray is followed through (casting.h)
+  int maxBounces = kMaxAgentBounces;        // reflections of an agent, as a photon (casting.h; 0: none)
+  int directSamples = 2;                    // light samples per camera hit and per sample
+  bool shadowOracle = true;                 // off: trace every shadow ray (tests)
   // Keep the framework's simulation (agents, sensor store, graphs, mailboxes) after the
   // oracles are built. Off (default): it is freed before the pixel loop, since the oracles
   // hold everything rendering reads; tools that read the agents afterwards turn it on.

@@ -19,7 +19,6 @@ constexpr float kInterpolationDistanceFloor = 1e-4f;
 // A sensor's free disc reaches at least twice the distance to this neighbour (probeSensors).
 constexpr int kSparseNeighbour = 3;
 
-
 // The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
 // function of the pixel sample.
 Sampler streamFrom(Sampler& sampler) {
@@ -222,7 +221,8 @@ void AlaIrradianceOracle::refineByPasses(std::uint64_t seed) {
     indirect_ = std::move(next);
     bounceTotals.push_back(totalLuminance(indirect_));
   }
-  transport_.rays = static_cast<std::uint64_t>(settings_.refinePasses) * settings_.refineRays * indirect_.size();
+  transport_.rays =
+      static_cast<std::uint64_t>(settings_.refinePasses) * settings_.refineRays * indirect_.size();
   transport_.steps = settings_.refinePasses;
   const double before = totalLuminance(indirect_);
   addBounceTail(bounceTotals);
@@ -269,7 +269,8 @@ void AlaIrradianceOracle::solveTransport(std::uint64_t seed) {
       Rgb weight;
       if (!traceToDiffuse(scene_, scene_.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight))
         continue;
-      Rgb factor = weight * scene_.materials[static_cast<std::size_t>(hit.material)].albedo / static_cast<float>(R);
+      Rgb factor =
+          weight * scene_.materials[static_cast<std::size_t>(hit.material)].albedo / static_cast<float>(R);
       SensorSite at{hit.p, n};
       // Where no sensor serves, one light sample is a constant term and the ray goes on
       // (totalOrContinue, below, does the same at render time).
@@ -491,8 +492,7 @@ OracleAnswers AlaIrradianceOracle::answers() const {
 
 std::size_t AlaIrradianceOracle::bytes() const {
   return normals_.capacity() * sizeof(Vec3) + (direct_.capacity() + indirect_.capacity()) * sizeof(Rgb) +
-         free_.capacity() * sizeof(FreeDisc) +
-         reach_.capacity() * sizeof(float) + index_.bytes();
+         free_.capacity() * sizeof(FreeDisc) + reach_.capacity() * sizeof(float) + index_.bytes();
 }
 
 }  // namespace lighting

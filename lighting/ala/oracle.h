@@ -63,14 +63,14 @@ struct AlaOracleSettings {
   // sensors where it lands, so each pass adds one bounce.
   int refinePasses = 4;
   int refineRays = 8;
-  // true (AlaSettings::refinement "solve", the default): the sensors' light exchange is solved instead of iterated by passes.
-  // Each sensor casts `transportRays` gather rays once; where a ray lands, the sensors that
-  // serve that point (sourceLookup, inverse-distance weights) become the ones this sensor
-  // listens to, with the ray's weight x albedo / rays as the coefficient (where none serves,
-  // one light sample there is a constant term). The sensors then exchange their totals over
-  // that graph, step after step (no rays), until the indirect values change by less than
-  // `transportTolerance` (relative, summed over the sensors) or `transportSteps` steps: every
-  // bounce, no tail. false ("passes"): refinePasses passes of refineRays rays and a geometric tail.
+  // true (AlaSettings::refinement "solve", the default): the sensors' light exchange is solved instead of
+  // iterated by passes. Each sensor casts `transportRays` gather rays once; where a ray lands, the sensors
+  // that serve that point (sourceLookup, inverse-distance weights) become the ones this sensor listens to,
+  // with the ray's weight x albedo / rays as the coefficient (where none serves, one light sample there is a
+  // constant term). The sensors then exchange their totals over that graph, step after step (no rays), until
+  // the indirect values change by less than `transportTolerance` (relative, summed over the sensors) or
+  // `transportSteps` steps: every bounce, no tail. false ("passes"): refinePasses passes of refineRays rays
+  // and a geometric tail.
   bool solveTransport = true;
   int transportRays = 32;
   int transportSteps = 256;
@@ -119,13 +119,13 @@ class AlaShadowOracle : public ShadowOracle {
 
 // What the sensors' light exchange did (AlaOracleSettings::refinement).
 struct TransportStats {
-  std::string method;           // "solve" or "passes"
-  std::uint64_t rays = 0;       // gather rays cast for it
-  std::uint64_t links = 0;      // sensor-to-sensor coefficients ("solve")
-  std::uint64_t unserved = 0;   // landing points no sensor served: a light sample, the ray went on ("solve")
-  int steps = 0;                // exchange steps (or passes)
-  double change = 0;            // relative change of the last step ("solve")
-  double tailShare = 0;         // share of the indirect light added as a tail ("passes")
+  std::string method;          // "solve" or "passes"
+  std::uint64_t rays = 0;      // gather rays cast for it
+  std::uint64_t links = 0;     // sensor-to-sensor coefficients ("solve")
+  std::uint64_t unserved = 0;  // landing points no sensor served: a light sample, the ray went on ("solve")
+  int steps = 0;               // exchange steps (or passes)
+  double change = 0;           // relative change of the last step ("solve")
+  double tailShare = 0;        // share of the indirect light added as a tail ("passes")
 };
 
 class AlaIrradianceOracle : public GatherSource {
@@ -191,8 +191,8 @@ class AlaIrradianceOracle : public GatherSource {
   struct SensorPoint {
     Vec3 position;
   };
-  // The sensors' positions, in the order of the other tables; searches are bounded by the probe radius (a farther
-  // sensor never serves), which keeps a query far from every sensor cheap.
+  // The sensors' positions, in the order of the other tables; searches are bounded by the probe radius (a
+  // farther sensor never serves), which keeps a query far from every sensor cheap.
   PointKdTree<SensorPoint> index_;
   float searchRadius2() const;
   const Vec3& position(std::size_t s) const { return index_.records()[s].position; }

@@ -59,7 +59,7 @@ void AlaSwarm::castPhase(const Scene& scene, const AlaSwarmOptions& o) {
   co.maxCrossings = o.maxCrossings;
   co.maxBounces = o.maxBounces;
   co.stop = o.stop;
-  cast_ = castAgents(scene, co);
+  cast_ = o.comm ? castAgentsOver(*o.comm, scene, co) : castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
 
   sim_->addAgents("Agent", n);

@@ -13,10 +13,13 @@
 #include <sstream>
 
 #include "framework/core/strict_json.h"
+#include "framework/distributed/comm.h"
 #include "lighting/app/ludd_map.h"
+#include "lighting/app/ranks.h"
 #include "lighting/app/registry.h"
 #include "lighting/app/show.h"
 #include "lighting/app/simulate.h"
+#include "lighting/app/sweep.h"
 #include "lighting/core/interrupt.h"
 #include "lighting/film/false_colour.h"
 #include "lighting/film/image.h"
@@ -94,7 +97,7 @@ void ensureParentDirectory(const std::string& path, const char* what) {
                              parent.string() + "'" + (ec ? ": " + ec.message() : ""));
 }
 
-int runRender(const RenderArgs& a) {
+int runRender(const RenderArgs& a, const framework::Comm& world) {
   if (std::filesystem::path(a.output).extension() != ".exr")
     throw std::runtime_error("--output '" + a.output + "': expected a path ending in .exr");
   if (a.integrator && a.integrator->empty())
@@ -119,6 +122,7 @@ int runRender(const RenderArgs& a) {
   o.threads = a.threads;
   o.progress = !a.quiet;
   o.aovs = aovs;
+  o.comm = &world;  // under mpirun: the ranks share the work, rank 0 writes (docs/distributed.md)
   // Counts are integrator settings: the flags override the scene's for the integrator used.
   const std::string name = a.integrator.value_or(scene->defaults.integrator);
   const std::vector<std::string> counts = lighting::integratorCounts(name);
@@ -145,7 +149,8 @@ int runRender(const RenderArgs& a) {
   // unwritable place is found before the render, and the outputs land together or not at all.
   std::vector<std::string> targets = {a.output, png};
   if (!a.statsPath.empty()) targets.push_back(a.statsPath);
-  lighting::StagedOutputs staged(targets);
+  std::optional<lighting::StagedOutputs> staged;
+  if (world.isRoot()) staged.emplace(targets);
   // The first SIGINT or SIGTERM stops the workers at a tile boundary; what they did is written
   // (marked partial) and the exit status says the run was interrupted. A second one exits at once.
   static std::atomic<bool> stop{false};
@@ -161,11 +166,12 @@ int runRender(const RenderArgs& a) {
     std::cerr << "ala: interrupted while " << e.what() << ", before any pixel was rendered: wrote nothing\n";
     return 128 + lighting::interruptSignal();
   }
+  if (!world.isRoot()) return stop.load() ? 128 + lighting::interruptSignal() : 0;
   r.stats["scene"] = a.scene;
-  lighting::writeImageTo(staged.temporary(0), r.image);
-  lighting::writePngSrgbTo(staged.temporary(1), r.image);
-  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged.temporary(2), r.stats.dump(2) + "\n");
-  staged.commit();
+  lighting::writeImageTo(staged->temporary(0), r.image);
+  lighting::writePngSrgbTo(staged->temporary(1), r.image);
+  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged->temporary(2), r.stats.dump(2) + "\n");
+  staged->commit();
   // The AOV layers (--aov): the EXR rewritten with them (atomically) and one PNG per layer,
   // after the plain outputs are committed; the stats then list them.
   std::vector<std::string> aovPngs;
@@ -279,6 +285,8 @@ int runLudd(const std::string& scenePath, const lighting::LuddMapOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  framework::MpiSession mpi(argc, argv);  // one rank unless started by mpirun
+  const framework::Comm& world = mpi.world();
   CLI::App app{"ala: photon mapping with Autonomous Lighting Agents (Herubel, Biri, Deverly, ISVC 2009)"};
   app.require_subcommand(1);
 
@@ -405,8 +413,30 @@ int main(int argc, char** argv) {
   luddCmd->add_option("--seed", lo.seed, "Random seed (default: the scene's)");
   luddCmd->add_option("--threads", lo.threads, "Worker threads, 0 for all cores")->check(CLI::Range(0, 4096));
 
+  lighting::SweepOptions swo;
+  CLI::App* sweepCmd = app.add_subcommand(
+      "sweep",
+      "A parameter study: every combination of the --param values, --runs times each, as whole "
+      "renders (scene) or simulations (model file), spread over the ranks of mpirun; one CSV row per "
+      "member (docs/distributed.md)");
+  sweepCmd->add_option("file", swo.file, "Scene or framework model file (JSON)")->required();
+  sweepCmd->add_option("--param", swo.params, "PATH=v1,v2,...: a JSON path into the file and its values")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  sweepCmd->add_option("--runs", swo.runs, "Runs of each combination, seeds base, base+1, ...")
+      ->check(CLI::Range(1, 1000000));
+  sweepCmd->add_option("--seed", swo.seed, "Base seed (default: the scene's, or 0 for a model)");
+  sweepCmd->add_option("--reference", swo.reference, "EXR: each render's relMSE against it");
+  sweepCmd->add_option("-o,--output", swo.output, "CSV file (default: standard output)");
+  sweepCmd->add_option("--threads", swo.threads, "Worker threads per rank, 0 for all cores")
+      ->check(CLI::Range(0, 4096));
+  sweepCmd->add_option("--steps", swo.steps, "Steps of each simulation (model files)")
+      ->check(CLI::Range(0, 100000000));
+
   try {
     app.parse(argc, argv);
+    lighting::checkRanks(world, app.get_subcommands().front()->get_name());
     if (*luddCmd) {
       std::stringstream cs(luddCriteria);
       for (std::string c; std::getline(cs, c, ',');) lo.criteria.push_back(c);
@@ -420,13 +450,13 @@ int main(int argc, char** argv) {
       return runSimulate(simScene, so);
     }
     if (*info) return runInfo(infoScene);
-    if (*render) return runRender(ra);
+    if (*render) return runRender(ra, world);
+    if (*sweepCmd) return lighting::runSweep(swo, world);
     if (*compare) return runCompare(ca, cb, maxRelmse, diffPath, diffScale);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
-    std::cerr << "ala: error: " << e.what() << "\n";
-    return 1;
+    return lighting::reportError(world, e);
   }
   return 0;
 }

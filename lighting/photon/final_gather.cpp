@@ -1,13 +1,13 @@
 #include "lighting/photon/final_gather.h"
 
-#include "lighting/photon/camera_path.h"
 #include "lighting/core/sampling.h"
+#include "lighting/photon/camera_path.h"
 #include "lighting/render/bsdf.h"
 
 namespace lighting {
 
-Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples, Sampler& sampler,
-                           std::uint64_t* rays) {
+Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples,
+                           Sampler& sampler, std::uint64_t* rays) {
   Rgb E(0.0f);
   if (lightSamples <= 0) return E;
   SurfaceHit from;
@@ -35,7 +35,8 @@ bool continueCosine(const Scene& scene, Vec3& p, Vec3& n, Sampler& sampler, std:
   from.ng = from.ns = n;
   const Vec3 dir = normalize(Frame(n).toWorld(sampleCosineHemisphere(sampler.next2D())));
   SpecularWalk walk;
-  const bool diffuse = walkToDiffuse(scene, scene.spawnRay(from, dir), sampler, kGatherSpecularDepth + 1, walk);
+  const bool diffuse =
+      walkToDiffuse(scene, scene.spawnRay(from, dir), sampler, kGatherSpecularDepth + 1, walk);
   if (rays) *rays += static_cast<std::uint64_t>(walk.segments);
   if (!diffuse) return false;
   f = f * walk.weight * scene.materials[static_cast<std::size_t>(walk.hit.material)].albedo;

@@ -44,8 +44,8 @@ constexpr int kGatherSpecularDepth = 6;
 
 // Direct irradiance at (p, n) by `lightSamples` light samples, each with a shadow ray (counted
 // in `rays`).
-Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples, Sampler& sampler,
-                           std::uint64_t* rays = nullptr);
+Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples,
+                           Sampler& sampler, std::uint64_t* rays = nullptr);
 // One cosine ray from (p, n), through mirrors and glass, to the next diffuse surface: p and n
 // move there and `f` takes the ray's weight x that surface's albedo (cosine and pi cancel).
 // False when the ray leaves the scene or meets an emitter.
@@ -68,8 +68,9 @@ class PhotonMapSource final : public GatherSource {
  public:
   PhotonMapSource(const Scene& scene, const PhotonMaps& maps) : scene_(scene), maps_(maps) {}
   Rgb irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const override {
-    return unservedIrradiance(scene_, p, n, sampler, &counts.indirect,
-                              [&](const Vec3& q, const Vec3& m, Rgb& E) { return maps_.lookupIrradiance(q, m, E); });
+    return unservedIrradiance(
+        scene_, p, n, sampler, &counts.indirect,
+        [&](const Vec3& q, const Vec3& m, Rgb& E) { return maps_.lookupIrradiance(q, m, E); });
   }
   bool fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
                      std::vector<float>& cells) const override {

@@ -30,6 +30,7 @@ struct Layer {
 const std::vector<Layer>& layers() {
   static const std::vector<Layer> table = {
       {"framework/core/", 0},
+      {"framework/distributed/", 1},  // MPI behind framework::Comm; includes core (its byte streams)
       {"framework/model/", 1},
       {"framework/storage/", 2},
       {"framework/graph/", 3},

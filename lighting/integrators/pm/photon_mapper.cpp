@@ -80,6 +80,7 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   po.storeShadow = plan_.shadowPhotons;
   po.shadowPhotonDepth = settings_.shadowPhotonDepth;
   po.stop = options.stop;
+  po.comm = options.comm;
   TracedPhotons traced = tracePhotons(scene, po);
   castSeconds_ = secondsSince(t0);
   emitted_ = traced.emitted;
