@@ -78,12 +78,15 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   summariseSwarm();
   if (!settings_.keepSwarm) swarm_->release();  // the oracles hold what rendering reads
   gather_.reset();
+  uncached_.reset();
   cache_.reset();
   cacheSeconds_ = 0;
   lookups_.clear();
   if (indirect_ && settings_.irradianceMode == "cache") {
     auto tc = std::chrono::steady_clock::now();
     gather_ = std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather);
+    uncached_ =
+        std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather.uncachedGather(options.spp));
     cache_ = std::make_unique<IrradianceCache>(settings_.gather);
     cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_, options.stop);
     cacheSeconds_ = secondsSince(tc);
@@ -136,7 +139,7 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
       ++lc.interpolated;
       counts.record(IndirectDecision::Interpolated);
     } else {
-      E = gather_->gather(hit, n, sampler, counts).irradiance;
+      E = uncached_->gather(hit, n, sampler, counts).irradiance;
       ++lc.uncached;
       counts.record(IndirectDecision::RecomputedSensorsFar);
     }

@@ -56,6 +56,7 @@ class AlaIntegrator : public TileIntegrator {
   std::unique_ptr<AlaShadowOracle> shadow_;
   std::unique_ptr<AlaIrradianceOracle> irradiance_;
   std::unique_ptr<FinalGather> gather_;     // "cache" mode
+  std::unique_ptr<FinalGather> uncached_;   // the per-sample gather where no record serves (uncachedGather)
   std::unique_ptr<IrradianceCache> cache_;  // "cache" mode
   mutable tbb::enumerable_thread_specific<CacheLookups> lookups_;
   std::unique_ptr<PhotonMaps> caustic_;

@@ -72,7 +72,7 @@ struct AlaOracleSettings {
   // `transportSteps` steps: every bounce, no tail. false ("passes"): refinePasses passes of refineRays rays
   // and a geometric tail.
   bool solveTransport = true;
-  int transportRays = 32;
+  int transportRays = 16;
   int transportSteps = 256;
   float transportTolerance = 1e-5f;
   // Sensors looked at where a gather ray lands (the source of the final gather and of the

@@ -7,6 +7,9 @@
 
 namespace lighting {
 
+// The fewest rays a gather at a point no cache record serves spends per sample (2 x 6 strata).
+constexpr int kMinUncachedRays = 12;
+
 struct GatherCacheSettings {
   // --- Final gather (Jensen 1996; Ward and Heckbert 1992 strata) ---
   int gatherTheta = 6;          // strata in sin^2(theta) (cosine-uniform)
@@ -24,6 +27,15 @@ struct GatherCacheSettings {
   // Gradients bounded after the radius clamp (Krivanek et al. 2006's limit applied to the
   // gradient: the extrapolation stays within E (1 +- 2a)); off only to measure what it buys.
   bool boundGradients = true;
+  // Rays of the gather at a point no cache record serves, which the pixel loop repeats for every
+  // sample of the pixel: 0 = the record's count (theta x phi + extra) divided by the samples per
+  // pixel, at least kMinUncachedRays, so the samples of a pixel together spend about one
+  // record's rays there instead of one record's rays each.
+  int uncachedRays = 0;
+
+  // The settings of that gather for `spp` samples per pixel: the strata cut to about
+  // uncachedRays rays (at least 2 x 3), no extra rays, the rest unchanged.
+  GatherCacheSettings uncachedGather(int spp) const;
 
   // Throws std::invalid_argument naming the first bad field, prefixed by `owner` ("pm
   // settings", "ala settings").
@@ -41,6 +53,7 @@ void visitGatherCacheFields(Settings& s, Visitor&& v) {
   v.integer("gather_phi", s.gatherPhi, 3, 1024);
   v.integer("gather_extra", s.gatherExtra, 0, 65536);
   v.integer("gather_specular_depth", s.gatherSpecularDepth, 0, 64);
+  v.integer("uncached_rays", s.uncachedRays, 0, 65536);
   v.number("cache_error", s.cacheError, 1e-3, 1.999);
   v.integer("cache_coarse_spacing", s.cacheCoarseSpacing, 1, 4096);
   v.integer("cache_fine_spacing", s.cacheFineSpacing, 1, 4096);

@@ -103,11 +103,13 @@ void PhotonMapper::prepare(const Scene& scene, const RenderOptions& options) {
   oracle_.reset();
   if (plan_.shadowPhotons) oracle_ = std::make_unique<ShadowPhotonOracle>(scene, maps_, settings_);
   gather_.reset();
+  uncached_.reset();
   cache_.reset();
   cacheSeconds_ = 0;
   if (plan_.indirect) {
     source_ = std::make_unique<PhotonMapSource>(scene, maps_);
     gather_ = std::make_unique<FinalGather>(scene, *source_, settings_);
+    uncached_ = std::make_unique<FinalGather>(scene, *source_, settings_.uncachedGather(options.spp));
     if (settings_.irradianceCache) {
       auto t2 = std::chrono::steady_clock::now();
       cache_ = std::make_unique<IrradianceCache>(settings_);
@@ -137,7 +139,7 @@ Rgb PhotonMapper::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCo
     } else {
       // Not covered by the cache (a point only a jittered or reflected ray reaches): gather
       // here, with this sample's own random numbers.
-      E = gather_->gather(hit, n, sampler, counts).irradiance;
+      E = (cache_ ? uncached_ : gather_)->gather(hit, n, sampler, counts).irradiance;
       ++lc.uncached;
     }
     L += throughput * m.albedo * kInvPi * E;

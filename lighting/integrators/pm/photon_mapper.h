@@ -52,6 +52,7 @@ class PhotonMapper : public TileIntegrator {
   PhotonMaps maps_;
   std::unique_ptr<PhotonMapSource> source_;
   std::unique_ptr<FinalGather> gather_;
+  std::unique_ptr<FinalGather> uncached_;  // the per-sample gather where no record serves (uncachedGather)
   std::unique_ptr<IrradianceCache> cache_;
   std::unique_ptr<ShadowPhotonOracle> oracle_;
   double castSeconds_ = 0, mapSeconds_ = 0, cacheSeconds_ = 0;
