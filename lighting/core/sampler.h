@@ -27,4 +27,20 @@ class Sampler {
   framework::CounterRng rng_;
 };
 
+// Point `index` of the two-dimensional Sobol' sequence (its first two dimensions, a
+// (0,2)-sequence) with its digits scrambled by the bits of `scramble` (random digit scrambling,
+// one xor mask per dimension): every power-of-two prefix of the sequence keeps exactly one
+// point in each elementary interval of its size, so a pixel's first 16 samples fall one in each
+// cell of a 4 x 4 grid (and of 2 x 8, 8 x 2, 1 x 16, 16 x 1), whatever the scramble. In [0, 1)^2.
+inline Vec2 sobol2D(std::uint32_t index, std::uint64_t scramble) {
+  std::uint32_t x = static_cast<std::uint32_t>(scramble), y = static_cast<std::uint32_t>(scramble >> 32);
+  for (std::uint32_t d0 = 1u << 31, d1 = 1u << 31; index != 0; index >>= 1, d0 >>= 1, d1 ^= d1 >> 1)
+    if (index & 1u) {
+      x ^= d0;
+      y ^= d1;
+    }
+  constexpr float kUnit = 1.0f / 16777216.0f;  // the top 24 bits: exactly representable, below 1
+  return {static_cast<float>(x >> 8) * kUnit, static_cast<float>(y >> 8) * kUnit};
+}
+
 }  // namespace lighting

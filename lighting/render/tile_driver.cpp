@@ -105,9 +105,15 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
               for (int x = x0; x < x1; ++x) {
                 std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
                 double* sum = &sums_[3 * pixel];
+                // The pixel's positions: a scrambled (0,2)-sequence, stratified over its samples
+                // (and over every power-of-two prefix of them), its scramble keyed by the pixel.
+                const std::uint64_t scramble =
+                    framework::CounterRng(options_.seed, static_cast<std::uint64_t>(RandomDomain::Camera),
+                                          pixel, ~std::uint64_t{0})
+                        .nextU64();
                 for (int s = firstSample; s < firstSample + count; ++s) {
                   Sampler sampler(options_.seed, RandomDomain::Camera, pixel, static_cast<std::uint64_t>(s));
-                  Vec2 jitter = sampler.next2D();
+                  const Vec2 jitter = sobol2D(static_cast<std::uint32_t>(s), scramble);
                   Ray ray = scene.camera.generateRay(x + jitter.x, y + jitter.y, width, height);
                   ++local.camera;
                   Rgb L;

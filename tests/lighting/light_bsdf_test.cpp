@@ -117,3 +117,28 @@ TEST(Bsdf, DiffuseSamplingMatchesEvaluation) {
 }
 
 }  // namespace
+
+// The pixel positions (lighting/core/sampler.h: sobol2D): each power-of-two prefix of a pixel's
+// samples puts one point in every elementary interval of its size, whatever the scramble.
+TEST(PixelSamples, EveryPowerOfTwoPrefixIsStratified) {
+  for (std::uint64_t scramble : {std::uint64_t{0}, std::uint64_t{0x9e3779b97f4a7c15ull}, ~std::uint64_t{0}}) {
+    for (int log2n = 0; log2n <= 8; ++log2n) {
+      const int n = 1 << log2n;
+      for (int lx = 0; lx <= log2n; ++lx) {  // intervals of 2^lx x 2^(log2n - lx) cells
+        const int cx = 1 << lx, cy = n / cx;
+        std::vector<int> hits(static_cast<std::size_t>(n), 0);
+        for (int i = 0; i < n; ++i) {
+          const lighting::Vec2 p = lighting::sobol2D(static_cast<std::uint32_t>(i), scramble);
+          ASSERT_GE(p.x, 0.0f);
+          ASSERT_LT(p.x, 1.0f);
+          ASSERT_GE(p.y, 0.0f);
+          ASSERT_LT(p.y, 1.0f);
+          ++hits[static_cast<std::size_t>(static_cast<int>(p.y * cy) * cx + static_cast<int>(p.x * cx))];
+        }
+        for (int h : hits) ASSERT_EQ(h, 1) << n << " points, " << cx << " x " << cy << " cells";
+      }
+    }
+  }
+  // Two scrambles give two different point sets.
+  EXPECT_NE(lighting::sobol2D(1, 0).x, lighting::sobol2D(1, 0x12345678ull).x);
+}
