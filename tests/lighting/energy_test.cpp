@@ -33,8 +33,10 @@ TEST(Energy, CornellBoxMeanAgainstTheShippedReference) {
   EXPECT_LT(std::fabs(la), 0.02);
 }
 
-// Measured (64x64, 4 spp): two rooms (lit view) pm +0.8%, ala -0.04%; doorway pm -1.4%, ala
-// -1.3%. The doorway lost 4.5% (pm) and 16.5% (ala) while a gather ray landing where no radiance
+// At 4 spp the doorway's mean has a noise of about 2% (the path tracer's over seeds 1-5: 0.2788,
+// 0.2689, 0.2723, 0.2630, 0.2657), as large as the bound, so pm and ala render 16 spp here and the
+// reference 512. Measured so: two rooms (lit view) pm +1.2%, ala +0.3%; doorway pm +1.7%, ala +1.8%. Before
+// the leak fixes the doorway lost 4.5% (pm) and 16.5% (ala) while a gather ray landing where no radiance
 // photon or sensor serves returned nothing (pm) or direct light only (ala), and ALA's sensors
 // stopped after 4 refinement passes; both now go on from such points (final_gather.h) and ALA's
 // sensors solve their light exchange (oracle.h).
@@ -44,11 +46,11 @@ TEST(Energy, TestScenesMeanAgainstThePathTracer) {
     auto scene = lighting::loadScene(testutil::sourcePath(std::string("tests/lighting/data/") + c.name));
     if (std::string(c.name) == "leak-two-rooms.json")  // the lit room
       scene->camera = lighting::Camera({-1.8f, 1.0f, 0.2f}, {0.0f, 0.6f, 1.6f}, {0, 1, 0}, 80.0f);
-    const double mr = testutil::meanLuminance(testutil::render(*scene, "path", 64, 64, 256, 21).image);
+    const double mr = testutil::meanLuminance(testutil::render(*scene, "path", 64, 64, 512, 21).image);
     const double lp =
-        relativeLoss(testutil::meanLuminance(testutil::render(*scene, "pm", 64, 64, 4, 1).image), mr);
+        relativeLoss(testutil::meanLuminance(testutil::render(*scene, "pm", 64, 64, 16, 1).image), mr);
     const double la =
-        relativeLoss(testutil::meanLuminance(testutil::render(*scene, "ala", 64, 64, 4, 1).image), mr);
+        relativeLoss(testutil::meanLuminance(testutil::render(*scene, "ala", 64, 64, 16, 1).image), mr);
     std::cout << "[ energy ] " << c.name << ": path " << mr << ", pm " << 100 * lp << "%, ala " << 100 * la
               << "%\n";
     EXPECT_LT(std::fabs(lp), c.pmTolerance) << c.name;
