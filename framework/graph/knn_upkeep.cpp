@@ -38,11 +38,11 @@ KnnUpkeep::KnnUpkeep(std::size_t k, std::size_t extra)
   if (k == 0) throw std::invalid_argument("KnnUpkeep: k must be positive");
 }
 
-void KnnUpkeep::rebuild(std::span<const Vec3> points, std::span<const AgentId> ids) {
+void KnnUpkeep::rebuild(std::span<const Vec3> points, std::span<const AgentId> ids, std::string_view what) {
   ++counts_.rebuilds;
   ids_.assign(ids.begin(), ids.end());
   reference_.assign(points.begin(), points.end());
-  index_.build(points, ids);
+  index_.build(points, ids, what);
   std::vector<float> d2;
   candidates_ = index_.kNearestOfEach(m_, mRow_, &d2);
   const std::size_t n = points.size();
@@ -54,13 +54,14 @@ void KnnUpkeep::rebuild(std::span<const Vec3> points, std::span<const AgentId> i
     bound_[i] = std::sqrt(static_cast<double>(d2[i * mRow_ + mRow_ - 1]));
 }
 
-void KnnUpkeep::update(std::span<const Vec3> points, std::span<const AgentId> ids) {
+void KnnUpkeep::update(std::span<const Vec3> points, std::span<const AgentId> ids, std::string_view what) {
   if (points.size() != ids.size())
     throw std::invalid_argument("KnnUpkeep::update: points and ids differ in size");
+  requireFinitePositions(points, ids, what);
   // A new reference when the agents changed; the rows are then computed as after any move
   // (of 0), so that ties at the k-th place go to the lower id whatever the history.
   if (ids_.size() != ids.size() || !std::equal(ids.begin(), ids.end(), ids_.begin()) || ids.empty())
-    rebuild(points, ids);
+    rebuild(points, ids, what);
   else
     ++counts_.updates;
   const std::size_t n = points.size();
@@ -114,7 +115,7 @@ void KnnUpkeep::update(std::span<const Vec3> points, std::span<const AgentId> id
   if (again * 10 > n) {
     std::vector<std::uint32_t> table = std::move(table_);
     std::vector<float> d2 = std::move(d2_);
-    rebuild(points, ids);
+    rebuild(points, ids, what);
     table_ = std::move(table);
     d2_ = std::move(d2);
   }

@@ -36,7 +36,9 @@ class KnnUpkeep {
   // The table for the current points: row i holds rowLength() indices of i's nearest others,
   // and distances2() their squared distances. Parallel with TBB (in the caller's arena); the
   // result does not depend on the threads.
-  void update(std::span<const Vec3> points, std::span<const AgentId> ids);
+  // Non-finite points are refused (requireFinitePositions, naming `what`).
+  void update(std::span<const Vec3> points, std::span<const AgentId> ids,
+              std::string_view what = "kNN upkeep");
   void reset() { ids_.clear(); }  // the next update rebuilds
 
   const std::vector<std::uint32_t>& table() const { return table_; }
@@ -45,7 +47,7 @@ class KnnUpkeep {
   const Counts& counts() const { return counts_; }
 
  private:
-  void rebuild(std::span<const Vec3> points, std::span<const AgentId> ids);
+  void rebuild(std::span<const Vec3> points, std::span<const AgentId> ids, std::string_view what);
 
   std::size_t k_, m_;
   std::vector<AgentId> ids_;

@@ -7,6 +7,7 @@
 #include <flann/flann.hpp>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace framework {
 
@@ -44,6 +45,21 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& p) {
 }
 }  // namespace
 
+void requireFinitePositions(std::span<const Vec3> points, std::span<const AgentId> ids,
+                            std::string_view what) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& p = points[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) continue;
+    auto text = [](float v) -> std::string {
+      return std::isnan(v) ? "nan" : std::isinf(v) ? (v > 0 ? "inf" : "-inf") : std::to_string(v);
+    };
+    throw std::invalid_argument(std::string(what) + ": agent " +
+                                (i < ids.size() ? std::to_string(ids[i].value()) : "#" + std::to_string(i)) +
+                                " has a non-finite position (" + text(p.x) + ", " + text(p.y) + ", " +
+                                text(p.z) + "); spatial queries need finite positions");
+  }
+}
+
 struct SpatialIndex::Impl {
   using Tree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
   std::unique_ptr<Tree> tree;
@@ -54,9 +70,10 @@ SpatialIndex::~SpatialIndex() = default;
 SpatialIndex::SpatialIndex(SpatialIndex&&) noexcept = default;
 SpatialIndex& SpatialIndex::operator=(SpatialIndex&&) noexcept = default;
 
-void SpatialIndex::build(std::span<const Vec3> points, std::span<const AgentId> ids) {
+void SpatialIndex::build(std::span<const Vec3> points, std::span<const AgentId> ids, std::string_view what) {
   if (points.size() != ids.size())
     throw std::invalid_argument("SpatialIndex::build: points and ids differ in size");
+  requireFinitePositions(points, ids, what);
   points_.assign(points.begin(), points.end());
   ids_.assign(ids.begin(), ids.end());
   impl_->tree.reset();
@@ -150,6 +167,10 @@ std::vector<std::uint32_t> SpatialIndex::kNearestOfEach(std::size_t k, std::size
         row.push_back({static_cast<std::uint32_t>(indices[j]), dists[j]});
       }
       order(row);
+      // Every point is finite (build refuses others), so the exact search finds `want` points;
+      // a shorter row would be read past its end below.
+      if (row.size() < rowLength + (selfSeen ? 0 : 1))
+        throw std::logic_error("SpatialIndex::kNearestOfEach: the kd-tree returned too few neighbours");
       // Without the point itself among the results (other points at distance 0), drop the
       // farthest instead so that every row has the same length.
       if (!selfSeen) row.pop_back();

@@ -7,12 +7,19 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "framework/core/agent_id.h"
 #include "framework/model/value_type.h"
 
 namespace framework {
+
+// Throws std::invalid_argument when a point has a NaN or infinite coordinate, naming `what`
+// (e.g. "agent 'Bird', variable 'position'"), the agent id and the point: a kd-tree over such
+// points answers queries with fewer neighbours than asked (no distance to NaN is ever smaller).
+void requireFinitePositions(std::span<const Vec3> points, std::span<const AgentId> ids,
+                            std::string_view what);
 
 class SpatialIndex {
  public:
@@ -27,7 +34,9 @@ class SpatialIndex {
   SpatialIndex& operator=(SpatialIndex&&) noexcept;
 
   // Copies the points; ids[i] is the id of point i (for tie-breaking), ids.size() == points.size().
-  void build(std::span<const Vec3> points, std::span<const AgentId> ids);
+  // Non-finite points are refused (requireFinitePositions, naming `what`).
+  void build(std::span<const Vec3> points, std::span<const AgentId> ids,
+             std::string_view what = "spatial index");
   std::size_t size() const { return points_.size(); }
   // Memory held: the copied points and ids, FLANN's node pool and index permutation
   // (usedMemory) and the leaf-ordered copy of the points the tree keeps.

@@ -81,4 +81,28 @@ constexpr bool accessibleAs(ValueType t) {
     return t == ValueTypeOf<T>::value;
 }
 
+// Calls f with a value of the C++ type a ValueType is declared with (a tag: only its type
+// matters), e.g. to read or write a column of a type known only at run time; returns what f
+// returns (the same type for every tag).
+template <typename F>
+decltype(auto) withType(ValueType t, F&& f) {
+  switch (t) {
+    case ValueType::Float:
+      return f(float{});
+    case ValueType::Double:
+      return f(double{});
+    case ValueType::Int32:
+      return f(std::int32_t{});
+    case ValueType::Int64:
+      return f(std::int64_t{});
+    case ValueType::UInt8:
+      return f(std::uint8_t{});
+    case ValueType::Bool:
+      return f(bool{});
+    case ValueType::Vec3:
+      break;
+  }
+  return f(Vec3{});
+}
+
 }  // namespace framework
