@@ -27,11 +27,13 @@ class Builder {
  public:
   explicit Builder(BehaviourSetup& s) : s_(s), agent_(s.agent()), p_(std::make_shared<Program>()) {
     for (const auto& g : s.model().graphs()) graphs_.push_back(g.name());
+    aggregateNames_ = graphs_;
   }
 
   std::shared_ptr<Program> build() {
     json::Node root = s_.parameters();
     declareNames(root);
+    if (auto neighbours = root.find("neighbours")) declareNeighbours(*neighbours);
     if (auto lets = root.find("let"))
       for (const auto& el : lets->elements()) addLet(el);
     if (auto update = root.find("update"))
@@ -126,31 +128,54 @@ class Builder {
       f(node);
   }
 
-  // An aggregate's name and slots, once per distinct aggregate of the behaviour.
+  // An aggregate's name and slots, once per distinct aggregate of the behaviour: over an input
+  // graph's messages (a message field) or over a neighbour set (a variable of its agents).
   void resolveAggregate(const json::Node& node, const AggregateUse& a) {
-    try {
-      s_.input(a.graph);
-    } catch (const ModelError& e) {
-      node.fail(e.what() + at(a.column));
+    auto set = std::find_if(p_->neighbours.begin(), p_->neighbours.end(),
+                            [&](const NeighbourSet& n) { return n.name == a.graph; });
+    const bool neighbours = set != p_->neighbours.end();
+    const MessageGraphDescription* g = nullptr;
+    const AgentDescription* members = nullptr;
+    if (neighbours) {
+      members = &s_.model().agents()[static_cast<std::size_t>(set->agentType)];
+    } else {
+      try {
+        s_.input(a.graph);
+      } catch (const ModelError& e) {
+        node.fail(e.what() + at(a.column));
+      }
+      g = &s_.model().graphs()[static_cast<std::size_t>(s_.model().graphIndex(a.graph))];
     }
-    const MessageGraphDescription& g =
-        s_.model().graphs()[static_cast<std::size_t>(s_.model().graphIndex(a.graph))];
-    Slot slot{SlotKind::Aggregate, ValueType::Double};
+    const std::string what = neighbours ? "variable" : "message field";
+    Slot slot{neighbours ? SlotKind::Neighbour : SlotKind::Aggregate, ValueType::Double};
     slot.op = a.op;
     std::string opName = a.original.substr(0, a.original.find('('));
     if (a.op == AggregateOp::Count) {
       if (!a.field.empty())
-        node.fail("count takes a graph, not a field: count(" + a.graph + ")" + at(a.column));
+        node.fail(std::string(neighbours ? "count takes a neighbour set, not a variable"
+                                         : "count takes a graph, not a field") +
+                  ": count(" + a.graph + ")" + at(a.column));
     } else {
       if (a.field.empty())
-        node.fail(opName + " needs a message field: " + opName + "(" + a.graph + ".<field>)" + at(a.column));
-      int fi = g.fieldIndex(a.field);
-      if (fi < 0) node.fail("message graph '" + a.graph + "' has no field '" + a.field + "'" + at(a.column));
-      slot.type = g.fields()[static_cast<std::size_t>(fi)].type;
-      slot.offset = static_cast<std::uint32_t>(MessageLayout(g).offset(static_cast<std::size_t>(fi)));
+        node.fail(opName + " needs a " + what + ": " + opName + "(" + a.graph + ".<" +
+                  (neighbours ? "variable" : "field") + ">)" + at(a.column));
+      if (neighbours) {
+        int vi = members->variableIndex(a.field);
+        if (vi < 0)
+          node.fail("neighbours '" + a.graph + "' are agents of type '" + members->name() +
+                    "', which have no variable '" + a.field + "'" + at(a.column));
+        slot.type = members->variables()[static_cast<std::size_t>(vi)].type;
+        slot.offset = static_cast<std::uint32_t>(vi);
+      } else {
+        int fi = g->fieldIndex(a.field);
+        if (fi < 0)
+          node.fail("message graph '" + a.graph + "' has no field '" + a.field + "'" + at(a.column));
+        slot.type = g->fields()[static_cast<std::size_t>(fi)].type;
+        slot.offset = static_cast<std::uint32_t>(MessageLayout(*g).offset(static_cast<std::size_t>(fi)));
+      }
       if (!a.component.empty()) {
         if (slot.type != ValueType::Vec3)
-          node.fail("message field '" + a.field + "' is " + std::string(typeName(slot.type)) +
+          node.fail(what + " '" + a.field + "' is " + std::string(typeName(slot.type)) +
                     ", which has no component '" + a.component + "'" + at(a.column));
         int c = a.component == "x" ? 0 : a.component == "y" ? 1 : a.component == "z" ? 2 : -1;
         if (c < 0) node.fail("a vec3 has components x, y and z, not '" + a.component + "'" + at(a.column));
@@ -158,14 +183,71 @@ class Builder {
       }
     }
     if (p_->names.count(a.name)) return;
-    int graph = s_.model().graphIndex(a.graph);
-    auto it = std::find(p_->inputs.begin(), p_->inputs.end(), graph);
-    slot.index = static_cast<int>(it - p_->inputs.begin());
-    if (it == p_->inputs.end()) p_->inputs.push_back(graph);
+    if (neighbours) {
+      slot.index = static_cast<int>(set - p_->neighbours.begin());
+    } else {
+      int graph = s_.model().graphIndex(a.graph);
+      auto it = std::find(p_->inputs.begin(), p_->inputs.end(), graph);
+      slot.index = static_cast<int>(it - p_->inputs.begin());
+      if (it == p_->inputs.end()) p_->inputs.push_back(graph);
+    }
     if (slot.type == ValueType::Vec3 && slot.component < 0)
       nameVec3(a.name, slot);
     else
       nameScalar(a.name, slot);
+  }
+
+  static bool hasPosition(const AgentDescription& a) {
+    const VariableDescription* v = a.findVariable(a.positionVariable());
+    return !a.positionVariable().empty() && v && v->type == ValueType::Vec3;
+  }
+
+  // "neighbours": {name: {"agent", "radius", "period"?} or {"graph"}}: the sets the
+  // expressions aggregate over as they do over an inbox (neighbour_query.h).
+  void declareNeighbours(const json::Node& node) {
+    if (!node.isObject())
+      node.fail(
+          "expected an object of named neighbour sets, e.g. {\"near\": {\"agent\": \"Bird\", \"radius\": "
+          "2}}");
+    const ModelDescription& model = s_.model();
+    for (const std::string& key : node.keys()) {
+      json::Node set = node.at(key);
+      if (taken(key) || std::find(graphs_.begin(), graphs_.end(), key) != graphs_.end())
+        set.fail("'" + key + "' is already a name (a message graph, variable or parameter)");
+      NeighbourSet n;
+      n.name = key;
+      if (auto graphNode = set.find("graph")) {
+        std::string graph = graphNode->string();
+        n.graph = model.graphIndex(graph);
+        if (n.graph < 0) graphNode->fail("unknown message graph '" + graph + "'");
+        const MessageGraphDescription& g = model.graphs()[static_cast<std::size_t>(n.graph)];
+        if (g.receiverType() != agent_.name())
+          graphNode->fail(declared("takes its neighbours on message graph '" + graph +
+                                   "', whose messages reach agents of type '" + g.receiverType() + "'"));
+        n.agentType = model.agentIndex(g.agentType());
+      } else {
+        json::Node agentNode = set.at("agent");
+        std::string type = agentNode.string();
+        n.agentType = model.agentIndex(type);
+        if (n.agentType < 0) agentNode.fail("unknown agent type '" + type + "'");
+        if (!hasPosition(model.agents()[static_cast<std::size_t>(n.agentType)]))
+          agentNode.fail("agent '" + type + "' has no vec3 position variable");
+        if (!hasPosition(agent_))
+          agentNode.fail(declared("queries neighbours within a radius, but agent '" + agent_.name() +
+                                  "' has no vec3 position variable"));
+        json::Node radius = set.at("radius");
+        n.radius = static_cast<float>(radius.positive());
+        if (auto period = set.find("period")) {
+          std::vector<double> v = period->numbers(3);
+          for (int c = 0; c < 3; ++c)
+            if (double L = v[static_cast<std::size_t>(c)]; !(L >= 0) || (L > 0 && L < 2.0 * n.radius))
+              period->fail("a period is 0 (open) or at least twice the radius");
+          n.period = Vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
+        }
+      }
+      p_->neighbours.push_back(n);
+      aggregateNames_.push_back(key);
+    }
   }
 
   // Parses one expression now (errors at its path and column) and records what it reads.
@@ -179,7 +261,7 @@ class Builder {
     e.path = node.path();
     e.componentwise = componentwise;
     e.visibleLets = p_->lets.size();
-    e.text = rewriteAggregates(source, graphs_, &e.aggregates);
+    e.text = rewriteAggregates(source, aggregateNames_, &e.aggregates);
     for (const AggregateUse& a : e.aggregates) resolveAggregate(node, a);
     p_->expressions.push_back(e);
     auto index = p_->expressions.size() - 1;
@@ -318,39 +400,8 @@ class Builder {
   const AgentDescription& agent_;
   std::shared_ptr<Program> p_;
   std::vector<std::string> graphs_;
+  std::vector<std::string> aggregateNames_;  // graphs and neighbour sets
 };
-
-// Calls f with a value of the C++ type of t (a tag: only its type matters).
-template <typename F>
-decltype(auto) withType(ValueType t, F&& f) {
-  switch (t) {
-    case ValueType::Float:
-      return f(float{});
-    case ValueType::Double:
-      return f(double{});
-    case ValueType::Int32:
-      return f(std::int32_t{});
-    case ValueType::Int64:
-      return f(std::int64_t{});
-    case ValueType::UInt8:
-      return f(std::uint8_t{});
-    case ValueType::Bool:
-      return f(bool{});
-    case ValueType::Vec3:
-      break;
-  }
-  return f(Vec3{});
-}
-
-template <typename T>
-double toNumber(T v, int component) {
-  if constexpr (std::is_same_v<T, Vec3>)
-    return v[component];
-  else if constexpr (std::is_same_v<T, bool>)
-    return v ? 1.0 : 0.0;
-  else
-    return static_cast<double>(v);
-}
 
 // A number as the type T of a scalar variable or field: integers round to nearest (halves
 // away from zero) and saturate, NaN becomes 0; a bool is "not zero".
@@ -395,43 +446,17 @@ double readSlot(const Slot& s, const AgentContext& a) {
 // so sums add in the same order on any thread). An empty inbox gives 0 for all of them.
 void aggregate(const Program& p, std::size_t input, const AgentContext& a, Evaluator& e) {
   Inbox inbox = a.inbox(MessageInput{p.inputs[input]});
-  const std::vector<int>& used = p.inputSlots[input];
-  for (int i : used) {
-    const Slot& s = p.slots[static_cast<std::size_t>(i)];
-    e.slots[static_cast<std::size_t>(i)] = s.op == AggregateOp::Min ? std::numeric_limits<double>::infinity()
-                                           : s.op == AggregateOp::Max
-                                               ? -std::numeric_limits<double>::infinity()
-                                               : 0.0;
-  }
-  std::size_t n = inbox.size();
-  for (std::size_t m = 0; m < n; ++m) {
-    MessageView message = inbox[m];
-    for (int i : used) {
-      const Slot& s = p.slots[static_cast<std::size_t>(i)];
-      if (s.op == AggregateOp::Count) continue;
-      double v = withType(s.type, [&](auto tag) {
-        using T = decltype(tag);
-        return toNumber(message.get(MessageField<T>{s.offset}), s.component);
-      });
-      double& acc = e.slots[static_cast<std::size_t>(i)];
-      if (s.op == AggregateOp::Min)
-        acc = std::min(acc, v);
-      else if (s.op == AggregateOp::Max)
-        acc = std::max(acc, v);
-      else
-        acc += v;
-    }
-  }
-  for (int i : used) {
-    const Slot& s = p.slots[static_cast<std::size_t>(i)];
-    double& acc = e.slots[static_cast<std::size_t>(i)];
-    if (s.op == AggregateOp::Count)
-      acc = static_cast<double>(n);
-    else if (n == 0)
-      acc = 0.0;
-    else if (s.op == AggregateOp::Mean)
-      acc /= static_cast<double>(n);
-  }
+  aggregateSlots(
+      p.slots, p.inputSlots[input], inbox.size(),
+      [&](std::size_t m, std::size_t k) {
+        const Slot& s = p.slots[static_cast<std::size_t>(p.inputSlots[input][k])];
+        MessageView message = inbox[m];
+        return withType(s.type, [&](auto tag) {
+          using T = decltype(tag);
+          return toNumber(message.get(MessageField<T>{s.offset}), s.component);
+        });
+      },
+      e.slots.data());
 }
 
 // The three (or one) numbers of an assignment.
@@ -451,7 +476,8 @@ T valueOf(const double* v) {
     return fromNumber<T>(v[0]);
 }
 
-void run(const Program& p, std::unique_ptr<Evaluator>& state, AgentContext& a) {
+void run(const Program& p, std::unique_ptr<Evaluator>& state, const NeighbourState& neighbours,
+         AgentContext& a) {
   if (!state) state = std::make_unique<Evaluator>(p);
   Evaluator& e = *state;
   CounterRng rng = a.random();
@@ -460,6 +486,9 @@ void run(const Program& p, std::unique_ptr<Evaluator>& state, AgentContext& a) {
     e.slots[static_cast<std::size_t>(i)] = readSlot(p.slots[static_cast<std::size_t>(i)], a);
   for (std::size_t g = 0; g < p.inputs.size(); ++g)
     if (!p.inputSlots[g].empty()) aggregate(p, g, a, e);
+  for (std::size_t k = 0; k < p.neighbours.size(); ++k)
+    if (!p.neighbourSlots[k].empty())
+      neighbours.aggregate(p, k, static_cast<std::uint32_t>(a.index()), e.slots.data());
   for (std::size_t l = 0; l < p.lets.size(); ++l)
     e.slots[static_cast<std::size_t>(p.letSlots[l])] = e.eval(p.lets[l]);
 
@@ -565,7 +594,8 @@ std::size_t selectRows(Evaluator& e, int when, std::size_t rows, std::uint32_t* 
 // Up to kBlockRows agents at once: what run() does to each, expression by expression over
 // columns. Each agent reads, draws and writes what run() would, in the same order, and its
 // births and messages are made in one binding of the context (so their order keys match).
-void runRows(const Program& p, Evaluator& e, AgentContext& a, const std::uint32_t* index, std::size_t rows) {
+void runRows(const Program& p, Evaluator& e, const NeighbourState& neighbours, AgentContext& a,
+             const std::uint32_t* index, std::size_t rows) {
   constexpr std::size_t B = Evaluator::kBlockRows;
   if (e.usesRandom())
     for (std::size_t r = 0; r < rows; ++r) {
@@ -579,6 +609,13 @@ void runRows(const Program& p, Evaluator& e, AgentContext& a, const std::uint32_
       a.bind(index[r]);
       aggregate(p, g, a, e);
       for (int i : p.inputSlots[g]) e.column(i)[r] = e.slots[static_cast<std::size_t>(i)];
+    }
+  }
+  for (std::size_t k = 0; k < p.neighbours.size(); ++k) {
+    if (p.neighbourSlots[k].empty()) continue;
+    for (std::size_t r = 0; r < rows; ++r) {
+      neighbours.aggregate(p, k, index[r], e.slots.data());
+      for (int i : p.neighbourSlots[k]) e.column(i)[r] = e.slots[static_cast<std::size_t>(i)];
     }
   }
   for (std::size_t l = 0; l < p.lets.size(); ++l)
@@ -661,11 +698,12 @@ void runRows(const Program& p, Evaluator& e, AgentContext& a, const std::uint32_
   });
 }
 
-void runBlock(const Program& p, std::unique_ptr<Evaluator>& state, AgentContext& a,
-              std::span<const std::uint32_t> agents) {
+void runBlock(const Program& p, std::unique_ptr<Evaluator>& state, const NeighbourState& neighbours,
+              AgentContext& a, std::span<const std::uint32_t> agents) {
   if (!state) state = std::make_unique<Evaluator>(p);
   for (std::size_t start = 0; start < agents.size(); start += Evaluator::kBlockRows)
-    runRows(p, *state, a, agents.data() + start, std::min(Evaluator::kBlockRows, agents.size() - start));
+    runRows(p, *state, neighbours, a, agents.data() + start,
+            std::min(Evaluator::kBlockRows, agents.size() - start));
 }
 
 }  // namespace
@@ -674,11 +712,21 @@ AgentFunction expressionBehaviour(BehaviourSetup& setup) {
   std::shared_ptr<const Program> program = Builder(setup).build();
   // One evaluator (slot values and parsers) per thread, made on the thread's first agent.
   auto evaluators = std::make_shared<tbb::enumerable_thread_specific<std::unique_ptr<Evaluator>>>();
+  // The neighbours' positions and variables, copied each time the behaviour starts to run.
+  auto neighbours = std::make_shared<NeighbourState>();
+  if (!program->neighbours.empty()) {
+    int own = setup.model().agentIndex(setup.agent().name());
+    setup.setPrepareFunction(
+        [program, neighbours, own](const Simulation& sim) { neighbours->prepare(*program, sim, own); });
+  }
   if (program->blocks)
-    setup.setBlockFunction([program, evaluators](AgentContext& a, std::span<const std::uint32_t> agents) {
-      runBlock(*program, evaluators->local(), a, agents);
-    });
-  return [program, evaluators](AgentContext& a) { run(*program, evaluators->local(), a); };
+    setup.setBlockFunction(
+        [program, evaluators, neighbours](AgentContext& a, std::span<const std::uint32_t> agents) {
+          runBlock(*program, evaluators->local(), *neighbours, a, agents);
+        });
+  return [program, evaluators, neighbours](AgentContext& a) {
+    run(*program, evaluators->local(), *neighbours, a);
+  };
 }
 
 void registerExpressionBehaviours(BehaviourRegistry& registry) {

@@ -35,12 +35,15 @@ double modOf(double x, double y) { return y == 0 ? 0 : x - y * std::floor(x / y)
 void Program::finish() {
   agentSlots.clear();
   inputSlots.assign(inputs.size(), {});
+  neighbourSlots.assign(neighbours.size(), {});
   refreshAfterUpdate.clear();
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const Slot& s = slots[i];
     if (!s.used) continue;
     if (s.kind == SlotKind::Aggregate)
       inputSlots[static_cast<std::size_t>(s.index)].push_back(static_cast<int>(i));
+    else if (s.kind == SlotKind::Neighbour)
+      neighbourSlots[static_cast<std::size_t>(s.index)].push_back(static_cast<int>(i));
     else if (s.kind != SlotKind::Let && s.kind != SlotKind::Bare)
       agentSlots.push_back(static_cast<int>(i));
     if (s.kind == SlotKind::Variable)

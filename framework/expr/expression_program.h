@@ -8,11 +8,13 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "framework/core/random.h"
 #include "framework/expr/expression_text.h"
+#include "framework/expr/neighbour_query.h"
 #include "framework/model/value_type.h"
 
 namespace mu {
@@ -27,6 +29,7 @@ enum class SlotKind {
   Id,           // the agent's id
   Step,         // the step number
   Aggregate,    // over an input graph's inbox (index: position in Program::inputs)
+  Neighbour,    // over a neighbour set (index: position in Program::neighbours; offset: the variable)
   Let,          // a let value, computed per agent
   Bare,         // a vec3 read whole in a componentwise expression (index: slot of its x)
 };
@@ -37,7 +40,8 @@ struct Slot {
   int index = -1;
   int component = -1;  // 0..2 for a component of a vec3
   AggregateOp op = AggregateOp::Count;
-  std::uint32_t offset = 0;  // aggregate over a field: its byte offset in the message
+  std::uint32_t offset = 0;  // aggregate over a field: its byte offset in the message; over
+                             // neighbours: the variable's column in their type
   bool used = false;
 };
 
@@ -78,6 +82,7 @@ struct Program {
   std::vector<int> lets, letSlots;  // let i: its expression and its slot
   std::vector<Expression> expressions;
   std::vector<int> inputs;  // model graph indices with aggregates
+  std::vector<NeighbourSet> neighbours;
   std::vector<Assignment> updates;
   int die = -1;
   std::vector<BirthRule> births;
@@ -85,11 +90,23 @@ struct Program {
   bool blocks = true;  // evaluate over columns of agents ("evaluation": "columns"), else per agent
 
   // Filled in by finish(): the slots to fill per agent, grouped.
-  std::vector<int> agentSlots;               // Variable, Environment, Id, Step
-  std::vector<std::vector<int>> inputSlots;  // per input: its used Aggregate slots
-  std::vector<int> refreshAfterUpdate;       // Variable slots of updated columns
+  std::vector<int> agentSlots;                   // Variable, Environment, Id, Step
+  std::vector<std::vector<int>> inputSlots;      // per input: its used Aggregate slots
+  std::vector<std::vector<int>> neighbourSlots;  // per neighbour set: its used Neighbour slots
+  std::vector<int> refreshAfterUpdate;           // Variable slots of updated columns
   void finish();
 };
+
+// A stored value as a number: a vec3 by its component, a bool as 0 or 1.
+template <typename T>
+double toNumber(T v, int component) {
+  if constexpr (std::is_same_v<T, Vec3>)
+    return v[component];
+  else if constexpr (std::is_same_v<T, bool>)
+    return v ? 1.0 : 0.0;
+  else
+    return static_cast<double>(v);
+}
 
 // One thread's state.
 struct Evaluator {

@@ -43,51 +43,91 @@ std::vector<GraphEdge> knnEdgesFromTable(std::span<const std::uint32_t> table, s
   return edges;
 }
 
+std::vector<SpatialIndex::Neighbour> withinRadiusPeriodic(const SpatialIndex& index, const Vec3& p,
+                                                          float radius, Vec3 period) {
+  // The images of p that can reach into the box: a shift by -L, 0 or +L on each periodic axis
+  // where p lies within the radius of the face it would cross.
+  float shifts[3][3];
+  int counts[3];
+  for (int c = 0; c < 3; ++c) {
+    counts[c] = 0;
+    shifts[c][counts[c]++] = 0;
+    if (period[c] > 0) {
+      if (p[c] < radius) shifts[c][counts[c]++] = period[c];
+      if (p[c] > period[c] - radius) shifts[c][counts[c]++] = -period[c];
+    }
+  }
+  std::vector<SpatialIndex::Neighbour> out;
+  for (int a = 0; a < counts[0]; ++a)
+    for (int b = 0; b < counts[1]; ++b)
+      for (int c = 0; c < counts[2]; ++c) {
+        std::vector<SpatialIndex::Neighbour> found =
+            index.withinRadius(Vec3(p.x + shifts[0][a], p.y + shifts[1][b], p.z + shifts[2][c]), radius);
+        out.insert(out.end(), found.begin(), found.end());
+      }
+  // One point seen through two images (a box under 2 radii wide is refused, but corners can
+  // still meet twice): keep the nearest.
+  std::sort(out.begin(), out.end(), [](const SpatialIndex::Neighbour& x, const SpatialIndex::Neighbour& y) {
+    return x.index != y.index ? x.index < y.index : x.distance2 < y.distance2;
+  });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const SpatialIndex::Neighbour& x, const SpatialIndex::Neighbour& y) {
+                          return x.index == y.index;
+                        }),
+            out.end());
+  return out;
+}
+
+namespace {
+// Rows of edges computed in parallel (one per sender), concatenated and sorted by (from, to).
+template <typename Row>
+std::vector<GraphEdge> edgesByRow(std::size_t n, Row&& row) {
+  std::vector<std::vector<GraphEdge>> rows(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) row(i, rows[i]);
+  });
+  std::vector<GraphEdge> edges;
+  for (auto& r : rows) edges.insert(edges.end(), r.begin(), r.end());
+  std::sort(edges.begin(), edges.end(), [](const GraphEdge& x, const GraphEdge& y) {
+    return x.from != y.from ? x.from < y.from : x.to < y.to;
+  });
+  return edges;
+}
+}  // namespace
+
 std::vector<GraphEdge> buildRadiusEdges(const SpatialIndex& index, std::span<const AgentId> ids, float radius,
                                         Vec3 period) {
   if (ids.size() != index.size())
     throw std::invalid_argument("buildRadiusEdges: index and ids differ in size");
   const std::vector<Vec3>& points = index.points();
-  std::vector<std::vector<GraphEdge>> rows(points.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const Vec3& p = points[i];
-      // The images of p that can reach into the box: a shift by -L, 0 or +L on each periodic
-      // axis where p lies within the radius of the face it would cross.
-      float shifts[3][3];
-      int counts[3];
-      for (int c = 0; c < 3; ++c) {
-        counts[c] = 0;
-        shifts[c][counts[c]++] = 0;
-        if (period[c] > 0) {
-          if (p[c] < radius) shifts[c][counts[c]++] = period[c];
-          if (p[c] > period[c] - radius) shifts[c][counts[c]++] = -period[c];
-        }
-      }
-      std::vector<GraphEdge>& row = rows[i];
-      for (int a = 0; a < counts[0]; ++a)
-        for (int b = 0; b < counts[1]; ++b)
-          for (int c = 0; c < counts[2]; ++c) {
-            Vec3 q(p.x + shifts[0][a], p.y + shifts[1][b], p.z + shifts[2][c]);
-            for (const SpatialIndex::Neighbour& n : index.withinRadius(q, radius))
-              if (ids[n.index] > ids[i]) row.push_back({ids[i], ids[n.index], std::sqrt(n.distance2)});
-          }
-      // One pair seen through two images (a box under 2 radii wide is refused, but corners
-      // can still meet twice): keep the nearest.
-      std::sort(row.begin(), row.end(), [](const GraphEdge& x, const GraphEdge& y) {
-        return x.to != y.to ? x.to < y.to : x.weight < y.weight;
-      });
-      row.erase(std::unique(row.begin(), row.end(),
-                            [](const GraphEdge& x, const GraphEdge& y) { return x.to == y.to; }),
-                row.end());
-    }
+  return edgesByRow(points.size(), [&](std::size_t i, std::vector<GraphEdge>& row) {
+    for (const SpatialIndex::Neighbour& n : withinRadiusPeriodic(index, points[i], radius, period))
+      if (ids[n.index] > ids[i]) row.push_back({ids[i], ids[n.index], std::sqrt(n.distance2)});
   });
-  std::vector<GraphEdge> edges;
-  for (auto& row : rows) edges.insert(edges.end(), row.begin(), row.end());
-  std::sort(edges.begin(), edges.end(), [](const GraphEdge& x, const GraphEdge& y) {
-    return x.from != y.from ? x.from < y.from : x.to < y.to;
+}
+
+std::vector<GraphEdge> buildKnnEdgesBetween(std::span<const Vec3> senders, std::span<const AgentId> senderIds,
+                                            const SpatialIndex& receivers,
+                                            std::span<const AgentId> receiverIds, std::size_t k) {
+  if (senders.size() != senderIds.size() || receivers.size() != receiverIds.size())
+    throw std::invalid_argument("buildKnnEdgesBetween: points and ids differ in size");
+  return edgesByRow(senders.size(), [&](std::size_t i, std::vector<GraphEdge>& row) {
+    for (const SpatialIndex::Neighbour& n : receivers.kNearest(senders[i], k))
+      row.push_back({senderIds[i], receiverIds[n.index], std::sqrt(n.distance2)});
   });
-  return edges;
+}
+
+std::vector<GraphEdge> buildRadiusEdgesBetween(std::span<const Vec3> senders,
+                                               std::span<const AgentId> senderIds,
+                                               const SpatialIndex& receivers,
+                                               std::span<const AgentId> receiverIds, float radius,
+                                               Vec3 period) {
+  if (senders.size() != senderIds.size() || receivers.size() != receiverIds.size())
+    throw std::invalid_argument("buildRadiusEdgesBetween: points and ids differ in size");
+  return edgesByRow(senders.size(), [&](std::size_t i, std::vector<GraphEdge>& row) {
+    for (const SpatialIndex::Neighbour& n : withinRadiusPeriodic(receivers, senders[i], radius, period))
+      row.push_back({senderIds[i], receiverIds[n.index], std::sqrt(n.distance2)});
+  });
 }
 
 std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids, std::span<const std::int64_t> group,

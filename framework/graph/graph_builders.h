@@ -29,6 +29,24 @@ std::vector<GraphEdge> knnEdgesFromTable(std::span<const std::uint32_t> table, s
 std::vector<GraphEdge> buildRadiusEdges(const SpatialIndex& index, std::span<const AgentId> ids, float radius,
                                         Vec3 period);
 
+// Between two agent types: edges from each sender (positions `senders`, ids `senderIds`) to the
+// receivers in `receivers` (an index over their positions; ids `receiverIds`): its k nearest
+// (buildKnnEdgesBetween) or every one within `radius`, nearest image on periodic axes
+// (buildRadiusEdgesBetween); weight: distance; sorted by (from, to). Parallel over senders.
+std::vector<GraphEdge> buildKnnEdgesBetween(std::span<const Vec3> senders, std::span<const AgentId> senderIds,
+                                            const SpatialIndex& receivers,
+                                            std::span<const AgentId> receiverIds, std::size_t k);
+std::vector<GraphEdge> buildRadiusEdgesBetween(std::span<const Vec3> senders,
+                                               std::span<const AgentId> senderIds,
+                                               const SpatialIndex& receivers,
+                                               std::span<const AgentId> receiverIds, float radius,
+                                               Vec3 period);
+
+// The points of `index` within `radius` of p, on a periodic axis (period > 0) through the
+// nearest image; each point once (at its nearest image), by index.
+std::vector<SpatialIndex::Neighbour> withinRadiusPeriodic(const SpatialIndex& index, const Vec3& p,
+                                                          float radius, Vec3 period);
+
 // Agents with equal group key, sorted by (order key, id), linked one after the next.
 std::vector<GraphEdge> buildChainEdges(std::span<const AgentId> ids, std::span<const std::int64_t> group,
                                        std::span<const double> order);

@@ -27,8 +27,11 @@ void Mailbox::reset(std::size_t receivers) {
 void Mailbox::deliver(const MessageGraph& graph, std::span<const AgentId> ids,
                       const std::vector<const Outbox*>& outboxes) {
   const MessageGraph::Csr& g = graph.csr();
-  const std::size_t n = ids.size();
-  if (boost::num_vertices(g) != n)
+  const std::size_t n = ids.size();  // senders
+  // Receivers: the same vertices, or (a graph between two types) those after the senders.
+  const std::uint32_t base = graph.receiverBase();
+  const std::size_t receivers = graph.receiverCount();
+  if (graph.senderCount() != n || boost::num_vertices(g) != base + receivers)
     throw std::logic_error("message graph '" + graph.name() + "' is not bound to the population");
 
   // 1. Everything sent, in (sender, order): which thread sent it no longer matters.
@@ -55,26 +58,26 @@ void Mailbox::deliver(const MessageGraph& graph, std::span<const AgentId> ids,
   sentCount_ = sent.size();
 
   // 2. Inbox sizes, then their contents, each receiver walking its in-edges (ascending source).
-  std::vector<std::uint32_t> counts(n + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
+  std::vector<std::uint32_t> counts(receivers + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(receivers), 4096),
                     [&](const auto& r) {
                       for (std::uint32_t v = r.begin(); v != r.end(); ++v) {
                         std::uint32_t c = 0;
-                        for (auto [e, end] = boost::in_edges(v, g); e != end; ++e) {
+                        for (auto [e, end] = boost::in_edges(base + v, g); e != end; ++e) {
                           std::uint32_t u = boost::source(*e, g);
                           c += firstOf[u + 1] - firstOf[u];
                         }
                         counts[v + 1] = c;
                       }
                     });
-  offsets_.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) offsets_[v + 1] = offsets_[v] + counts[v + 1];
-  entries_.resize(offsets_[n]);
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 4096),
+  offsets_.assign(receivers + 1, 0);
+  for (std::size_t v = 0; v < receivers; ++v) offsets_[v + 1] = offsets_[v] + counts[v + 1];
+  entries_.resize(offsets_[receivers]);
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(receivers), 4096),
                     [&](const auto& r) {
                       for (std::uint32_t v = r.begin(); v != r.end(); ++v) {
                         std::uint32_t at = offsets_[v];
-                        for (auto [e, end] = boost::in_edges(v, g); e != end; ++e) {
+                        for (auto [e, end] = boost::in_edges(base + v, g); e != end; ++e) {
                           std::uint32_t u = boost::source(*e, g);
                           for (std::uint32_t m = firstOf[u]; m < firstOf[u + 1]; ++m)
                             entries_[at++] = {ids[u], m};

@@ -52,7 +52,8 @@ class Mailbox {
   std::size_t sent() const { return sentCount_; }            // messages (not copies) sent
 
   // Replaces the inboxes by the messages in `outboxes`, routed along `graph` (bound to the
-  // population whose ids are `ids`). Parallel over receivers; deterministic.
+  // population whose ids are `ids`, the senders; a graph between two types has one inbox per
+  // agent of its receiver type). Parallel over receivers; deterministic.
   void deliver(const MessageGraph& graph, std::span<const AgentId> ids,
                const std::vector<const Outbox*>& outboxes);
   // Follows a population change: keeps the inboxes of survivors (old indices, ascending) and

@@ -47,29 +47,47 @@ const std::vector<GraphEdge>& MessageGraph::edges() const {
   return edges_;
 }
 
-void MessageGraph::bind(std::span<const AgentId> ids) {
-  normalise();
-  // Ids are ascending; when they are also consecutive (no deaths yet) an id's index is a
-  // subtraction, otherwise a binary search.
-  const bool dense = !ids.empty() && ids.back().value() - ids.front().value() + 1 == ids.size();
-  auto indexOf = [&](AgentId id) -> std::int64_t {
+namespace {
+// The index of `id` in ascending `ids`, or -1. When the ids are also consecutive (no deaths
+// yet) it is a subtraction, otherwise a binary search.
+struct IdIndex {
+  std::span<const AgentId> ids;
+  bool dense = !ids.empty() && ids.back().value() - ids.front().value() + 1 == ids.size();
+  std::int64_t operator()(AgentId id) const {
     if (dense) {
       if (id < ids.front() || ids.back() < id) return -1;
       return static_cast<std::int64_t>(id.value() - ids.front().value());
     }
     auto it = std::lower_bound(ids.begin(), ids.end(), id);
     return it != ids.end() && *it == id ? it - ids.begin() : -1;
-  };
+  }
+};
+}  // namespace
+
+void MessageGraph::bind(std::span<const AgentId> ids) { bindVertices(ids, ids, false); }
+
+void MessageGraph::bind(std::span<const AgentId> senderIds, std::span<const AgentId> receiverIds) {
+  if (!description_->betweenTypes())
+    throw std::logic_error("message graph '" + name() +
+                           "' connects one agent type: bind it to one population");
+  bindVertices(senderIds, receiverIds, true);
+}
+
+void MessageGraph::bindVertices(std::span<const AgentId> senderIds, std::span<const AgentId> receiverIds,
+                                bool between) {
+  normalise();
+  const IdIndex senderOf{senderIds}, receiverOf{receiverIds};
+  const std::uint32_t base = between ? static_cast<std::uint32_t>(senderIds.size()) : 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<EdgeWeight> weights;
   pairs.reserve(edges_.size() * (directed() ? 1 : 2));
   weights.reserve(pairs.capacity());
   std::size_t kept = 0;
   for (const GraphEdge& e : edges_) {
-    std::int64_t u = indexOf(e.from), v = indexOf(e.to);
+    std::int64_t u = senderOf(e.from), v = receiverOf(e.to);
     if (u < 0 || v < 0) continue;
     edges_[kept++] = e;
-    pairs.emplace_back(static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v));
+    pairs.emplace_back(static_cast<std::uint32_t>(u), base + static_cast<std::uint32_t>(v));
     weights.push_back({e.weight});
     if (!directed()) {
       pairs.emplace_back(static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(u));
@@ -79,9 +97,12 @@ void MessageGraph::bind(std::span<const AgentId> ids) {
   edges_.resize(kept);
   // The unsorted constructor is a stable counting sort by source, so out-edges keep ascending
   // targets and in-edges (built by transposing) ascending sources: the inbox order.
+  boundIds_.assign(senderIds.begin(), senderIds.end());
+  if (between) boundIds_.insert(boundIds_.end(), receiverIds.begin(), receiverIds.end());
   csr_ = Csr(boost::edges_are_unsorted_multi_pass, pairs.begin(), pairs.end(), weights.begin(),
-             static_cast<std::uint32_t>(ids.size()));
-  boundIds_.assign(ids.begin(), ids.end());
+             static_cast<std::uint32_t>(boundIds_.size()));
+  senderCount_ = senderIds.size();
+  receiverBase_ = base;
   dirty_ = false;
 }
 
@@ -99,9 +120,9 @@ std::size_t MessageGraph::bytes() const {
 
 std::vector<AgentId> MessageGraph::sendersTo(AgentId id) const {
   std::vector<AgentId> out;
-  auto it = std::lower_bound(boundIds_.begin(), boundIds_.end(), id);
-  if (it == boundIds_.end() || *it != id) return out;
-  auto v = static_cast<std::uint32_t>(it - boundIds_.begin());
+  std::int64_t r = IdIndex{std::span<const AgentId>(boundIds_).subspan(receiverBase_)}(id);
+  if (r < 0) return out;
+  auto v = receiverBase_ + static_cast<std::uint32_t>(r);
   for (auto [e, end] = boost::in_edges(v, csr_); e != end; ++e)
     out.push_back(boundIds_[boost::source(*e, csr_)]);
   std::sort(out.begin(), out.end());
@@ -110,9 +131,9 @@ std::vector<AgentId> MessageGraph::sendersTo(AgentId id) const {
 
 std::vector<AgentId> MessageGraph::receiversOf(AgentId id) const {
   std::vector<AgentId> out;
-  auto it = std::lower_bound(boundIds_.begin(), boundIds_.end(), id);
-  if (it == boundIds_.end() || *it != id) return out;
-  auto u = static_cast<std::uint32_t>(it - boundIds_.begin());
+  std::int64_t s = IdIndex{std::span<const AgentId>(boundIds_).first(senderCount_)}(id);
+  if (s < 0) return out;
+  auto u = static_cast<std::uint32_t>(s);
   for (auto [e, end] = boost::out_edges(u, csr_); e != end; ++e)
     out.push_back(boundIds_[boost::target(*e, csr_)]);
   std::sort(out.begin(), out.end());

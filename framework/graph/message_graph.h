@@ -48,6 +48,13 @@ class MessageGraph {
   // Rebuilds the CSR graph over a population (ids ascending); edges touching an id that is
   // not in it are dropped from the topology (the agent died).
   void bind(std::span<const AgentId> populationIds);
+  // A graph between two agent types binds to both populations: its vertices are the senders'
+  // indices, then the receivers' (receiverBase() + index), and edges go from the first to the
+  // second.
+  void bind(std::span<const AgentId> senderIds, std::span<const AgentId> receiverIds);
+  std::uint32_t receiverBase() const { return receiverBase_; }
+  std::size_t senderCount() const { return senderCount_; }
+  std::size_t receiverCount() const { return boundIds_.size() - receiverBase_; }
   const Csr& csr() const { return csr_; }
   std::size_t vertexCount() const { return boost::num_vertices(csr_); }
 
@@ -62,12 +69,15 @@ class MessageGraph {
 
  private:
   void normalise() const;
+  void bindVertices(std::span<const AgentId> senderIds, std::span<const AgentId> receiverIds, bool between);
 
   const MessageGraphDescription* description_;
   mutable std::vector<GraphEdge> edges_;
   mutable bool sorted_ = true;
   bool dirty_ = true;
-  std::vector<AgentId> boundIds_;
+  std::vector<AgentId> boundIds_;  // per vertex (senders, then receivers, between two types)
+  std::size_t senderCount_ = 0;
+  std::uint32_t receiverBase_ = 0;
   Csr csr_;
 };
 

@@ -115,12 +115,22 @@ void readGraph(ModelDescription& model, const json::Node& g) {
   } else {
     declare(g, [&] { graph = &model.newCustomGraph(name, agent); });
   }
-  if (auto d = g.find("directed")) graph->setDirected(d->boolean());
+  if (auto to = g.find("to")) {
+    std::string receiver = to->string();
+    declare(*to, [&] { model.setGraphReceiver(name, receiver); });
+  }
+  if (auto d = g.find("directed")) {
+    bool directed = d->boolean();
+    declare(*d, [&] { graph->setDirected(directed); });
+  }
   if (auto r = g.find("rebuild")) {
     GraphRebuild rebuild =
         r->oneOf({"once", "every_step"}) == "once" ? GraphRebuild::Once : GraphRebuild::EveryStep;
     declare(*r, [&] { graph->setRebuild(rebuild); });
   }
+  if (auto d = g.find("delivery"))
+    graph->setDelivery(d->oneOf({"next_step", "same_step"}) == "same_step" ? MessageDelivery::SameStep
+                                                                           : MessageDelivery::NextStep);
   if (auto fields = g.find("fields"))
     readVariables(*fields,
                   [&](const std::string& n, ValueType t, const Value& v) { graph->newField(n, t, v); });
@@ -172,7 +182,7 @@ void readBehaviour(ModelDescription& model, const json::Node& b) {
         body[key] = k->raw();
         k->markSubtreeRead();
       }
-    for (const char* key : {"parameters", "evaluation"})
+    for (const char* key : {"parameters", "evaluation", "neighbours"})
       if (auto p = b.find(key)) {
         body[key] = p->raw();
         p->markSubtreeRead();

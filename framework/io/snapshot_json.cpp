@@ -64,6 +64,7 @@ nlohmann::json snapshotJson(const Simulation& sim) {
                         {"directed", d.directed()},
                         {"edges", std::move(edges)},
                         {"messages_delivered", sim.mailbox(d.name()).delivered()}};
+    if (d.betweenTypes()) graphs[d.name()]["to"] = d.receiverType();
   }
   out["graphs"] = std::move(graphs);
   return out;

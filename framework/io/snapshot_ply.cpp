@@ -90,7 +90,7 @@ std::string agentsPly(const Simulation& sim, const std::string& agentType, const
     throw std::logic_error("PLY export: agent '" + agentType + "' has no position variable");
   int posIndex = type.variableIndex(position);
   const MessageGraph* graph = graphName.empty() ? nullptr : &sim.graph(graphName);
-  if (graph && graph->description().agentType() != agentType)
+  if (graph && (graph->description().agentType() != agentType || graph->description().betweenTypes()))
     throw std::logic_error("PLY export: graph '" + graphName + "' does not connect '" + agentType +
                            "' agents");
 

@@ -1,6 +1,7 @@
 #include "framework/model/behaviour_description.h"
 
 #include <algorithm>
+#include <string_view>
 
 #include "framework/model/model_description.h"
 
@@ -36,9 +37,16 @@ void BehaviourDescription::requireSensorKind(const std::string& kind, const char
 void BehaviourDescription::requireGraph(const std::string& graph, const char* verb) const {
   const MessageGraphDescription* g = model_->findGraph(graph);
   if (!g) fail(std::string(verb) + " unbound message graph '" + graph + "' (no such graph)");
-  if (g->agentType() != agentType_)
-    fail(std::string(verb) + " message graph '" + graph + "', which connects agents of type '" +
-         g->agentType() + "'");
+  // Senders are of the graph's agent type, receivers of its receiver type (the same type unless
+  // the graph connects two).
+  const std::string& end = std::string_view(verb) == "sends on" ? g->agentType() : g->receiverType();
+  if (end != agentType_) {
+    if (!g->betweenTypes())
+      fail(std::string(verb) + " message graph '" + graph + "', which connects agents of type '" +
+           g->agentType() + "'");
+    fail(std::string(verb) + " message graph '" + graph + "', which carries messages from agents of type '" +
+         g->agentType() + "' to agents of type '" + g->receiverType() + "'");
+  }
 }
 
 BehaviourDescription& BehaviourDescription::setParameters(nlohmann::json parameters, ParameterOrigin origin) {

@@ -16,6 +16,9 @@ void MessageGraphDescription::fail(const std::string& message) const {
 }
 
 MessageGraphDescription& MessageGraphDescription::setDirected(bool directed) {
+  if (!directed && betweenTypes())
+    fail("a graph from agent '" + agentType_ + "' to agent '" + receiverType_ +
+         "' carries messages one way (declare the other way as a second graph)");
   directed_ = directed;
   return *this;
 }
@@ -24,6 +27,11 @@ MessageGraphDescription& MessageGraphDescription::setRebuild(GraphRebuild rebuil
   if (topology_ == GraphTopology::Custom && rebuild == GraphRebuild::EveryStep)
     fail("a custom graph cannot be rebuilt every step (its edges come from the user)");
   rebuild_ = rebuild;
+  return *this;
+}
+
+MessageGraphDescription& MessageGraphDescription::setDelivery(MessageDelivery delivery) {
+  delivery_ = delivery;
   return *this;
 }
 

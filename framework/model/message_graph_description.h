@@ -18,13 +18,21 @@ enum class GraphTopology { Knn, Chain, Custom, Radius };
 // Once: built before the first step, then only follows births and deaths (dead agents lose
 // their edges, newborns start unconnected). EveryStep: rebuilt at the end of every step.
 enum class GraphRebuild { Once, EveryStep };
+// NextStep: messages sent during a step are delivered at its end and read during the next.
+// SameStep: they are delivered after the last layer that sends on the graph and read by later
+// layers of the same step (every receiver must run in a later layer; ModelDescription::validate).
+enum class MessageDelivery { NextStep, SameStep };
 
 class MessageGraphDescription {
  public:
   MessageGraphDescription(std::string name, std::string agentType, GraphTopology topology);
 
   const std::string& name() const { return name_; }
+  // The sending agent type; receivers are of receiverType(), the same type unless the graph
+  // connects two types (ModelDescription::setGraphReceiver: e.g. predators messaging prey).
   const std::string& agentType() const { return agentType_; }
+  const std::string& receiverType() const { return receiverType_.empty() ? agentType_ : receiverType_; }
+  bool betweenTypes() const { return !receiverType_.empty(); }
   GraphTopology topology() const { return topology_; }
 
   // Directed: a message sent by u reaches every v with an edge u -> v. Undirected: an edge
@@ -32,8 +40,10 @@ class MessageGraphDescription {
   // v when either is among the other's k nearest.
   MessageGraphDescription& setDirected(bool directed);
   MessageGraphDescription& setRebuild(GraphRebuild rebuild);
+  MessageGraphDescription& setDelivery(MessageDelivery delivery);
   bool directed() const { return directed_; }
   GraphRebuild rebuild() const { return rebuild_; }
+  MessageDelivery delivery() const { return delivery_; }
 
   template <typename T>
   MessageGraphDescription& newField(const std::string& name, T initial = T{}) {
@@ -49,7 +59,10 @@ class MessageGraphDescription {
   // The periodic box of a radius graph: per axis its length, 0 for an open axis. Positions on
   // a periodic axis are expected in [0, length).
   const Vec3& period() const { return period_; }
-  const std::string& positionVariable() const { return position_; }
+  const std::string& positionVariable() const { return position_; }  // of the senders
+  const std::string& receiverPositionVariable() const {  // of the receivers (a kNN or radius graph)
+    return betweenTypes() ? receiverPosition_ : position_;
+  }
   const std::string& groupVariable() const { return group_; }
   const std::string& orderVariable() const { return order_; }
 
@@ -57,15 +70,16 @@ class MessageGraphDescription {
   friend class ModelDescription;
   [[noreturn]] void fail(const std::string& message) const;
 
-  std::string name_, agentType_;
+  std::string name_, agentType_, receiverType_;
   GraphTopology topology_;
   bool directed_ = true;
   GraphRebuild rebuild_ = GraphRebuild::Once;
+  MessageDelivery delivery_ = MessageDelivery::NextStep;
   std::vector<VariableDescription> fields_;
   std::size_t k_ = 0;
   float radius_ = 0;
   Vec3 period_;
-  std::string position_, group_, order_;
+  std::string position_, receiverPosition_, group_, order_;
 };
 
 std::string_view topologyName(GraphTopology t);

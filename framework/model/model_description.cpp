@@ -82,15 +82,21 @@ void ModelDescription::requireNewGraphName(const std::string& name, const std::s
     fail("message graph '" + name + "' connects unknown agent type '" + agentType + "'");
 }
 
-MessageGraphDescription& ModelDescription::newKnnGraph(const std::string& name, const std::string& agentType,
-                                                       std::size_t k, const std::string& positionVariable) {
-  requireNewGraphName(name, agentType);
+std::string ModelDescription::requirePosition(const std::string& graph, const std::string& agentType,
+                                              const std::string& positionVariable) const {
   const AgentDescription& a = agent(agentType);
   std::string position = positionVariable.empty() ? a.positionVariable() : positionVariable;
   const VariableDescription* v = a.findVariable(position);
   if (position.empty() || !v || v->type != ValueType::Vec3)
-    fail("message graph '" + name + "': agent '" + agentType + "' has no vec3 position variable" +
+    fail("message graph '" + graph + "': agent '" + agentType + "' has no vec3 position variable" +
          (position.empty() ? std::string() : " '" + position + "'"));
+  return position;
+}
+
+MessageGraphDescription& ModelDescription::newKnnGraph(const std::string& name, const std::string& agentType,
+                                                       std::size_t k, const std::string& positionVariable) {
+  requireNewGraphName(name, agentType);
+  std::string position = requirePosition(name, agentType, positionVariable);
   if (k == 0) fail("message graph '" + name + "': k must be at least 1");
   graphs_.emplace_back(name, agentType, GraphTopology::Knn);
   graphs_.back().k_ = k;
@@ -102,12 +108,7 @@ MessageGraphDescription& ModelDescription::newRadiusGraph(const std::string& nam
                                                           const std::string& agentType, float radius,
                                                           Vec3 period, const std::string& positionVariable) {
   requireNewGraphName(name, agentType);
-  const AgentDescription& a = agent(agentType);
-  std::string position = positionVariable.empty() ? a.positionVariable() : positionVariable;
-  const VariableDescription* v = a.findVariable(position);
-  if (position.empty() || !v || v->type != ValueType::Vec3)
-    fail("message graph '" + name + "': agent '" + agentType + "' has no vec3 position variable" +
-         (position.empty() ? std::string() : " '" + position + "'"));
+  std::string position = requirePosition(name, agentType, positionVariable);
   if (!(radius > 0) || !std::isfinite(radius)) fail("message graph '" + name + "': the radius must be > 0");
   for (int c = 0; c < 3; ++c) {
     if (!(period[c] >= 0) || !std::isfinite(period[c]))
@@ -145,6 +146,25 @@ MessageGraphDescription& ModelDescription::newCustomGraph(const std::string& nam
   requireNewGraphName(name, agentType);
   graphs_.emplace_back(name, agentType, GraphTopology::Custom);
   return graphs_.back();
+}
+
+MessageGraphDescription& ModelDescription::setGraphReceiver(const std::string& graphName,
+                                                            const std::string& receiverType) {
+  MessageGraphDescription& g = graph(graphName);
+  if (!findAgent(receiverType))
+    fail("message graph '" + graphName + "' connects unknown agent type '" + receiverType + "'");
+  if (receiverType == g.agentType())
+    fail("message graph '" + graphName + "': 'to' names its own agent type '" + receiverType +
+         "' (leave it out for a graph over one type)");
+  if (g.topology() == GraphTopology::Chain)
+    fail("message graph '" + graphName +
+         "': a chain links agents of one type (a graph between types is knn, "
+         "radius or custom)");
+  if (g.topology() == GraphTopology::Knn || g.topology() == GraphTopology::Radius)
+    g.receiverPosition_ = requirePosition(graphName, receiverType, "");
+  g.receiverType_ = receiverType;
+  g.directed_ = true;  // from sender ids to receiver ids
+  return g;
 }
 
 const MessageGraphDescription* ModelDescription::findGraph(const std::string& name) const {

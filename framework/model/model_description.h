@@ -57,6 +57,12 @@ class ModelDescription {
   MessageGraphDescription& newRadiusGraph(const std::string& name, const std::string& agentType, float radius,
                                           Vec3 period = {}, const std::string& positionVariable = "");
   MessageGraphDescription& newCustomGraph(const std::string& name, const std::string& agentType);
+  // Makes a graph carry messages from its agent type to agents of `receiverType` (directed, from
+  // sender ids to receiver ids): a kNN graph links each sender to its k nearest receivers, a
+  // radius graph each sender to every receiver within the radius (optionally periodic), a custom
+  // graph takes its edges from C++. A chain, an unknown type, the graph's own type, or a
+  // receiver type without a vec3 position (kNN, radius) is a ModelError.
+  MessageGraphDescription& setGraphReceiver(const std::string& graph, const std::string& receiverType);
   const MessageGraphDescription* findGraph(const std::string& name) const;
   MessageGraphDescription& graph(const std::string& name);  // throws ModelError when absent
   int graphIndex(const std::string& name) const;
@@ -102,6 +108,10 @@ class ModelDescription {
   void repoint();
   [[noreturn]] void fail(const std::string& message) const;
   void requireNewGraphName(const std::string& name, const std::string& agentType) const;
+  // The vec3 position variable of `agentType` a spatial graph uses (positionVariable, or the
+  // type's own when empty); a ModelError naming the graph when there is none.
+  std::string requirePosition(const std::string& graph, const std::string& agentType,
+                              const std::string& positionVariable) const;
 
   std::string name_;
   BehaviourRegistry registry_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <string>
 
 #include "framework/model/model_description.h"
 
@@ -102,6 +103,32 @@ void ModelDescription::validate() const {
       throw ModelError("behaviour '" + receiver->name() + "' of agent '" + receiver->agentType() +
                        "': receives from message graph '" + g.name() +
                        "', but no behaviour sends on it (unbound message)");
+  }
+
+  // Same-step delivery: a graph's messages are delivered once, after the last layer that sends
+  // on it, so every step behaviour that receives from it must run in a later layer.
+  std::map<std::string, std::size_t> layerOf;
+  for (std::size_t i = 0; i < layers.size(); ++i)
+    for (const auto& n : layers[i]) layerOf[n] = i;
+  auto has = [](const std::vector<std::string>& list, const std::string& x) {
+    return std::find(list.begin(), list.end(), x) != list.end();
+  };
+  for (const auto& g : graphs_) {
+    if (g.delivery() != MessageDelivery::SameStep) continue;
+    const BehaviourDescription* lastSender = nullptr;
+    for (const auto& b : behaviours_)
+      if (b.phase() == BehaviourPhase::Step && has(b.outputs(), g.name()) &&
+          (!lastSender || layerOf.at(b.name()) > layerOf.at(lastSender->name())))
+        lastSender = &b;
+    if (!lastSender) continue;
+    const std::size_t last = layerOf.at(lastSender->name());
+    for (const auto& b : behaviours_)
+      if (b.phase() == BehaviourPhase::Step && has(b.inputs(), g.name()) && layerOf.at(b.name()) <= last)
+        throw ModelError("behaviour '" + b.name() + "' of agent '" + b.agentType() +
+                         "': receives same-step messages on graph '" + g.name() + "' in layer " +
+                         std::to_string(layerOf.at(b.name())) + ", not after layer " + std::to_string(last) +
+                         " where '" + lastSender->name() + "' sends on it; order it after '" +
+                         lastSender->name() + "' with dependsOn or layers");
   }
 
   // Two behaviours of one layer over the same agent type where one writes what the other

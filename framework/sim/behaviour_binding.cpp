@@ -22,6 +22,7 @@ BoundBehaviour bindBehaviour(const ModelDescription& model, const BehaviourDescr
     throw ModelError("behaviour '" + d.name() + "' of agent '" + d.agentType() + "': function '" +
                      d.function() + "' returned no agent function");
   b.block = setup.takeBlockFunction();
+  b.prepare = setup.takePrepareFunction();
   setup.requireAllParametersRead();  // an unused parameter is a typo until proven otherwise
   return b;
 }

@@ -3,6 +3,7 @@
 // its parameters (errors name the model file and JSON path, unread parameters are errors), and
 // the issuing of typed handles, each refused unless the declaration allows the access.
 
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -14,6 +15,13 @@
 #include "framework/storage/sensor_store.h"
 
 namespace framework {
+
+class Simulation;
+// Optional: called once each time the behaviour is about to run over its agents (every step,
+// before the parallel loop, on the calling thread), with the simulation as it is then: what a
+// behaviour copies or indexes here (other agents' positions and variables, for neighbour
+// queries) is what all its agents see, whatever they write meanwhile.
+using PrepareFunction = std::function<void(const Simulation&)>;
 
 class BehaviourSetup {
  public:
@@ -88,6 +96,8 @@ class BehaviourSetup {
   // A block function (see BlockFunction) the scheduler calls instead of the per-agent one.
   void setBlockFunction(BlockFunction block) { block_ = std::move(block); }
   BlockFunction takeBlockFunction() { return std::move(block_); }
+  void setPrepareFunction(PrepareFunction prepare) { prepare_ = std::move(prepare); }
+  PrepareFunction takePrepareFunction() { return std::move(prepare_); }
 
   // Throws ModelError "behaviour 'b' of agent 'A': <message>".
   [[noreturn]] void fail(const std::string& message) const;
@@ -118,6 +128,7 @@ class BehaviourSetup {
   const AgentDescription* agent_;
   json::Document parameters_;
   BlockFunction block_;
+  PrepareFunction prepare_;
 };
 
 }  // namespace framework

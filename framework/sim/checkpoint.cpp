@@ -11,26 +11,6 @@ namespace {
 
 constexpr char kMagic[8] = {'A', 'L', 'A', 'C', 'K', 'P', 'T', '1'};
 
-template <typename F>
-void withType(ValueType t, F&& f) {
-  switch (t) {
-    case ValueType::Float:
-      return f(float{});
-    case ValueType::Double:
-      return f(double{});
-    case ValueType::Int32:
-      return f(std::int32_t{});
-    case ValueType::Int64:
-      return f(std::int64_t{});
-    case ValueType::UInt8:
-      return f(std::uint8_t{});
-    case ValueType::Bool:
-      return f(bool{});
-    case ValueType::Vec3:
-      return f(Vec3{});
-  }
-}
-
 std::string fields(const std::vector<VariableDescription>& list) {
   std::string s = "(";
   for (const auto& v : list) s += v.name + ":" + std::string(typeName(v.type)) + ",";
@@ -47,8 +27,9 @@ std::string Simulation::signature() const {
     s += "\n";
   }
   for (const auto& g : model_->graphs())
-    s += "graph " + g.name() + " of " + g.agentType() + " " + std::string(topologyName(g.topology())) +
-         fields(g.fields()) + "\n";
+    s += "graph " + g.name() + " of " + g.agentType() + (g.betweenTypes() ? " to " + g.receiverType() : "") +
+         " " + std::string(topologyName(g.topology())) + fields(g.fields()) +
+         (g.delivery() == MessageDelivery::SameStep ? " same_step" : "") + "\n";
   s += "environment";
   for (const auto& p : model_->environment().properties())
     s += " " + p.name + ":" + std::string(typeName(p.type));
@@ -140,8 +121,8 @@ void Simulation::loadState(std::span<const std::byte> bytes, const std::string& 
     for (std::size_t i = 0; i < from.size(); ++i) edges.push_back({from[i], to[i], weight[i]});
     graphs_[g].setEdges(std::move(edges));
     mailboxes_[g].loadState(in);
-    int t = model_->agentIndex(model_->graphs()[g].agentType());
-    graphs_[g].bind(populations_[t].ids());
+    int t = model_->agentIndex(model_->graphs()[g].receiverType());
+    bindGraph(g);
     if (mailboxes_[g].receivers() != populations_[t].size()) in.fail("a mailbox does not match its agents");
     if (knn_[g]) knn_[g]->reset();
   }

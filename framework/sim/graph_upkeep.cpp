@@ -2,6 +2,7 @@
 // agent variables, and rebinding graphs after births, deaths and user edits.
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "framework/graph/graph_builders.h"
 #include "framework/sim/simulation.h"
@@ -11,6 +12,27 @@ namespace framework {
 void Simulation::buildTopology(int g, bool incremental) {
   const MessageGraphDescription& d = model_->graphs()[g];
   const AgentPopulation& pop = populations_[model_->agentIndex(d.agentType())];
+  const std::string where = "message graph '" + d.name() + "': agent '" + d.agentType() + "', variable '" +
+                            d.positionVariable() + "'";
+  if (d.betweenTypes() && d.topology() != GraphTopology::Custom) {
+    // From each sender to its k nearest receivers, or to every receiver within the radius:
+    // a kd-tree over the receivers, queried at the senders' positions (rebuilt each time).
+    const AgentPopulation& to = populations_[model_->agentIndex(d.receiverType())];
+    std::span<const Vec3> from = pop.column<Vec3>(d.positionVariable());
+    requireFinitePositions(from, pop.ids(), where);
+    SpatialIndex index;
+    std::vector<GraphEdge> edges;
+    inArena([&] {
+      index.build(to.column<Vec3>(d.receiverPositionVariable()), to.ids(),
+                  "message graph '" + d.name() + "': agent '" + d.receiverType() + "', variable '" +
+                      d.receiverPositionVariable() + "'");
+      edges = d.topology() == GraphTopology::Knn
+                  ? buildKnnEdgesBetween(from, pop.ids(), index, to.ids(), d.k())
+                  : buildRadiusEdgesBetween(from, pop.ids(), index, to.ids(), d.radius(), d.period());
+    });
+    graphs_[g].setEdges(std::move(edges));
+    return;
+  }
   switch (d.topology()) {
     case GraphTopology::Knn: {
       if (incremental) {
@@ -19,7 +41,7 @@ void Simulation::buildTopology(int g, bool incremental) {
         if (!upkeep) upkeep = std::make_unique<KnnUpkeep>(d.k());
         std::vector<GraphEdge> edges;
         inArena([&] {
-          upkeep->update(pop.column<Vec3>(d.positionVariable()), pop.ids());
+          upkeep->update(pop.column<Vec3>(d.positionVariable()), pop.ids(), where);
           edges = knnEdgesFromTable(upkeep->table(), upkeep->rowLength(), upkeep->distances2(), pop.ids(),
                                     d.directed());
         });
@@ -29,7 +51,7 @@ void Simulation::buildTopology(int g, bool incremental) {
       SpatialIndex index;
       std::vector<GraphEdge> edges;
       inArena([&] {
-        index.build(pop.column<Vec3>(d.positionVariable()), pop.ids());
+        index.build(pop.column<Vec3>(d.positionVariable()), pop.ids(), where);
         edges = buildKnnEdges(index, pop.ids(), d.k(), d.directed());
       });
       graphs_[g].setEdges(std::move(edges));
@@ -39,7 +61,7 @@ void Simulation::buildTopology(int g, bool incremental) {
       SpatialIndex index;
       std::vector<GraphEdge> edges;
       inArena([&] {
-        index.build(pop.column<Vec3>(d.positionVariable()), pop.ids());
+        index.build(pop.column<Vec3>(d.positionVariable()), pop.ids(), where);
         edges = buildRadiusEdges(index, pop.ids(), d.radius(), d.period());
       });
       graphs_[g].setEdges(std::move(edges));
@@ -66,17 +88,27 @@ void Simulation::rebuildGraph(const std::string& name) {
   if (g < 0) throw std::out_of_range("simulation: unknown message graph '" + name + "'");
   if (!initialised_) initialise();
   buildTopology(g);
-  graphs_[g].bind(populations_[model_->agentIndex(model_->graphs()[g].agentType())].ids());
+  bindGraph(static_cast<std::size_t>(g));
+}
+
+void Simulation::bindGraph(std::size_t g) {
+  const MessageGraphDescription& d = model_->graphs()[g];
+  std::span<const AgentId> senders = populations_[model_->agentIndex(d.agentType())].ids();
+  if (d.betweenTypes())
+    graphs_[g].bind(senders, populations_[model_->agentIndex(d.receiverType())].ids());
+  else
+    graphs_[g].bind(senders);
 }
 
 void Simulation::bindGraphs(bool endOfStep) {
   if (!initialised_) return;
   for (std::size_t g = 0; g < graphs_.size(); ++g) {
     const MessageGraphDescription& d = model_->graphs()[g];
-    int t = model_->agentIndex(d.agentType());
+    bool changed = populationChanged_[model_->agentIndex(d.agentType())] ||
+                   populationChanged_[model_->agentIndex(d.receiverType())];
     bool rebuild = endOfStep && d.rebuild() == GraphRebuild::EveryStep;
     if (rebuild) buildTopology(static_cast<int>(g), true);
-    if (rebuild || populationChanged_[t] || graphs_[g].dirty()) graphs_[g].bind(populations_[t].ids());
+    if (rebuild || changed || graphs_[g].dirty()) bindGraph(g);
   }
   std::fill(populationChanged_.begin(), populationChanged_.end(), false);
 }

@@ -26,9 +26,8 @@ void Simulation::initialise() {
   endOfStep(false);
   for (std::size_t g = 0; g < graphs_.size(); ++g) {
     if (model_->graphs()[g].topology() != GraphTopology::Custom) buildTopology(static_cast<int>(g));
-    int t = model_->agentIndex(model_->graphs()[g].agentType());
-    graphs_[g].bind(populations_[t].ids());
-    mailboxes_[g].reset(populations_[t].size());
+    bindGraph(g);
+    mailboxes_[g].reset(populations_[model_->agentIndex(model_->graphs()[g].receiverType())].size());
   }
   std::fill(populationChanged_.begin(), populationChanged_.end(), false);
 }
@@ -38,8 +37,10 @@ void Simulation::step() {
   bindGraphs(false);         // agents added or custom edges edited since the last step
   environment_->lock(true);  // every agent of the step sees the same environment
   try {
-    for (const auto& layer : layers_)
-      for (const auto& b : layer) runBehaviour(b);
+    for (std::size_t l = 0; l < layers_.size(); ++l) {
+      for (const auto& b : layers_[l]) runBehaviour(b);
+      for (std::size_t g : sameStepAfter_[l]) deliver(g);  // read by the later layers
+    }
   } catch (...) {
     environment_->lock(false);
     throw;
@@ -59,6 +60,7 @@ void Simulation::runBehaviour(const BoundBehaviour& b) {
   for (std::size_t c = 0; c < pop.description().variables().size(); ++c)
     columnPointers_[t].push_back(pop.columnData(static_cast<int>(c)));
   const std::uint8_t* dead = dead_[t].data();
+  if (b.prepare) inArena([&] { b.prepare(*this); });
   inArena([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
       ThreadScratch& scratch = scratch_->local.local();
@@ -80,14 +82,21 @@ void Simulation::runBehaviour(const BoundBehaviour& b) {
   });
 }
 
+void Simulation::deliver(std::size_t g) {
+  std::vector<const Outbox*> boxes;
+  for (const auto& s : scratch_->local) boxes.push_back(&s.outboxes[g]);
+  int t = model_->agentIndex(model_->graphs()[g].agentType());
+  inArena([&] { mailboxes_[g].deliver(graphs_[g], populations_[t].ids(), boxes); });
+  for (auto& s : scratch_->local) s.outboxes[g].clear();
+}
+
 void Simulation::endOfStep(bool inStep) {
-  // 1. Messages: delivered along the graphs as they were during the step.
+  // 1. Messages: delivered along the graphs as they were during the step (same-step graphs
+  //    were delivered after their last sending layer; what init behaviours sent is dropped).
   for (std::size_t g = 0; g < graphs_.size(); ++g) {
-    std::vector<const Outbox*> boxes;
-    for (const auto& s : scratch_->local) boxes.push_back(&s.outboxes[g]);
-    if (inStep) {
-      int t = model_->agentIndex(model_->graphs()[g].agentType());
-      inArena([&] { mailboxes_[g].deliver(graphs_[g], populations_[t].ids(), boxes); });
+    if (inStep && model_->graphs()[g].delivery() == MessageDelivery::NextStep) {
+      deliver(g);
+      continue;
     }
     for (auto& s : scratch_->local) s.outboxes[g].clear();
   }
@@ -128,7 +137,7 @@ void Simulation::endOfStep(bool inStep) {
     if (anyDead || !edits.empty()) pop.sensors().update(std::move(edits), anyDead ? &survivors : nullptr, 0);
     for (auto& s : scratch_->local) s.sensorRecords[t].clear();
     for (std::size_t g = 0; g < graphs_.size(); ++g)
-      if (model_->agentIndex(model_->graphs()[g].agentType()) == static_cast<int>(t))
+      if (model_->agentIndex(model_->graphs()[g].receiverType()) == static_cast<int>(t))
         mailboxes_[g].remap(anyDead ? &survivors : nullptr, born[t]);
     if (anyDead || born[t]) populationChanged_[t] = true;
     spatial_[t].reset();  // positions may have moved

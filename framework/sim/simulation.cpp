@@ -6,6 +6,7 @@
 #include <tbb/info.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -69,6 +70,17 @@ void Simulation::bindBehaviours() {
     for (const auto& name : layer)
       layers_.back().push_back(bindBehaviour(*model_, *model_->findBehaviour(name)));
   }
+  // A same-step graph is delivered after the last layer with a behaviour that sends on it
+  // (validate() checked that every receiver runs later).
+  sameStepAfter_.assign(layers_.size(), {});
+  for (std::size_t g = 0; g < model_->graphs().size(); ++g) {
+    if (model_->graphs()[g].delivery() != MessageDelivery::SameStep) continue;
+    std::size_t last = layers_.size();
+    for (std::size_t l = 0; l < layers_.size(); ++l)
+      for (const BoundBehaviour& b : layers_[l])
+        if (std::find(b.outputs.begin(), b.outputs.end(), static_cast<int>(g)) != b.outputs.end()) last = l;
+    if (last < layers_.size()) sameStepAfter_[last].push_back(g);
+  }
 }
 
 int Simulation::threadCount() const { return arena_->max_concurrency(); }
@@ -109,7 +121,7 @@ std::vector<AgentId> Simulation::addAgents(const std::string& agentType, std::si
     out.push_back(id);
   }
   for (std::size_t g = 0; g < graphs_.size(); ++g)
-    if (model_->graphs()[g].agentType() == agentType) mailboxes_[g].remap(nullptr, count);
+    if (model_->graphs()[g].receiverType() == agentType) mailboxes_[g].remap(nullptr, count);
   populationChanged_[t] = true;
   spatial_[t].reset();
   return out;
@@ -145,7 +157,9 @@ const SpatialIndex& Simulation::spatialIndex(const std::string& agentType) {
     std::string pos = p.description().positionVariable();
     if (pos.empty()) throw std::logic_error("simulation: agent '" + agentType + "' has no position variable");
     SpatialIndex index;
-    inArena([&] { index.build(p.column<Vec3>(pos), p.ids()); });
+    inArena([&] {
+      index.build(p.column<Vec3>(pos), p.ids(), "agent '" + agentType + "', variable '" + pos + "'");
+    });
     spatial_[t] = std::move(index);
   }
   return *spatial_[t];

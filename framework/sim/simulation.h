@@ -117,9 +117,11 @@ class Simulation {
   void bindBehaviours();
   void runBehaviour(const BoundBehaviour& b);
   void endOfStep(bool inStep);
+  void deliver(std::size_t graph);  // the outboxes along the graph into its mailbox, then cleared
   void bindGraphs(bool endOfStep);
   void buildTopology(int graph, bool incremental = false);
-  std::string signature() const;  // what a checkpoint must match
+  void bindGraph(std::size_t graph);  // to its senders' population (and its receivers', between types)
+  std::string signature() const;      // what a checkpoint must match
   template <typename F>
   void inArena(F&& f) {
     arena_->execute(std::forward<F>(f));
@@ -137,6 +139,7 @@ class Simulation {
   std::vector<Mailbox> mailboxes_;
   std::vector<BoundBehaviour> initBehaviours_;
   std::vector<std::vector<BoundBehaviour>> layers_;
+  std::vector<std::vector<std::size_t>> sameStepAfter_;  // per layer: same-step graphs delivered after it
   std::unique_ptr<ScratchPool> scratch_;
   std::vector<std::optional<SpatialIndex>> spatial_;  // per type, cached
   std::vector<std::unique_ptr<KnnUpkeep>> knn_;       // per graph: kNN graphs rebuilt every step

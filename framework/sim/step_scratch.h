@@ -5,6 +5,7 @@
 // call), so merging the buffers of however many threads in key order gives one result.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "framework/storage/sensor_store.h"
 
 namespace framework {
+
+class Simulation;
 
 struct PendingBirth {
   int agentType;
@@ -46,7 +49,8 @@ struct BoundBehaviour {
   std::vector<VariableAccess> variables;
   std::vector<int> inputs, outputs, births;  // graph and agent type indices
   AgentFunction function;
-  BlockFunction block;  // empty: the scheduler calls `function` per agent
+  BlockFunction block;                             // empty: the scheduler calls `function` per agent
+  std::function<void(const Simulation&)> prepare;  // empty: none (BehaviourSetup::setPrepareFunction)
 };
 
 }  // namespace framework
