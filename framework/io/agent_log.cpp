@@ -18,8 +18,8 @@ void number(std::string& line, T x) {
 }  // namespace
 
 AgentLog::AgentLog(const ModelDescription& model, const ModelDescription::Collection& c,
-                   const std::string& path)
-    : collection_(c), path_(path) {
+                   const std::string& path, std::optional<std::uint64_t> resumeAfter)
+    : collection_(c), path_(path), resumed_(resumeAfter.has_value()) {
   const AgentDescription* a = model.findAgent(c.agentType);
   if (!a) throw std::invalid_argument("agent log: unknown agent type '" + c.agentType + "'");
   if (c.every < 1) throw std::invalid_argument("agent log: every must be at least 1");
@@ -31,8 +31,6 @@ AgentLog::AgentLog(const ModelDescription& model, const ModelDescription::Collec
       throw std::invalid_argument("agent log: agent '" + c.agentType + "' has no variable '" + name + "'");
     columns_.push_back(v);
   }
-  out_.open(path, std::ios::binary);
-  if (!out_) throw std::runtime_error(path + ": cannot open file for writing");
   std::string header = "step,id";
   for (int v : columns_) {
     const VariableDescription& d = a->variables()[static_cast<std::size_t>(v)];
@@ -41,11 +39,36 @@ AgentLog::AgentLog(const ModelDescription& model, const ModelDescription::Collec
     else
       header += "," + d.name;
   }
-  out_ << header << "\n";
+  if (!resumeAfter) {
+    out_.open(path, std::ios::binary);
+    if (!out_) throw std::runtime_error(path + ": cannot open file for writing");
+    out_ << header << "\n";
+    return;
+  }
+  // Resuming: keep the header and the rows up to the checkpoint's step, then append.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open the collection to resume (it must exist)");
+  std::string line, kept;
+  if (!std::getline(in, line) || line != header)
+    throw std::runtime_error(path + ": its header is not '" + header + "' (not this collection's file)");
+  kept = line + "\n";
+  while (std::getline(in, line)) {
+    std::uint64_t step = 0;
+    auto r = std::from_chars(line.data(), line.data() + line.size(), step);
+    if (r.ec != std::errc() || r.ptr == line.data() + line.size() || *r.ptr != ',')
+      throw std::runtime_error(path + ": a row does not start with its step");
+    if (step > *resumeAfter) break;  // rows are in step order
+    kept += line + "\n";
+  }
+  in.close();
+  out_.open(path, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error(path + ": cannot open file for writing");
+  out_ << kept;
+  if (!out_) throw std::runtime_error(path + ": write failed");
 }
 
 void AgentLog::attach(Simulation& sim) {
-  record(sim);
+  if (!resumed_) record(sim);  // a resumed log holds the state up to its checkpoint already
   sim.addObserver([this](const Simulation& s) {
     if (s.stepCount() % collection_.every == 0) record(s);
   });
@@ -88,12 +111,13 @@ void AgentLog::record(const Simulation& sim) {
   if (!out_) throw std::runtime_error(path_ + ": write failed");
 }
 
-std::vector<std::unique_ptr<AgentLog>> attachCollections(Simulation& sim, const std::string& directory) {
+std::vector<std::unique_ptr<AgentLog>> attachCollections(Simulation& sim, const std::string& directory,
+                                                         std::optional<std::uint64_t> resumeAfter) {
   std::vector<std::unique_ptr<AgentLog>> logs;
   for (const ModelDescription::Collection& c : sim.model().collections()) {
     std::filesystem::path file(c.file);
     std::string path = file.is_absolute() ? c.file : (std::filesystem::path(directory) / file).string();
-    logs.push_back(std::make_unique<AgentLog>(sim.model(), c, path));
+    logs.push_back(std::make_unique<AgentLog>(sim.model(), c, path, resumeAfter));
     logs.back()->attach(sim);
   }
   return logs;

@@ -1,5 +1,6 @@
 #include "framework/io/checkpoint.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -9,10 +10,23 @@ namespace framework {
 
 void writeCheckpoint(Simulation& sim, const std::string& path) {
   std::vector<std::byte> bytes = sim.saveState();
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(path + ": cannot open file for writing");
-  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!f) throw std::runtime_error(path + ": write failed");
+  // Written beside the target and renamed over it, so that a run killed while writing leaves
+  // the previous checkpoint whole.
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream f(temporary, std::ios::binary);
+    if (!f) throw std::runtime_error(path + ": cannot open file for writing");
+    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    f.close();
+    if (!f) {
+      std::remove(temporary.c_str());
+      throw std::runtime_error(path + ": write failed");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot replace the file");
+  }
 }
 
 void readCheckpoint(Simulation& sim, const std::string& path) {

@@ -10,7 +10,7 @@ namespace framework {
 
 // Writes the state after the last step (initialising first if needed); throws
 // std::runtime_error naming the path on failure.
-void writeCheckpoint(Simulation& sim, const std::string& path);
+void writeCheckpoint(Simulation& sim, const std::string& path);  // atomically (temporary, then rename)
 // Loads a checkpoint into a simulation made from the same model; throws std::runtime_error
 // naming the path (unreadable, truncated, of another model). After an error the simulation's
 // state is unspecified: make a new one.

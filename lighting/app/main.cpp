@@ -17,6 +17,7 @@
 #include "lighting/app/ludd_map.h"
 #include "lighting/app/ranks.h"
 #include "lighting/app/registry.h"
+#include "lighting/app/run_model.h"
 #include "lighting/app/show.h"
 #include "lighting/app/simulate.h"
 #include "lighting/app/sweep.h"
@@ -434,6 +435,31 @@ int main(int argc, char** argv) {
   sweepCmd->add_option("--steps", swo.steps, "Steps of each simulation (model files)")
       ->check(CLI::Range(0, 100000000));
 
+  lighting::RunModelOptions rmo;
+  CLI::App* runCmd = app.add_subcommand(
+      "run",
+      "Run a framework model file for --steps steps: checkpoints to resume from, per-agent CSV, a final "
+      "snapshot (docs/framework.md)");
+  runCmd->add_option("model", rmo.file, "Model file (JSON, docs/framework.md)")->required();
+  runCmd->add_option("--steps", rmo.steps, "Step count to reach (a resumed run counts from step 0 too)")
+      ->required()
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1000000000}));
+  runCmd->add_option("--seed", rmo.seed, "Random seed (default 0; a resumed run keeps the checkpoint's)");
+  runCmd->add_option("--threads", rmo.threads, "Worker threads, 0 for all cores")->check(CLI::Range(0, 4096));
+  auto* checkpointOpt = runCmd->add_option("--checkpoint", rmo.checkpoint,
+                                           "Checkpoint file, written every --every steps and at the end");
+  runCmd->add_option("--every", rmo.every, "Steps between checkpoints (default 1)")
+      ->needs(checkpointOpt)
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
+  runCmd->add_option("--resume", rmo.resume, "Checkpoint to start from (of the same model)");
+  auto* collectOpt = runCmd->add_option(
+      "--collect", rmo.collect, "AGENT[:V1,V2,...]: per-agent CSV of these variables (all when none)");
+  runCmd->add_option("--collect-every", rmo.collectEvery, "Steps between collected rows (default 1)")
+      ->needs(collectOpt)
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
+  runCmd->add_option("-o,--output", rmo.output, "The --collect CSV file")->needs(collectOpt);
+  runCmd->add_option("--snapshot", rmo.snapshot, "Final JSON snapshot");
+
   try {
     app.parse(argc, argv);
     lighting::checkRanks(world, app.get_subcommands().front()->get_name());
@@ -452,6 +478,7 @@ int main(int argc, char** argv) {
     if (*info) return runInfo(infoScene);
     if (*render) return runRender(ra, world);
     if (*sweepCmd) return lighting::runSweep(swo, world);
+    if (*runCmd) return lighting::runModel(rmo);
     if (*compare) return runCompare(ca, cb, maxRelmse, diffPath, diffScale);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -1,0 +1,38 @@
+#pragma once
+// `ala run MODEL.json --steps N`: runs a framework model file (expression behaviours, or the
+// ALA behaviours) for N steps in all, with the means of resuming and of collecting per agent:
+//   --checkpoint FILE --every K   a checkpoint (framework/io/checkpoint.h) after every K-th step
+//                                 and after the last, written atomically;
+//   --resume FILE                 start from a checkpoint of the same model (its step count, seed
+//                                 and state) and run on to step N;
+//   --collect AGENT[:V1,V2,...]   per-agent CSV of the chosen variables (all when none) to -o,
+//   --collect-every K, -o CSV     every K steps; the model's own "collect" files are written too;
+//   --snapshot FILE               the final JSON snapshot (framework/io/snapshot.h).
+// Resumed, the CSV files drop the rows written after the checkpoint by the run that stopped and
+// continue from there, so an interrupted run resumed from its last checkpoint leaves the same
+// bytes (CSV, snapshot, checkpoint) as an uninterrupted one.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace lighting {
+
+struct RunModelOptions {
+  std::string file;
+  std::uint64_t steps = 0;            // the step count to reach (a resumed run counts from step 0 too)
+  std::optional<std::uint64_t> seed;  // default 0; a resumed run takes the checkpoint's
+  int threads = 0;
+  std::string checkpoint;
+  std::uint64_t every = 1;
+  std::string resume;
+  std::string collect;  // AGENT[:V1,V2,...]
+  std::uint64_t collectEvery = 1;
+  std::string output;  // the --collect CSV
+  std::string snapshot;
+};
+
+// Throws std::runtime_error naming the flag or the file for bad input.
+int runModel(const RunModelOptions& options);
+
+}  // namespace lighting
