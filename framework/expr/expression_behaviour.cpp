@@ -220,6 +220,10 @@ class Builder {
         std::string graph = graphNode->string();
         n.graph = model.graphIndex(graph);
         if (n.graph < 0) graphNode->fail("unknown message graph '" + graph + "'");
+        if (s_.description().phase() == BehaviourPhase::Init)
+          graphNode->fail(
+              declared("an init behaviour cannot take its neighbours on a graph (graphs are built "
+                       "after the init behaviours)"));
         const MessageGraphDescription& g = model.graphs()[static_cast<std::size_t>(n.graph)];
         if (g.receiverType() != agent_.name())
           graphNode->fail(declared("takes its neighbours on message graph '" + graph +

@@ -1,5 +1,7 @@
 #include "framework/expr/neighbour_query.h"
 
+#include <stdexcept>
+
 #include "framework/expr/expression_program.h"
 #include "framework/graph/graph_builders.h"
 #include "framework/sim/simulation.h"
@@ -54,8 +56,10 @@ void NeighbourState::aggregate(const Program& p, std::size_t set, std::uint32_t 
   std::vector<std::uint32_t> members;
   if (n.graph >= 0) {
     const MessageGraph::Csr& g = c.graph->csr();
-    for (auto [e, end] = boost::in_edges(c.graph->receiverBase() + index, g); e != end; ++e)
-      members.push_back(boost::source(*e, g));
+    const std::uint32_t vertex = c.graph->receiverBase() + index;
+    if (vertex >= boost::num_vertices(g))
+      throw std::logic_error("neighbours '" + n.name + "': graph not bound to the population");
+    for (auto [e, end] = boost::in_edges(vertex, g); e != end; ++e) members.push_back(boost::source(*e, g));
   } else {
     for (const SpatialIndex::Neighbour& m :
          withinRadiusPeriodic(c.index, c.queries[index], n.radius, n.period))

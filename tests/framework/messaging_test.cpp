@@ -262,6 +262,12 @@ TEST(NeighbourQueries, DeclarationErrorsNameTheirPath) {
       "m.json: behaviours[2].neighbours.g: 'g' is already a name (a message graph, variable or parameter)");
   EXPECT_EQ(err(R"j({"near": {"graph": "h"}})j"),
             "m.json: behaviours[2].neighbours.near.graph: unknown message graph 'h'");
+  std::string init =
+      lineModel(R"j({"near": {"graph": "g"}})j", R"j({"n": "count(near)"})j", R"j("phase": "init", )j");
+  EXPECT_EQ(
+      errorOf(init),
+      "m.json: behaviours[2].neighbours.near.graph: behaviour 'look' of agent 'A': an init behaviour cannot "
+      "take its neighbours on a graph (graphs are built after the init behaviours)");
   EXPECT_EQ(
       err(R"j({"near": {"agent": "A", "radius": 1}})j", R"j({"s": "sum(near.enrgy)"})j"),
       "m.json: behaviours[2].update.s: neighbours 'near' are agents of type 'A', which have no variable "
