@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <stdexcept>
+#include <vector>
 
 #include "framework/io/model_json.h"
 #include "framework/io/snapshot.h"
@@ -158,6 +159,23 @@ TEST(GraphBetweenTypes, SameStepDelivery) {
   EXPECT_EQ(sim.population("Prey").column<double>("fear")[3], 2.0);
   sim.step();
   EXPECT_EQ(sim.graph("scent").edgeCount(), 4u);
+}
+
+// A checkpoint of a model with a graph between types (messages in flight from predators to
+// prey) loads into a simulation on the other thread count and continues to the same bytes.
+TEST(GraphBetweenTypes, ResumedFromACheckpointContinuesToTheUninterruptedBytes) {
+  std::string model = predatorModel(R"("to": "Prey", "topology": "knn", "k": 2, "rebuild": "every_step")");
+  Simulation whole(load(model), {.seed = 4, .threads = 1});
+  whole.run(4);
+  Simulation first(load(model), {.seed = 4, .threads = 1});
+  first.run(2);
+  std::vector<std::byte> state = first.saveState();
+  Simulation second(load(model), {.seed = 9, .threads = 2});
+  second.loadState(state);
+  EXPECT_EQ(second.mailbox("scent").delivered(), 4u);  // two predators, two prey each
+  second.run(2);
+  EXPECT_TRUE(snapshotText(second) == snapshotText(whole));
+  EXPECT_TRUE(second.saveState() == whole.saveState());
 }
 
 TEST(GraphBetweenTypes, DeclarationErrorsNameTheirPath) {

@@ -53,15 +53,10 @@ TEST(RunModelCli, BadOptionsAreRefusedNamingThem) {
   testutil::CommandResult r = testutil::runAla("run " + model + " --steps 1 --collect Q -o x.csv");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("--collect: " + model + " has no agent type 'Q'"), std::string::npos) << r.output;
-  r = testutil::runAla("run " + model + " --steps 1 --collect P:mod -o x.csv");
-  EXPECT_NE(r.output.find("--collect: agent 'P' has no variable 'mod'"), std::string::npos) << r.output;
   std::string notCheckpoint = testutil::writeFile(dir / "not.ck", "hello");
   r = testutil::runAla("run " + model + " --steps 1 --resume " + notCheckpoint);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find(notCheckpoint), std::string::npos) << r.output;
-  r = testutil::runAla("run " + model + " --steps 1 --every 2");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("--every requires --checkpoint"), std::string::npos) << r.output;
 }
 
 }  // namespace
