@@ -50,6 +50,19 @@ void Simulation::step() {
   for (const auto& observer : observers_) observer(*this);
 }
 
+void Simulation::stepSlice(const std::string& agentType, std::size_t first, std::size_t last) {
+  const int t = model_->agentIndex(agentType);
+  if (t < 0) throw std::out_of_range("Simulation::stepSlice: no agent type '" + agentType + "'");
+  if (first > last) throw std::out_of_range("Simulation::stepSlice: first > last");
+  if (!initialised_) initialise();  // the init behaviours run over every agent
+  slice_ = {t, first, last};
+  struct Reset {
+    Slice& slice;
+    ~Reset() { slice = Slice(); }
+  } reset{slice_};
+  step();
+}
+
 void Simulation::runBehaviour(const BoundBehaviour& b) {
   const int t = b.agentType;
   AgentPopulation& pop = populations_[t];
@@ -59,8 +72,11 @@ void Simulation::runBehaviour(const BoundBehaviour& b) {
   for (std::size_t c = 0; c < pop.description().variables().size(); ++c)
     columnPointers_[t].push_back(pop.columnData(static_cast<int>(c)));
   const std::uint8_t* dead = dead_[t].data();
+  const bool sliced = slice_.agentType == t;
+  const std::size_t first = sliced ? std::min(slice_.first, n) : 0,
+                    last = sliced ? std::min(slice_.last, n) : n;
   inArena([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256), [&](const auto& range) {
       ThreadScratch& scratch = scratch_->local.local();
       AgentContext ctx(*this, b, scratch);
       if (b.block) {

@@ -94,6 +94,14 @@ class Simulation {
   // Runs the init behaviours and builds the graphs; step() does it first if needed.
   void initialise();
   void step();
+  // One step in which the behaviours of `agentType` run only on its agents [first, last) (the
+  // others take no part, as if their behaviours did nothing); everything else is as step(). So a
+  // step whose behaviours change only their own agent's variables and sensors can be split over
+  // processes that hold the same simulation: each steps its own slice, then they exchange their
+  // slices (AgentPopulation::saveRange, loadRange) and hold what step() gives, variable for
+  // variable and sensor for sensor (random numbers are keyed by agent, not by slice). Births,
+  // deaths and messages of a slice stay with the process that stepped it.
+  void stepSlice(const std::string& agentType, std::size_t first, std::size_t last);
   void run(std::uint64_t steps);
   // Steps until `done` (checked after each step) returns true or maxSteps steps have run;
   // returns the number of steps run.
@@ -144,6 +152,11 @@ class Simulation {
   std::vector<bool> populationChanged_;  // per type, since graphs were last bound
   std::uint64_t step_ = 0;
   bool initialised_ = false;
+  struct Slice {
+    int agentType = -1;
+    std::size_t first = 0, last = 0;
+  };
+  Slice slice_;  // stepSlice's agents (agentType -1: every agent)
 };
 
 }  // namespace framework

@@ -127,4 +127,31 @@ void AgentPopulation::compact(const std::vector<std::uint32_t>& survivors) {
   // Sensors are compacted by the caller together with the step's sensor edits.
 }
 
+void AgentPopulation::saveRange(ByteWriter& out, std::size_t first, std::size_t last) const {
+  if (first > last || last > size())
+    throw std::out_of_range("agent '" + typeName() + "': no agents [" + std::to_string(first) + ", " +
+                            std::to_string(last) + ")");
+  out.put<std::uint64_t>(first).putVector(std::span<const AgentId>(ids_.data() + first, last - first));
+  for (const auto& c : columns_)
+    std::visit([&](const auto& v) { out.putVector(std::span(v.data() + first, last - first)); }, c);
+  sensors_.saveRange(out, first, last);
+}
+
+void AgentPopulation::loadRange(ByteReader& in) {
+  const auto first = in.get<std::uint64_t>();
+  const std::vector<AgentId> ids = in.getVector<AgentId>();
+  if (first > size() || ids.size() > size() - first ||
+      !std::equal(ids.begin(), ids.end(), ids_.begin() + static_cast<std::ptrdiff_t>(first)))
+    in.fail("agent '" + typeName() + "': the range's agents are not this population's");
+  for (auto& c : columns_)
+    std::visit(
+        [&](auto& v) {
+          const auto values = in.getVector<typename std::decay_t<decltype(v)>::value_type>();
+          if (values.size() != ids.size()) in.fail("agent '" + typeName() + "': inconsistent range");
+          std::copy(values.begin(), values.end(), v.begin() + static_cast<std::ptrdiff_t>(first));
+        },
+        c);
+  sensors_.loadRange(in);
+}
+
 }  // namespace framework

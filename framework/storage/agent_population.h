@@ -75,6 +75,13 @@ class AgentPopulation {
 
   int requireVariable(const std::string& name) const;  // index, or std::out_of_range
 
+  // The agents [first, last) as bytes (their ids, every variable and their sensors), and back:
+  // loadRange overwrites the variables of the same agents (the ids must match) and appends their
+  // sensors (SensorStore::loadRange). Populations whose step ran apart, each over a range of the
+  // agents (Simulation::stepSlice), are joined this way.
+  void saveRange(ByteWriter& out, std::size_t first, std::size_t last) const;
+  void loadRange(ByteReader& in);
+
  private:
   template <typename T>
   void checkType(int variable) const {

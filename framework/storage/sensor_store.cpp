@@ -170,4 +170,65 @@ void SensorStore::loadState(ByteReader& in) {
     in.fail("inconsistent sensor store");
 }
 
+void SensorStore::saveRange(ByteWriter& out, std::size_t first, std::size_t last) const {
+  if (first > last || last > agentCount()) throw std::out_of_range("SensorStore::saveRange: no such agents");
+  std::vector<std::uint32_t> counts(last - first);
+  for (std::size_t a = first; a < last; ++a) counts[a - first] = static_cast<std::uint32_t>(count(a));
+  const std::size_t from = offsets_[first], to = offsets_[last];
+  std::vector<std::byte> records;
+  for (std::size_t j = from; j < to; ++j) {
+    const KindTable& t = tables_[kinds_[j]];
+    const std::byte* r = t.records.data() + std::size_t{slots_[j]} * t.layout.recordSize();
+    records.insert(records.end(), r, r + t.layout.recordSize());
+  }
+  out.put<std::uint64_t>(first).put<std::uint64_t>(last).putVector(counts);
+  out.putVector(std::span<const std::uint16_t>(kinds_.data() + from, to - from));
+  out.putVector(std::span<const Vec3>(positions_.data() + from, to - from));
+  out.putVector(records);
+}
+
+void SensorStore::loadRange(ByteReader& in) {
+  const auto first = in.get<std::uint64_t>(), last = in.get<std::uint64_t>();
+  const std::vector<std::uint32_t> counts = in.getVector<std::uint32_t>();
+  const std::vector<std::uint16_t> kinds = in.getVector<std::uint16_t>();
+  const std::vector<Vec3> positions = in.getVector<Vec3>();
+  const std::vector<std::byte> records = in.getVector<std::byte>();
+  std::uint64_t total = 0;
+  for (std::uint32_t c : counts) total += c;
+  if (first > last || last > agentCount() || counts.size() != last - first || kinds.size() != total ||
+      positions.size() != total)
+    in.fail("inconsistent sensor range");
+  if (offsets_[first] != kinds_.size())
+    in.fail("agents from " + std::to_string(first) + " on already carry sensors");
+  std::size_t s = 0, at = 0;
+  for (std::size_t a = first; a < last; ++a) {
+    for (std::uint32_t c = 0; c < counts[a - first]; ++c, ++s) {
+      const std::uint16_t kind = kinds[s];
+      if (kind >= tables_.size()) in.fail("the sensor kinds differ from the model's");
+      KindTable& t = tables_[kind];
+      const std::size_t size = t.layout.recordSize();
+      if (at + size > records.size()) in.fail("inconsistent sensor range");
+      kinds_.push_back(kind);
+      owners_.push_back(static_cast<std::uint32_t>(a));
+      positions_.push_back(positions[s]);
+      slots_.push_back(static_cast<std::uint32_t>(t.records.size() / size));
+      t.records.insert(t.records.end(), records.data() + at, records.data() + at + size);
+      at += size;
+    }
+    offsets_[a + 1] = static_cast<std::uint32_t>(kinds_.size());
+  }
+  if (at != records.size()) in.fail("inconsistent sensor range");
+  for (std::size_t a = last; a < agentCount(); ++a)
+    offsets_[a + 1] = static_cast<std::uint32_t>(kinds_.size());
+}
+
+void SensorStore::clear() {
+  kinds_.clear();
+  owners_.clear();
+  positions_.clear();
+  slots_.clear();
+  std::fill(offsets_.begin(), offsets_.end(), 0u);
+  for (KindTable& t : tables_) t.records.clear();
+}
+
 }  // namespace framework

@@ -120,6 +120,16 @@ class SensorStore {
   void saveState(ByteWriter& out) const;
   void loadState(ByteReader& in);
 
+  // The sensors of agents [first, last) as bytes (their kinds, positions and records, agent by
+  // agent), and back: loadRange appends them to agents [first, last) of this store, whose agents
+  // from `first` on must carry no sensors yet (as add() requires). Stores deployed apart, each
+  // over a range of the agents, are joined by clear() and then loadRange of every range in
+  // agent order: the same sensors, in the same order, as one store deployed over all agents.
+  void saveRange(ByteWriter& out, std::size_t first, std::size_t last) const;
+  void loadRange(ByteReader& in);
+  // Removes every sensor; the agents stay (carrying none).
+  void clear();
+
  private:
   struct KindTable {
     std::string name;

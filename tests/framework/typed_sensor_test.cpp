@@ -306,5 +306,47 @@ TEST(TypedSensors, BytesCountTheContainers) {
   EXPECT_EQ(pop.bytes(), pop.variableBytes() + s.bytes());
 }
 
+// A step split over two simulations (as over two ranks: Simulation::stepSlice), their slices
+// exchanged as bytes and loaded in agent order, is the whole step, byte for byte, for steps that
+// write fields in place, clear sensors and add them (step 2 of thermo.warm).
+TEST(TypedSensors, SlicedStepsJoinedInOrderAreTheWholeStep) {
+  const ModelDescription m = loadModelString(kThermoJson, "thermo.json", thermoRegistry());
+  Simulation whole(m, {5, 2}), a(m, {5, 1}), b(m, {5, 2});
+  const std::size_t cut = 15;  // of 40 agents
+  for (int step = 0; step < 3; ++step) {
+    whole.step();
+    a.stepSlice("Room", 0, cut);
+    b.stepSlice("Room", cut, 40);
+    ByteWriter first, second;
+    a.population("Room").saveRange(first, 0, cut);
+    b.population("Room").saveRange(second, cut, 40);
+    for (Simulation* sim : {&a, &b}) {
+      sim->population("Room").sensors().clear();
+      for (const ByteWriter* w : {&first, &second}) {
+        ByteReader in(w->bytes());
+        sim->population("Room").loadRange(in);
+        EXPECT_TRUE(in.done());
+      }
+    }
+  }
+  const std::vector<std::byte> expected = whole.saveState();
+  EXPECT_TRUE(a.saveState() == expected);
+  EXPECT_TRUE(b.saveState() == expected);
+  // The slices alone are not the whole step (the check can fail): one more step of a slice only.
+  a.stepSlice("Room", 0, cut);
+  whole.step();
+  EXPECT_FALSE(a.saveState() == whole.saveState());
+  // Loading a range over agents that already carry sensors is refused, naming why.
+  ByteWriter again;
+  b.population("Room").saveRange(again, 0, cut);
+  ByteReader in(again.bytes(), "rank 0's agents");
+  try {
+    b.population("Room").loadRange(in);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "rank 0's agents: agents from 0 on already carry sensors");
+  }
+}
+
 }  // namespace
 }  // namespace framework
