@@ -10,6 +10,7 @@
 //
 // Every collective must be called by every rank, in the same order (as in MPI).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -64,6 +65,8 @@ class Comm {
 
  private:
   friend class MpiSession;
+  // allgather (all) or gather: timed, one rank or MPI.
+  std::vector<Bytes> exchange(std::span<const std::byte> mine, bool all) const;
   int rank_ = 0, size_ = 1;
   bool mpi_ = false;
   mutable double seconds_ = 0;
@@ -96,5 +99,32 @@ class MpiSession {
 };
 
 // Blobs are written and read with framework/core/byte_stream.h (ByteWriter, ByteReader).
+
+// For work split by index: each rank has filled its share comm.share(count, block) of every
+// vector in `values` (each of `count` elements); afterwards every rank holds every rank's share,
+// in place: the vectors one process fills alone. One rank: nothing to do.
+template <typename... T>
+void joinShares(const Comm& comm, std::int64_t count, std::int64_t block, std::vector<T>&... values) {
+  static_assert((std::is_trivially_copyable_v<T> && ...), "shares travel between ranks as bytes");
+  if (!comm.distributed()) return;
+  const IndexRange mine = comm.share(count, block);
+  ByteWriter out;
+  (out.putVector(std::span<const T>(values.data() + mine.begin, static_cast<std::size_t>(mine.size()))), ...);
+  std::vector<Bytes> all = comm.allgather(out.bytes());
+  for (int r = 0; r < comm.size(); ++r) {
+    const IndexRange theirs = Comm::shareOf(r, comm.size(), count, block);
+    ByteReader in(all[static_cast<std::size_t>(r)]);
+    auto take = [&](auto& into) {
+      using V = typename std::decay_t<decltype(into)>::value_type;
+      const std::vector<V> part = in.template getVector<V>();
+      if (static_cast<std::int64_t>(part.size()) != theirs.size() ||
+          static_cast<std::int64_t>(into.size()) != count)
+        in.fail("rank " + std::to_string(r) + " sent a share of another size");
+      std::copy(part.begin(), part.end(), into.begin() + theirs.begin);
+    };
+    (take(values), ...);
+    all[static_cast<std::size_t>(r)] = Bytes();
+  }
+}
 
 }  // namespace framework

@@ -38,4 +38,24 @@ CastResult castAgentsOver(const framework::Comm& comm, const Scene& scene, const
   return all;
 }
 
+void stepAgentsOver(const framework::Comm& comm, framework::Simulation& sim, const std::string& agentType) {
+  if (!comm.distributed()) {
+    sim.step();
+    return;
+  }
+  framework::AgentPopulation& pop = sim.population(agentType);
+  const framework::IndexRange range = comm.share(static_cast<std::int64_t>(pop.size()), kDeployShareBlock);
+  sim.stepSlice(agentType, static_cast<std::size_t>(range.begin), static_cast<std::size_t>(range.end));
+  framework::ByteWriter out;
+  pop.saveRange(out, static_cast<std::size_t>(range.begin), static_cast<std::size_t>(range.end));
+  std::vector<framework::Bytes> blobs = comm.allgather(out.bytes());
+  // The ranges in rank order are the agents in order: the store is rebuilt as one step builds it.
+  pop.sensors().clear();
+  for (framework::Bytes& blob : blobs) {
+    framework::ByteReader in(blob);
+    pop.loadRange(in);
+    blob = framework::Bytes();
+  }
+}
+
 }  // namespace lighting

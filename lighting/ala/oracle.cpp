@@ -18,6 +18,8 @@ namespace {
 constexpr float kInterpolationDistanceFloor = 1e-4f;
 // A sensor's free disc reaches at least twice the distance to this neighbour (probeSensors).
 constexpr int kSparseNeighbour = 3;
+// Sensors per share unit of the probes and gathers split over ranks (docs/distributed.md).
+constexpr std::int64_t kSensorShareBlock = 256;
 
 // The raw bits of three sample numbers key a stream for the recomputing gather, so it stays a
 // function of the pixel sample.
@@ -166,6 +168,8 @@ OracleAnswers AlaShadowOracle::answers() const {
   return a;
 }
 
+void AlaShadowOracle::setAnswers(const OracleAnswers& total) { OracleAnswers::assign(answers_, total); }
+
 std::size_t AlaShadowOracle::bytes() const { return voters_.capacity() * sizeof(Voter); }
 
 std::size_t AlaShadowOracle::networkBytes() const {
@@ -173,8 +177,10 @@ std::size_t AlaShadowOracle::networkBytes() const {
 }
 
 AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm,
-                                         const AlaOracleSettings& settings)
+                                         const AlaOracleSettings& settings, const framework::Comm* comm)
     : scene_(scene), settings_(settings) {
+  const framework::Comm one;
+  const framework::Comm& ranks = comm ? *comm : one;
   const framework::AgentPopulation& pop = swarm.agents();
   const framework::SensorStore& sensors = pop.sensors();
   const auto direct = sensors.field<framework::Vec3>("irradiance", "direct");
@@ -198,26 +204,30 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   for (const framework::GraphEdge& e : g.edges()) sum += e.weight;
   median_ =
       g.edgeCount() > 0 ? static_cast<float>(settings_.irradianceMedianFactor * sum / g.edgeCount()) : 0.0f;
-  probeSensors();
+  probeSensors(ranks);
   const std::uint64_t seed = swarm.simulation().seed();
   if (settings_.solveTransport)
-    solveTransport(seed);
+    solveTransport(seed, ranks);
   else
-    refineByPasses(seed);
+    refineByPasses(seed, ranks);
 }
 
 // Refinement passes (AlaSettings::refinement "passes"); sensor s of pass k draws from
 // (seed, s, k), so the values do not depend on the threads.
-void AlaIrradianceOracle::refineByPasses(std::uint64_t seed) {
+void AlaIrradianceOracle::refineByPasses(std::uint64_t seed, const framework::Comm& comm) {
   transport_ = TransportStats{};
   transport_.method = "passes";
   std::vector<double> bounceTotals{totalLuminance(indirect_)};
+  const auto count = static_cast<std::int64_t>(indirect_.size());
+  const framework::IndexRange mine = comm.share(count, kSensorShareBlock);
   for (int pass = 0; pass < settings_.refinePasses; ++pass) {
     std::vector<Rgb> next(indirect_.size());
-    tbb::parallel_for(std::size_t{0}, indirect_.size(), [&](std::size_t s) {
-      Sampler rng(framework::CounterRng(seed, 0xA1AF, s, static_cast<std::uint64_t>(pass)));
-      next[s] = gather(position(s), normals_[s], settings_.refineRays, rng, nullptr);
-    });
+    tbb::parallel_for(static_cast<std::size_t>(mine.begin), static_cast<std::size_t>(mine.end),
+                      [&](std::size_t s) {
+                        Sampler rng(framework::CounterRng(seed, 0xA1AF, s, static_cast<std::uint64_t>(pass)));
+                        next[s] = gather(position(s), normals_[s], settings_.refineRays, rng, nullptr);
+                      });
+    framework::joinShares(comm, count, kSensorShareBlock, next);
     indirect_ = std::move(next);
     bounceTotals.push_back(totalLuminance(indirect_));
   }
@@ -241,7 +251,7 @@ void AlaIrradianceOracle::refineByPasses(std::uint64_t seed) {
 // row's coefficients sum to at most the albedo (blend weights are normalised). It is the
 // Neumann series of the sensors' transport, all its terms, at the cost of one gather per
 // sensor; the links are freed once it is solved.
-void AlaIrradianceOracle::solveTransport(std::uint64_t seed) {
+void AlaIrradianceOracle::solveTransport(std::uint64_t seed, const framework::Comm& comm) {
   transport_ = TransportStats{};
   transport_.method = "solve";
   const std::size_t N = indirect_.size();
@@ -253,51 +263,85 @@ void AlaIrradianceOracle::solveTransport(std::uint64_t seed) {
   std::vector<std::vector<Link>> rows(N);
   std::vector<Rgb> constant(N, Rgb(0.0f));
   std::vector<std::uint64_t> unservedCount(N, 0);
-  tbb::parallel_for(std::size_t{0}, N, [&](std::size_t s) {
-    Sampler rng(framework::CounterRng(seed, 0xA1B0, s, 0));
-    thread_local std::vector<Served> served;
-    std::vector<Link>& row = rows[s];
-    const Frame f(normals_[s]);
-    SurfaceHit from;
-    from.p = position(s);
-    from.ng = from.ns = normals_[s];
-    std::uint64_t unserved = 0;
-    for (int k = 0; k < R; ++k) {
-      const Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(rng.next2D())));
-      SurfaceHit hit;
-      Vec3 n;
-      Rgb weight;
-      if (!traceToDiffuse(scene_, scene_.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight))
-        continue;
-      Rgb factor =
-          weight * scene_.materials[static_cast<std::size_t>(hit.material)].albedo / static_cast<float>(R);
-      SensorSite at{hit.p, n};
-      // Where no sensor serves, one light sample is a constant term and the ray goes on
-      // (totalOrContinue, below, does the same at render time).
-      for (int bounce = 0;; ++bounce) {
-        serving(at.p, at.n, settings_.sourceLookup, served, nullptr);
-        if (!served.empty()) {
-          for (const Served& v : served) row.push_back({v.sensor, factor * v.weight});
-          break;
+  // Each rank casts the rays of its share of the sensors; the rows are joined below.
+  const framework::IndexRange mine = comm.share(static_cast<std::int64_t>(N), kSensorShareBlock);
+  tbb::parallel_for(
+      static_cast<std::size_t>(mine.begin), static_cast<std::size_t>(mine.end), [&](std::size_t s) {
+        Sampler rng(framework::CounterRng(seed, 0xA1B0, s, 0));
+        thread_local std::vector<Served> served;
+        std::vector<Link>& row = rows[s];
+        const Frame f(normals_[s]);
+        SurfaceHit from;
+        from.p = position(s);
+        from.ng = from.ns = normals_[s];
+        std::uint64_t unserved = 0;
+        for (int k = 0; k < R; ++k) {
+          const Vec3 dir = normalize(f.toWorld(sampleCosineHemisphere(rng.next2D())));
+          SurfaceHit hit;
+          Vec3 n;
+          Rgb weight;
+          if (!traceToDiffuse(scene_, scene_.spawnRay(from, dir), rng, kGatherSpecularDepth, hit, n, weight))
+            continue;
+          Rgb factor = weight * scene_.materials[static_cast<std::size_t>(hit.material)].albedo /
+                       static_cast<float>(R);
+          SensorSite at{hit.p, n};
+          // Where no sensor serves, one light sample is a constant term and the ray goes on
+          // (totalOrContinue, below, does the same at render time).
+          for (int bounce = 0;; ++bounce) {
+            serving(at.p, at.n, settings_.sourceLookup, served, nullptr);
+            if (!served.empty()) {
+              for (const Served& v : served) row.push_back({v.sensor, factor * v.weight});
+              break;
+            }
+            ++unserved;
+            constant[s] += factor * sampleDirectIrradiance(scene_, at.p, at.n, 1, rng);
+            if (bounce == kUnservedBounces || !continueCosine(scene_, at.p, at.n, rng, nullptr, factor))
+              break;
+          }
         }
-        ++unserved;
-        constant[s] += factor * sampleDirectIrradiance(scene_, at.p, at.n, 1, rng);
-        if (bounce == kUnservedBounces || !continueCosine(scene_, at.p, at.n, rng, nullptr, factor)) break;
+        unservedCount[s] = unserved;
+        // One link per sensor listened to.
+        std::sort(row.begin(), row.end(), [](const Link& a, const Link& b) { return a.sensor < b.sensor; });
+        std::size_t out = 0;
+        for (std::size_t i = 0; i < row.size(); ++i) {
+          if (out > 0 && row[out - 1].sensor == row[i].sensor)
+            row[out - 1].coefficient += row[i].coefficient;
+          else
+            row[out++] = row[i];
+        }
+        row.resize(out);
+        row.shrink_to_fit();
+      });
+  if (comm.distributed()) {
+    framework::joinShares(comm, static_cast<std::int64_t>(N), kSensorShareBlock, constant, unservedCount);
+    // The rows, of any length: this rank's lengths and links, then every rank's in rank order.
+    std::vector<std::uint32_t> lengths;
+    std::vector<Link> links;
+    for (auto s = static_cast<std::size_t>(mine.begin); s < static_cast<std::size_t>(mine.end); ++s) {
+      lengths.push_back(static_cast<std::uint32_t>(rows[s].size()));
+      links.insert(links.end(), rows[s].begin(), rows[s].end());
+    }
+    framework::ByteWriter out;
+    out.putVector(lengths).putVector(links);
+    std::vector<framework::Bytes> all = comm.allgather(out.bytes());
+    for (int r = 0; r < comm.size(); ++r) {
+      const framework::IndexRange theirs =
+          framework::Comm::shareOf(r, comm.size(), static_cast<std::int64_t>(N), kSensorShareBlock);
+      framework::ByteReader in(all[static_cast<std::size_t>(r)]);
+      lengths = in.getVector<std::uint32_t>();
+      links = in.getVector<Link>();
+      if (static_cast<std::int64_t>(lengths.size()) != theirs.size()) in.fail("a share of another size");
+      std::size_t at = 0;
+      for (std::size_t k = 0; k < lengths.size(); ++k) {
+        if (at + lengths[k] > links.size()) in.fail("too few links");
+        rows[static_cast<std::size_t>(theirs.begin) + k].assign(
+            links.begin() + static_cast<std::ptrdiff_t>(at),
+            links.begin() + static_cast<std::ptrdiff_t>(at + lengths[k]));
+        at += lengths[k];
       }
+      all[static_cast<std::size_t>(r)] = framework::Bytes();
     }
-    unservedCount[s] = unserved;
-    // One link per sensor listened to.
-    std::sort(row.begin(), row.end(), [](const Link& a, const Link& b) { return a.sensor < b.sensor; });
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (out > 0 && row[out - 1].sensor == row[i].sensor)
-        row[out - 1].coefficient += row[i].coefficient;
-      else
-        row[out++] = row[i];
-    }
-    row.resize(out);
-    row.shrink_to_fit();
-  });
+  }
   transport_.rays = static_cast<std::uint64_t>(R) * N;
   for (const auto& row : rows) transport_.links += row.size();
   for (std::uint64_t u : unservedCount) transport_.unserved += u;
@@ -324,7 +368,7 @@ void AlaIrradianceOracle::solveTransport(std::uint64_t seed) {
 // interpolation never reads a sensor from beyond a wall that stands between it and the query,
 // even when the two are coplanar and no sensor of the wall itself is among the nearest
 // (kProbeDirections rays per sensor, no random numbers: thread-independent).
-void AlaIrradianceOracle::probeSensors() {
+void AlaIrradianceOracle::probeSensors(const framework::Comm& comm) {
   probeRadius_ = 2.0f * median_;
   free_.assign(sensors(), FreeDisc::open());
   reach_.assign(sensors(), probeRadius_);
@@ -332,14 +376,18 @@ void AlaIrradianceOracle::probeSensors() {
   // Where sensors are sparse (a room that only reflected agents reach), twice the distance
   // to the kSparseNeighbour-th nearest sensor, so that a gather ray landing there still finds
   // a sensor that may serve it instead of returning direct light alone.
-  tbb::parallel_for(std::size_t{0}, sensors(), [&](std::size_t s) {
-    thread_local std::vector<Neighbour> near;
-    index_.knn(position(s), kSparseNeighbour + 1, kInfinity, near);
-    float r = probeRadius_;
-    if (!near.empty()) r = std::max(r, 2.0f * std::sqrt(near.back().distance2));
-    reach_[s] = r;
-    free_[s] = probeFreeDisc(scene_, position(s), normals_[s], r);
-  });
+  const auto count = static_cast<std::int64_t>(sensors());
+  const framework::IndexRange mine = comm.share(count, kSensorShareBlock);
+  tbb::parallel_for(static_cast<std::size_t>(mine.begin), static_cast<std::size_t>(mine.end),
+                    [&](std::size_t s) {
+                      thread_local std::vector<Neighbour> near;
+                      index_.knn(position(s), kSparseNeighbour + 1, kInfinity, near);
+                      float r = probeRadius_;
+                      if (!near.empty()) r = std::max(r, 2.0f * std::sqrt(near.back().distance2));
+                      reach_[s] = r;
+                      free_[s] = probeFreeDisc(scene_, position(s), normals_[s], r);
+                    });
+  framework::joinShares(comm, count, kSensorShareBlock, reach_, free_);
   maxReach_ = probeRadius_;
   for (float r : reach_) maxReach_ = std::max(maxReach_, r);
 }
@@ -489,6 +537,8 @@ OracleAnswers AlaIrradianceOracle::answers() const {
   answers_.combine_each([&](const OracleAnswers& c) { a.add(c); });
   return a;
 }
+
+void AlaIrradianceOracle::setAnswers(const OracleAnswers& total) { OracleAnswers::assign(answers_, total); }
 
 std::size_t AlaIrradianceOracle::bytes() const {
   return normals_.capacity() * sizeof(Vec3) + (direct_.capacity() + indirect_.capacity()) * sizeof(Rgb) +

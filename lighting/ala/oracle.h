@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/distributed/comm.h"
 #include "framework/graph/spatial_index.h"
 #include "lighting/ala/sensors.h"
 #include "lighting/ala/swarm.h"
@@ -83,6 +84,11 @@ struct AlaOracleSettings {
 struct OracleAnswers {
   std::uint64_t traced = 0, visible = 0, occluded = 0;  // shadow question
   std::uint64_t recomputed = 0, interpolated = 0;       // irradiance question
+  // The per-thread counts replaced by one total.
+  static void assign(tbb::enumerable_thread_specific<OracleAnswers>& perThread, const OracleAnswers& total) {
+    perThread.clear();
+    perThread.local() = total;
+  }
   void add(const OracleAnswers& o) {
     traced += o.traced;
     visible += o.visible;
@@ -97,8 +103,9 @@ class AlaShadowOracle : public ShadowOracle {
   AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
   Visibility visibility(const SurfaceHit& hit, int light) const override;
   OracleAnswers answers() const;
-  std::size_t bytes() const;         // the voters
-  std::size_t networkBytes() const;  // their proximity network
+  void setAnswers(const OracleAnswers& total);  // replaces the counts (the sums over ranks)
+  std::size_t bytes() const;                    // the voters
+  std::size_t networkBytes() const;             // their proximity network
 
  private:
   struct Voter {
@@ -130,10 +137,14 @@ struct TransportStats {
 
 class AlaIrradianceOracle : public GatherSource {
  public:
-  AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
+  // Over several ranks (`comm`), the sensors' probes and their gathers of the refinement are split
+  // by sensor index range and joined (docs/distributed.md): every rank holds the same oracle.
+  AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings,
+                      const framework::Comm* comm = nullptr);
   // Indirect irradiance at (p, n): interpolated from sensors or recomputed with `sampler`.
   Rgb indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const;
   OracleAnswers answers() const;
+  void setAnswers(const OracleAnswers& total);  // replaces the counts (the sums over ranks)
   std::size_t bytes() const;
   std::size_t sensors() const { return index_.size(); }
   float medianDistance() const { return median_; }
@@ -169,8 +180,8 @@ class AlaIrradianceOracle : public GatherSource {
   // The bounces beyond the refinement passes, as the tail of a geometric series (oracle.cpp).
   static double totalLuminance(const std::vector<Rgb>& values);
   void addBounceTail(const std::vector<double>& totals);
-  void refineByPasses(std::uint64_t seed);
-  void solveTransport(std::uint64_t seed);
+  void refineByPasses(std::uint64_t seed, const framework::Comm& comm);
+  void solveTransport(std::uint64_t seed, const framework::Comm& comm);
   // The sensors serving (p, n), at most k, with their normalised inverse-distance weights.
   struct Served {
     std::uint32_t sensor;
@@ -179,7 +190,7 @@ class AlaIrradianceOracle : public GatherSource {
   void serving(const Vec3& p, const Vec3& n, int k, std::vector<Served>& out, float* meanDistance) const;
   TransportStats transport_;
   // The sensors' free discs (same_surface.h), probed once before the refinement.
-  void probeSensors();
+  void probeSensors(const framework::Comm& comm);
   std::vector<FreeDisc> free_;
   std::vector<float> reach_;  // each sensor's free-disc radius: how far it may serve
   float probeRadius_ = 0, maxReach_ = 0;

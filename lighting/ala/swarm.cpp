@@ -48,7 +48,10 @@ void AlaSwarm::begin(const Scene& scene, const AlaSwarmOptions& o) {
   });
   phases_.add(kAlaPhases[2], [this, o] {
     throwIfStopped(o.stop, "deploying the sensors");
-    sim_->step();
+    if (o.comm)
+      stepAgentsOver(*o.comm, *sim_, "Agent");  // split over the ranks (distributed_cast.h)
+    else
+      sim_->step();
   });
 }
 

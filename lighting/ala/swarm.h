@@ -6,7 +6,8 @@
 //            per cast ray, ordered by crossings) and the `proximity` kNN network (k from the
 //            model file). Agents never move, so the network built before deployment is the
 //            one "after all sensors are deployed" (4.3).
-//   deploy   one Simulation step: the gold miner behaviour deploys every agent's sensors.
+//   deploy   one Simulation step: the gold miner behaviour deploys every agent's sensors
+//            (over several ranks, each steps its share of the agents and the ranks join them).
 // Each phase is a named phase of a framework::PhaseSequence (kAlaPhases), run one at a time by
 // stepPhase() (`ala simulate`) or all at once by build(); each runs once, so stepping past the
 // deployment does nothing (never a second deployment), and each is timed.
@@ -30,7 +31,7 @@ struct AlaSwarmOptions {
   int maxBounces = kMaxAgentBounces;
   std::string modelFile;                    // empty: $ALA_MODEL_FILE if set, else the built-in model
   const std::atomic<bool>* stop = nullptr;  // polled by casting and before each phase (core/interrupt.h)
-  // The ranks the casting is split over (distributed_cast.h); the deployment is replicated.
+  // The ranks the casting and the deployment are split over (distributed_cast.h).
   const framework::Comm* comm = nullptr;
 };
 
