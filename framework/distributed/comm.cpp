@@ -50,51 +50,54 @@ void check(int status, const char* call) {
                            " failed: " + std::string(text, static_cast<std::size_t>(length)));
 }
 
-// Blobs of any size move in rounds whose counts and displacements fit MPI's int.
-std::vector<Bytes> exchange(std::span<const std::byte> mine, int size, bool all) {
-  std::uint64_t ownSize = mine.size();
-  std::vector<std::uint64_t> sizes(static_cast<std::size_t>(size));
+// MPI_Allgatherv to every rank (all) or MPI_Gatherv to rank 0: the one call both the blobs'
+// sizes and their bytes go through.
+void collect(const void* send, int count, MPI_Datatype type, void* receive, const int* counts,
+             const int* displacements, bool all) {
   if (all)
-    check(MPI_Allgather(&ownSize, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD),
-          "MPI_Allgather");
+    check(MPI_Allgatherv(send, count, type, receive, counts, displacements, type, MPI_COMM_WORLD),
+          "MPI_Allgatherv");
   else
-    check(MPI_Gather(&ownSize, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD),
-          "MPI_Gather");
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    check(MPI_Gatherv(send, count, type, receive, counts, displacements, type, 0, MPI_COMM_WORLD),
+          "MPI_Gatherv");
+}
+
+// Blobs of any size move in rounds whose counts and displacements fit MPI's int.
+std::vector<Bytes> exchangeBlobs(std::span<const std::byte> mine, int rank, int size, bool all) {
   const bool receives = all || rank == 0;
+  const std::size_t ranks = static_cast<std::size_t>(size);
+  std::vector<int> counts(ranks), displacements(ranks);
+  // The sizes first: one value per rank.
+  std::uint64_t ownSize = mine.size();
+  std::vector<std::uint64_t> sizes(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    counts[r] = 1;
+    displacements[r] = static_cast<int>(r);
+  }
+  collect(&ownSize, 1, MPI_UINT64_T, sizes.data(), counts.data(), displacements.data(), all);
   // Rank 0 knows every size after the gather; the others need the number of rounds.
   const std::uint64_t chunk = static_cast<std::uint64_t>(INT_MAX / size);
   std::uint64_t rounds = 0;
   if (receives)
     for (std::uint64_t s : sizes) rounds = std::max(rounds, (s + chunk - 1) / chunk);
   if (!all) check(MPI_Bcast(&rounds, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
-  std::vector<Bytes> out(receives ? static_cast<std::size_t>(size) : 0);
+  std::vector<Bytes> out(receives ? ranks : 0);
   for (std::size_t r = 0; r < out.size(); ++r) out[r].resize(sizes[r]);
-  std::vector<int> counts(static_cast<std::size_t>(size)), displacements(static_cast<std::size_t>(size));
   Bytes buffer;
   for (std::uint64_t round = 0; round < rounds; ++round) {
     const std::uint64_t from = round * chunk;
     const int send = static_cast<int>(ownSize > from ? std::min(chunk, ownSize - from) : 0);
     int total = 0;
     if (receives) {
-      for (int r = 0; r < size; ++r) {
-        const std::uint64_t s = sizes[static_cast<std::size_t>(r)];
-        counts[static_cast<std::size_t>(r)] = static_cast<int>(s > from ? std::min(chunk, s - from) : 0);
-        displacements[static_cast<std::size_t>(r)] = total;
-        total += counts[static_cast<std::size_t>(r)];
+      for (std::size_t r = 0; r < ranks; ++r) {
+        counts[r] = static_cast<int>(sizes[r] > from ? std::min(chunk, sizes[r] - from) : 0);
+        displacements[r] = total;
+        total += counts[r];
       }
       buffer.resize(static_cast<std::size_t>(total));
     }
     const void* sendData = send > 0 ? static_cast<const void*>(mine.data() + from) : nullptr;
-    if (all)
-      check(MPI_Allgatherv(sendData, send, MPI_BYTE, buffer.data(), counts.data(), displacements.data(),
-                           MPI_BYTE, MPI_COMM_WORLD),
-            "MPI_Allgatherv");
-    else
-      check(MPI_Gatherv(sendData, send, MPI_BYTE, buffer.data(), counts.data(), displacements.data(),
-                        MPI_BYTE, 0, MPI_COMM_WORLD),
-            "MPI_Gatherv");
+    collect(sendData, send, MPI_BYTE, buffer.data(), counts.data(), displacements.data(), all);
     for (std::size_t r = 0; r < out.size(); ++r)
       if (counts[r] > 0)
         std::copy_n(buffer.data() + displacements[r], counts[r],
@@ -105,18 +108,16 @@ std::vector<Bytes> exchange(std::span<const std::byte> mine, int size, bool all)
 #endif
 }  // namespace
 
-std::vector<Bytes> Comm::allgather(std::span<const std::byte> mine) const {
-  CommTimer timer(seconds_, collectives_);
-#if ALA_HAVE_MPI
-  if (mpi_) return exchange(mine, size_, true);
-#endif
-  return {Bytes(mine.begin(), mine.end())};
-}
+std::vector<Bytes> Comm::allgather(std::span<const std::byte> mine) const { return exchange(mine, true); }
 
-std::vector<Bytes> Comm::gather(std::span<const std::byte> mine) const {
+std::vector<Bytes> Comm::gather(std::span<const std::byte> mine) const { return exchange(mine, false); }
+
+std::vector<Bytes> Comm::exchange(std::span<const std::byte> mine, bool all) const {
   CommTimer timer(seconds_, collectives_);
 #if ALA_HAVE_MPI
-  if (mpi_) return exchange(mine, size_, false);
+  if (mpi_) return exchangeBlobs(mine, rank_, size_, all);
+#else
+  (void)all;
 #endif
   return {Bytes(mine.begin(), mine.end())};
 }
