@@ -72,7 +72,8 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   else
     skipped_.emplace_back("shadow_oracle", "disabled by the settings");
   auto tr = std::chrono::steady_clock::now();
-  irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings());
+  irradiance_ =
+      std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings(), options.comm);
   throwIfStopped(options.stop, "refining the irradiance sensors");
   refineSeconds_ = secondsSince(tr);
   summariseSwarm();
@@ -145,6 +146,27 @@ Rgb AlaIntegrator::Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayC
   }
   L += throughput * m.albedo * kInvPi * E;
   return L;
+}
+
+std::vector<std::pair<std::string, double>> AlaIntegrator::rankPhaseTimes() const {
+  return {{"cast_s", swarm_->castSeconds()},
+          {"network_s", swarm_->networkSeconds()},
+          {"deploy_s", swarm_->deploySeconds()},
+          {"irradiance_refine_s", refineSeconds_},
+          {"cache_s", cacheSeconds_},
+          {"caustic_s", causticSeconds_}};
+}
+
+std::vector<std::uint64_t> AlaIntegrator::pixelCounters() const {
+  const CacheLookups lc = CacheLookups::total(lookups_);
+  const OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{}, i = irradiance_->answers();
+  return {lc.interpolated, lc.uncached, s.traced, s.visible, s.occluded, i.recomputed, i.interpolated};
+}
+
+void AlaIntegrator::setPixelCounters(const std::vector<std::uint64_t>& c) {
+  CacheLookups::assign(lookups_, {c.at(0), c.at(1)});
+  if (shadow_) shadow_->setAnswers({c.at(2), c.at(3), c.at(4), 0, 0});
+  irradiance_->setAnswers({0, 0, 0, c.at(5), c.at(6)});
 }
 
 // The swarm's figures for the stats, read while its simulation is there.

@@ -46,6 +46,11 @@ class AlaIntegrator : public TileIntegrator {
   void prepare(const Scene& scene, const RenderOptions& options) override;
   Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const override;
   void report(nlohmann::json& stats) const override;
+  // cast_s, network_s, deploy_s, irradiance_refine_s, cache_s, caustic_s of this rank.
+  std::vector<std::pair<std::string, double>> rankPhaseTimes() const override;
+  // The irradiance cache's lookups and both oracles' answers.
+  std::vector<std::uint64_t> pixelCounters() const override;
+  void setPixelCounters(const std::vector<std::uint64_t>& sums) override;
 
  private:
   AlaSettings settings_;

@@ -44,6 +44,12 @@ struct CacheLookups {
     });
     return sum;
   }
+  // The per-thread counters replaced by one total (the sums over the ranks of a run:
+  // TileIntegrator::setPixelCounters).
+  static void assign(tbb::enumerable_thread_specific<CacheLookups>& perThread, const CacheLookups& total) {
+    perThread.clear();
+    perThread.local() = total;
+  }
 };
 
 class IrradianceCache {

@@ -13,25 +13,48 @@ void TileIntegrator::preflight(const Scene&, const RenderOptions& options, const
 
 namespace {
 // Every rank's times, on rank 0 (the others get null): the stats' "ranks" list. comm_s is the
-// time inside the collectives, waiting for the slowest rank included.
+// time inside the collectives, waiting for the slowest rank included; `phases` are the
+// integrator's own (TileIntegrator::rankPhaseTimes), the same names on every rank.
 nlohmann::json rankTimes(const framework::Comm& comm, int threads, double prepareSeconds,
-                         double renderSeconds, double commSeconds) {
+                         double renderSeconds, double commSeconds,
+                         const std::vector<std::pair<std::string, double>>& phases) {
+  std::vector<double> mine{static_cast<double>(threads), prepareSeconds, renderSeconds, commSeconds};
+  for (const auto& phase : phases) mine.push_back(phase.second);
   framework::ByteWriter out;
-  out.put<double>(threads).put(prepareSeconds).put(renderSeconds).put(commSeconds);
+  out.putVector(mine);
   std::vector<framework::Bytes> all = comm.gather(out.bytes());
   if (!comm.isRoot()) return nullptr;
   nlohmann::json ranks = nlohmann::json::array();
   for (std::size_t r = 0; r < all.size(); ++r) {
     framework::ByteReader in(all[r]);
-    const double t = in.get<double>(), p = in.get<double>(), d = in.get<double>(), c = in.get<double>();
-    ranks.push_back({{"rank", r},
-                     {"threads", static_cast<int>(t)},
-                     {"prepare_s", p},
-                     {"render_s", d},
-                     {"total_s", p + d},
-                     {"comm_s", c}});
+    const std::vector<double> v = in.getVector<double>();
+    if (v.size() != mine.size()) throw std::runtime_error("rank " + std::to_string(r) + " sent other times");
+    nlohmann::json entry = {{"rank", r},
+                            {"threads", static_cast<int>(v[0])},
+                            {"prepare_s", v[1]},
+                            {"render_s", v[2]},
+                            {"total_s", v[1] + v[2]},
+                            {"comm_s", v[3]}};
+    for (std::size_t k = 0; k < phases.size(); ++k) entry[phases[k].first] = v[4 + k];
+    ranks.push_back(entry);
   }
   return ranks;
+}
+
+// Every rank's counters summed, on rank 0 (the others get their own back).
+std::vector<std::uint64_t> sumOnRoot(const framework::Comm& comm, const std::vector<std::uint64_t>& mine) {
+  framework::ByteWriter out;
+  out.putVector(mine);
+  std::vector<framework::Bytes> all = comm.gather(out.bytes());
+  std::vector<std::uint64_t> sums = mine;
+  for (std::size_t r = 1; r < all.size(); ++r) {
+    framework::ByteReader in(all[r]);
+    const std::vector<std::uint64_t> theirs = in.getVector<std::uint64_t>();
+    if (theirs.size() != sums.size())
+      throw std::runtime_error("rank " + std::to_string(r) + " sent other counters");
+    for (std::size_t k = 0; k < sums.size(); ++k) sums[k] += theirs[k];
+  }
+  return sums;
 }
 }  // namespace
 
@@ -77,9 +100,12 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
                    {"total", result.rays.total()},
                    {"per_second", renderSeconds > 0 ? result.rays.total() / renderSeconds : 0.0}};
   stats["nonfinite_samples"] = result.rays.nonfiniteSamples;
-  if (options.comm && options.comm->distributed())
+  if (options.comm && options.comm->distributed()) {
+    const std::vector<std::uint64_t> sums = sumOnRoot(*options.comm, pixelCounters());
+    if (options.comm->isRoot()) setPixelCounters(sums);
     stats["ranks"] = rankTimes(*options.comm, driver.threads(), prepareSeconds, renderSeconds,
-                               options.comm->seconds() - commBefore);
+                               options.comm->seconds() - commBefore, rankPhaseTimes());
+  }
   if (driver.tilesSkipped() > 0) {
     // Interrupted: what was done is kept and said (the tiles done hold all their samples).
     result.partial = true;

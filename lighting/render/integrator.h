@@ -73,6 +73,14 @@ class TileIntegrator : public Integrator, protected SampleEstimator {
   // Integrator-specific statistics: entries under stats["memory"] ending in _bytes (the
   // base adds them up into total_bytes), reasons under stats["skipped"], and anything else.
   virtual void report(nlohmann::json& stats) const {}
+  // Over several ranks (docs/distributed.md). The times of the integrator's own preparation
+  // phases on this rank (name, seconds), added to this rank's entry of the stats' "ranks" list.
+  virtual std::vector<std::pair<std::string, double>> rankPhaseTimes() const { return {}; }
+  // The integrator's own counters of the pixel loop (cache lookups, oracle answers) as one list,
+  // and back: after the pixel loop, render() sums every rank's list on rank 0 and hands the sums
+  // to setPixelCounters (there only) before report(), so the stats count the whole image.
+  virtual std::vector<std::uint64_t> pixelCounters() const { return {}; }
+  virtual void setPixelCounters(const std::vector<std::uint64_t>& sums) {}
 
   static void addSkipped(nlohmann::json& stats, const std::string& stage, const std::string& reason) {
     stats["skipped"].push_back({{"stage", stage}, {"reason", reason}});

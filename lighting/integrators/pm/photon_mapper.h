@@ -38,6 +38,18 @@ class PhotonMapper : public TileIntegrator {
   void prepare(const Scene& scene, const RenderOptions& options) override;
   Rgb Li(const Scene& scene, const Ray& ray, Sampler& sampler, RayCounts& counts) const override;
   void report(nlohmann::json& stats) const override;
+  // cast_s, maps_s, cache_s of this rank.
+  std::vector<std::pair<std::string, double>> rankPhaseTimes() const override {
+    return {{"cast_s", castSeconds_}, {"maps_s", mapSeconds_}, {"cache_s", cacheSeconds_}};
+  }
+  // The irradiance cache's lookups.
+  std::vector<std::uint64_t> pixelCounters() const override {
+    const CacheLookups lc = CacheLookups::total(lookups_);
+    return {lc.interpolated, lc.uncached};
+  }
+  void setPixelCounters(const std::vector<std::uint64_t>& c) override {
+    CacheLookups::assign(lookups_, {c.at(0), c.at(1)});
+  }
 
  private:
   // Which stages this scene needs (the skip rules); reasons for the ones it does not.
