@@ -50,8 +50,11 @@ class AovFilm {
   void addSample(std::size_t pixel, const Scene& scene, const Ray& cameraRay, const RayCounts& sample);
   std::vector<AovLayer> layers(int samples) const;
 
+  static constexpr int kSlots = 13;  // sums per pixel: albedo 3, normal 3, depth 1, shadow 3, irradiance 3
+  // The sums, kSlots per pixel, row-major (the tile driver gathers them over ranks).
+  double* sums() { return sums_.data(); }
+
  private:
-  static constexpr int kSlots = 13;  // albedo 3, normal 3, depth 1, shadow 3, irradiance 3
   int width_, height_;
   AovSelection selection_;
   std::vector<double> sums_;

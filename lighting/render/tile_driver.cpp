@@ -61,10 +61,6 @@ void TileDriver::requireFilmFits(const RenderOptions& options) {
 
 TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
   requireFilmFits(options);
-  if (options.comm && options.comm->distributed() && options.aovs.any())
-    throw std::runtime_error(
-        "--aov: the AOV layers are not gathered over several ranks yet; render them in "
-        "one process (without mpirun)");
   // Only rank 0 draws the progress of its own tiles (the others would write over it).
   if (options.comm && !options.comm->isRoot()) options_.progress = false;
   threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
@@ -150,20 +146,30 @@ void TileDriver::tileBounds(int tile, int& x0, int& y0, int& x1, int& y1) const 
   y1 = std::min(y0 + kTileSize, options_.height);
 }
 
-// Each pixel belongs to one rank, which computed its whole sum: rank 0 copies the sums, so the
-// film is the one a single process computes, bit for bit.
+// Each pixel belongs to one rank, which computed its whole sum: rank 0 copies the sums (the
+// film's and the AOV layers'), so the film and the layers are the ones a single process
+// computes, bit for bit.
 void TileDriver::gatherTiles(RayCounts& counts, int skipped) {
   const framework::Comm& comm = *options_.comm;
-  std::vector<double> mine;
-  for (int tile = 0; tile < tileCount(); ++tile) {
-    if (!ownsTile(tile)) continue;
-    int x0, y0, x1, y1;
-    tileBounds(tile, x0, y0, x1, y1);
-    for (int y = y0; y < y1; ++y) {
-      const double* row = &sums_[3 * (static_cast<std::size_t>(y) * options_.width + x0)];
-      mine.insert(mine.end(), row, row + 3 * (x1 - x0));
+  struct Plane {
+    double* data;
+    std::size_t perPixel;
+  };
+  std::vector<Plane> planes{{sums_.data(), 3}};
+  if (aovs_) planes.push_back({aovs_->sums(), AovFilm::kSlots});
+  // Every row of every tile of `rank`, plane by plane, in tile order: the blob's layout.
+  auto forEachRow = [&](int rank, auto&& row) {
+    for (int tile = rank; tile < tileCount(); tile += comm.size()) {
+      int x0, y0, x1, y1;
+      tileBounds(tile, x0, y0, x1, y1);
+      for (const Plane& plane : planes)
+        for (int y = y0; y < y1; ++y)
+          row(plane.data + plane.perPixel * (static_cast<std::size_t>(y) * options_.width + x0),
+              plane.perPixel * static_cast<std::size_t>(x1 - x0));
     }
-  }
+  };
+  std::vector<double> mine;
+  forEachRow(comm.rank(), [&](const double* row, std::size_t n) { mine.insert(mine.end(), row, row + n); });
   framework::ByteWriter out;
   out.put(counts).put<std::int32_t>(skipped).putVector(mine);
   std::vector<framework::Bytes> all = comm.gather(out.bytes());
@@ -174,17 +180,12 @@ void TileDriver::gatherTiles(RayCounts& counts, int skipped) {
     std::vector<double> theirs;
     in.appendVector(theirs);
     std::size_t at = 0;
-    for (int tile = rank; tile < tileCount(); tile += comm.size()) {
-      int x0, y0, x1, y1;
-      tileBounds(tile, x0, y0, x1, y1);
-      const std::size_t n = 3 * static_cast<std::size_t>(x1 - x0);
-      for (int y = y0; y < y1; ++y) {
-        if (at + n > theirs.size())
-          throw std::runtime_error("rank " + std::to_string(rank) + " sent too few pixels");
-        std::copy_n(theirs.data() + at, n, &sums_[3 * (static_cast<std::size_t>(y) * options_.width + x0)]);
-        at += n;
-      }
-    }
+    forEachRow(rank, [&](double* row, std::size_t n) {
+      if (at + n > theirs.size())
+        throw std::runtime_error("rank " + std::to_string(rank) + " sent too few pixels");
+      std::copy_n(theirs.data() + at, n, row);
+      at += n;
+    });
   }
 }
 

@@ -101,8 +101,8 @@ class TileDriver {
   // pixel, double) and returns the rays they traced. Samples that come out NaN or infinite are
   // counted in nonfiniteSamples and left out of the sums. Over several ranks (options.comm),
   // each rank adds the samples of its own tiles, then rank 0 receives the other ranks' tiles
-  // (their whole sums so far) and every rank's counts: on rank 0 the sums and the counts
-  // returned are those of the whole image, on the others those of their own tiles.
+  // (their whole sums so far, and their AOV layers' sums) and every rank's counts: on rank 0 the sums and the
+  // counts returned are those of the whole image, on the others those of their own tiles.
   RayCounts addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample, int count);
   // The sums divided by `samples` (the image after that many samples per pixel).
   Image image(int samples) const;
