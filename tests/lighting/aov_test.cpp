@@ -146,13 +146,7 @@ TEST(Aov, RenderWritesAMultiLayerExrThatOiiotoolReadsAndAPngPerLayer) {
         "cb.oracle.irradiance_recomputed_far.png"})
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / png)) << png;
   if (std::system("oiiotool --help > /dev/null 2>&1") != 0) GTEST_SKIP() << "no oiiotool on this machine";
-  std::string cmd = "oiiotool --info -v " + exr + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string info;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) info.append(buf, n);
-  ::pclose(pipe);
+  const std::string info = testutil::runCommand("oiiotool --info -v " + exr).output;
   EXPECT_NE(info.find("16 channel"), std::string::npos) << info;
   for (const char* ch :
        {"albedo.R", "normal.X", "depth.Z", "oracle.shadow_traced", "oracle.irradiance_recomputed_far"})

@@ -10,13 +10,6 @@
 
 namespace {
 
-std::string fileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Determinism, PathTracerOneAndTwoThreadsGiveIdenticalExr) {
   auto scene = lighting::loadScene(testutil::sourcePath("scenes/cornell-box.json"));
   auto dir = testutil::tempDir("determinism");
@@ -26,7 +19,8 @@ TEST(Determinism, PathTracerOneAndTwoThreadsGiveIdenticalExr) {
   // Written a second later: a time stamp in the header would make the files differ.
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   lighting::writeImage((dir / "two.exr").string(), two.image);
-  std::string a = fileBytes((dir / "one.exr").string()), b = fileBytes((dir / "two.exr").string());
+  std::string a = testutil::fileBytes((dir / "one.exr").string()),
+              b = testutil::fileBytes((dir / "two.exr").string());
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "EXR bytes differ between 1 and 2 threads";
   EXPECT_EQ(one.rays.total(), two.rays.total());

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "lighting/app/registry.h"
@@ -43,13 +44,21 @@ inline nlohmann::json readJson(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-// The `ala` program run as a user runs it: its exit status and its stdout and stderr.
+// A file's bytes (empty if it cannot be read).
+inline std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A shell command's exit status and its stdout and stderr.
 struct CommandResult {
   int status = -1;
   std::string output;
 };
-inline CommandResult runAla(const std::string& args) {
-  std::string cmd = std::string(ALA_BINARY_DIR) + "/ala " + args + " 2>&1";
+inline CommandResult runCommand(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -59,6 +68,10 @@ inline CommandResult runAla(const std::string& args) {
   int raw = ::pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+// The `ala` program run as a user runs it.
+inline CommandResult runAla(const std::string& args) {
+  return runCommand(std::string(ALA_BINARY_DIR) + "/ala " + args);
 }
 
 inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,

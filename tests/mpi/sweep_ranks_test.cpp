@@ -38,7 +38,7 @@ TEST(Mpi, SweepCsvIsTheSameOnOneAndTwoRanks) {
   const std::string one = (dir / "one.csv").string(), two = (dir / "two.csv").string();
   auto r = testutil::runAla("sweep " + scene + kStudy + " -o " + one);
   ASSERT_EQ(r.status, 0) << r.output;
-  r = mpitest::runShell(mpitest::mpirun(2) + "sweep " + scene + kStudy + " -o " + two);
+  r = testutil::runCommand(mpitest::mpirun(2) + "sweep " + scene + kStudy + " -o " + two);
   ASSERT_EQ(r.status, 0) << r.output;
   auto a = withoutTimes(one), b = withoutTimes(two);
   ASSERT_EQ(a.size(), 5u);  // the header and four members
@@ -58,8 +58,9 @@ TEST(Mpi, SweepCsvIsTheSameOnOneAndTwoRanks) {
 TEST(Mpi, SweepRefusesABadPathBeforeAnyWork) {
   auto dir = testutil::tempDir("sweep-bad");
   const std::string out = (dir / "s.csv").string();
-  auto r = mpitest::runShell(mpitest::mpirun(2) + "sweep " + testutil::sourcePath("scenes/cornell-box.json") +
-                             " --param render.agentz=1,2 -o " + out);
+  auto r =
+      testutil::runCommand(mpitest::mpirun(2) + "sweep " + testutil::sourcePath("scenes/cornell-box.json") +
+                           " --param render.agentz=1,2 -o " + out);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("--param 'render.agentz': "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("has no 'agentz' at render"), std::string::npos) << r.output;
