@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "framework/model/model_error.h"
+
 namespace lighting {
 
 static_assert(std::is_trivially_copyable_v<CastAgent>, "agents travel between ranks as bytes");
@@ -45,7 +47,13 @@ void stepAgentsOver(const framework::Comm& comm, framework::Simulation& sim, con
   }
   framework::AgentPopulation& pop = sim.population(agentType);
   const framework::IndexRange range = comm.share(static_cast<std::int64_t>(pop.size()), kDeployShareBlock);
+  const std::size_t before = pop.size();
   sim.stepSlice(agentType, static_cast<std::size_t>(range.begin), static_cast<std::size_t>(range.end));
+  // Births and deaths of a slice stay with its rank (Simulation::stepSlice): such a model's
+  // step cannot be joined.
+  if (pop.size() != before)
+    throw framework::ModelError("the model's step added or removed '" + agentType +
+                                "' agents: it cannot be split over ranks; run it in one process");
   framework::ByteWriter out;
   pop.saveRange(out, static_cast<std::size_t>(range.begin), static_cast<std::size_t>(range.end));
   std::vector<framework::Bytes> blobs = comm.allgather(out.bytes());

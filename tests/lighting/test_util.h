@@ -74,16 +74,22 @@ inline CommandResult runAla(const std::string& args) {
   return runCommand(std::string(ALA_BINARY_DIR) + "/ala " + args);
 }
 
-inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,
-                                     int height, int spp, std::uint64_t seed = 1, int threads = 0) {
+inline lighting::RenderOptions renderOptions(int width, int height, int spp, std::uint64_t seed, int threads,
+                                             int maxDepth) {
   lighting::RenderOptions o;
   o.width = width;
   o.height = height;
   o.spp = spp;
   o.seed = seed;
   o.threads = threads;
-  o.maxDepth = scene.defaults.maxDepth;
-  return lighting::makeIntegrator(integrator, scene)->render(scene, o);
+  o.maxDepth = maxDepth;
+  return o;
+}
+
+inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,
+                                     int height, int spp, std::uint64_t seed = 1, int threads = 0) {
+  return lighting::makeIntegrator(integrator, scene)
+      ->render(scene, renderOptions(width, height, spp, seed, threads, scene.defaults.maxDepth));
 }
 
 inline double meanLuminance(const lighting::Image& img) {

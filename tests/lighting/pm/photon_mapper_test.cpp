@@ -15,14 +15,7 @@
 namespace {
 
 lighting::RenderOptions options(int w, int h, int spp, int threads = 2, std::uint64_t seed = 1) {
-  lighting::RenderOptions o;
-  o.width = w;
-  o.height = h;
-  o.spp = spp;
-  o.threads = threads;
-  o.seed = seed;
-  o.maxDepth = 32;
-  return o;
+  return testutil::renderOptions(w, h, spp, seed, threads, 32);
 }
 
 lighting::PmSettings photons(std::int64_t n, lighting::PmSettings s = {}) {
