@@ -94,6 +94,14 @@ class Simulation {
   // Runs the init behaviours and builds the graphs; step() does it first if needed.
   void initialise();
   void step();
+  // One step in which the behaviours of `agentType` run only on its agents [first, last) (the
+  // others take no part, as if their behaviours did nothing); everything else is as step(). So a
+  // step whose behaviours change only their own agent's variables and sensors can be split over
+  // processes that hold the same simulation: each steps its own slice, then they exchange their
+  // slices (AgentPopulation::saveRange, loadRange) and hold what step() gives, variable for
+  // variable and sensor for sensor (random numbers are keyed by agent, not by slice). Births,
+  // deaths and messages of a slice stay with the process that stepped it.
+  void stepSlice(const std::string& agentType, std::size_t first, std::size_t last);
   void run(std::uint64_t steps);
   // Steps until `done` (checked after each step) returns true or maxSteps steps have run;
   // returns the number of steps run.
@@ -117,9 +125,11 @@ class Simulation {
   void bindBehaviours();
   void runBehaviour(const BoundBehaviour& b);
   void endOfStep(bool inStep);
+  void deliver(std::size_t graph);  // the outboxes along the graph into its mailbox, then cleared
   void bindGraphs(bool endOfStep);
   void buildTopology(int graph, bool incremental = false);
-  std::string signature() const;  // what a checkpoint must match
+  void bindGraph(std::size_t graph);  // to its senders' population (and its receivers', between types)
+  std::string signature() const;      // what a checkpoint must match
   template <typename F>
   void inArena(F&& f) {
     arena_->execute(std::forward<F>(f));
@@ -137,6 +147,7 @@ class Simulation {
   std::vector<Mailbox> mailboxes_;
   std::vector<BoundBehaviour> initBehaviours_;
   std::vector<std::vector<BoundBehaviour>> layers_;
+  std::vector<std::vector<std::size_t>> sameStepAfter_;  // per layer: same-step graphs delivered after it
   std::unique_ptr<ScratchPool> scratch_;
   std::vector<std::optional<SpatialIndex>> spatial_;  // per type, cached
   std::vector<std::unique_ptr<KnnUpkeep>> knn_;       // per graph: kNN graphs rebuilt every step
@@ -144,6 +155,11 @@ class Simulation {
   std::vector<bool> populationChanged_;  // per type, since graphs were last bound
   std::uint64_t step_ = 0;
   bool initialised_ = false;
+  struct Slice {
+    int agentType = -1;
+    std::size_t first = 0, last = 0;
+  };
+  Slice slice_;  // stepSlice's agents (agentType -1: every agent)
 };
 
 }  // namespace framework

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "lighting/app/registry.h"
@@ -43,13 +44,21 @@ inline nlohmann::json readJson(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-// The `ala` program run as a user runs it: its exit status and its stdout and stderr.
+// A file's bytes (empty if it cannot be read).
+inline std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A shell command's exit status and its stdout and stderr.
 struct CommandResult {
   int status = -1;
   std::string output;
 };
-inline CommandResult runAla(const std::string& args) {
-  std::string cmd = std::string(ALA_BINARY_DIR) + "/ala " + args + " 2>&1";
+inline CommandResult runCommand(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -60,17 +69,27 @@ inline CommandResult runAla(const std::string& args) {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
 }
+// The `ala` program run as a user runs it.
+inline CommandResult runAla(const std::string& args) {
+  return runCommand(std::string(ALA_BINARY_DIR) + "/ala " + args);
+}
 
-inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,
-                                     int height, int spp, std::uint64_t seed = 1, int threads = 0) {
+inline lighting::RenderOptions renderOptions(int width, int height, int spp, std::uint64_t seed, int threads,
+                                             int maxDepth) {
   lighting::RenderOptions o;
   o.width = width;
   o.height = height;
   o.spp = spp;
   o.seed = seed;
   o.threads = threads;
-  o.maxDepth = scene.defaults.maxDepth;
-  return lighting::makeIntegrator(integrator, scene)->render(scene, o);
+  o.maxDepth = maxDepth;
+  return o;
+}
+
+inline lighting::RenderResult render(const lighting::Scene& scene, const std::string& integrator, int width,
+                                     int height, int spp, std::uint64_t seed = 1, int threads = 0) {
+  return lighting::makeIntegrator(integrator, scene)
+      ->render(scene, renderOptions(width, height, spp, seed, threads, scene.defaults.maxDepth));
 }
 
 inline double meanLuminance(const lighting::Image& img) {
