@@ -71,28 +71,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     shadow_ = std::make_unique<AlaShadowOracle>(scene, *swarm_, settings_.oracleSettings());
   else
     skipped_.emplace_back("shadow_oracle", "disabled by the settings");
-  auto tr = std::chrono::steady_clock::now();
-  irradiance_ =
-      std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings(), options.comm);
-  throwIfStopped(options.stop, "refining the irradiance sensors");
-  refineSeconds_ = secondsSince(tr);
-  summariseSwarm();
-  if (!settings_.keepSwarm) swarm_->release();  // the oracles hold what rendering reads
-  gather_.reset();
-  uncached_.reset();
-  cache_.reset();
-  cacheSeconds_ = 0;
-  lookups_.clear();
-  if (indirect_ && settings_.irradianceMode == "cache") {
-    auto tc = std::chrono::steady_clock::now();
-    gather_ = std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather);
-    uncached_ =
-        std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather.uncachedGather(options.spp));
-    cache_ = std::make_unique<IrradianceCache>(settings_.gather);
-    cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_, options.stop);
-    cacheSeconds_ = secondsSince(tc);
-  }
-
+  // The caustic map first: the irradiance sensors pass its light on (oracle.h).
   caustic_ = std::make_unique<PhotonMaps>();
   caustics_ = false;
   causticSeconds_ = 0;
@@ -116,6 +95,29 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     PhotonMapSettings ps;
     caustic_->build(std::move(traced), ps, scene, false);
     causticSeconds_ = secondsSince(t0);
+  }
+  throwIfStopped(options.stop, "tracing the caustic photons");
+  auto tr = std::chrono::steady_clock::now();
+  irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings(),
+                                                      options.comm, caustics_ ? caustic_.get() : nullptr);
+  throwIfStopped(options.stop, "refining the irradiance sensors");
+  irradiance_->useShadowOracle(shadow_ ? &shadow_->uncounted() : nullptr);
+  refineSeconds_ = secondsSince(tr);
+  summariseSwarm();
+  if (!settings_.keepSwarm) swarm_->release();  // the oracles hold what rendering reads
+  gather_.reset();
+  uncached_.reset();
+  cache_.reset();
+  cacheSeconds_ = 0;
+  lookups_.clear();
+  if (indirect_ && settings_.irradianceMode == "cache") {
+    auto tc = std::chrono::steady_clock::now();
+    gather_ = std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather);
+    uncached_ =
+        std::make_unique<FinalGather>(scene, *irradiance_, settings_.gather.uncachedGather(options.spp));
+    cache_ = std::make_unique<IrradianceCache>(settings_.gather);
+    cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth_, options.stop);
+    cacheSeconds_ = secondsSince(tc);
   }
 }
 

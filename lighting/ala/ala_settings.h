@@ -43,10 +43,15 @@ struct AlaSettings {
   // (their light exchange solved over the links of one gather each) or "passes" (refinement
   // passes and a geometric tail).
   std::string refinement = "solve";
+  // The direct light where a render-time gather ray lands (AlaOracleSettings::sampleSourceDirect):
+  // "sample" (one light sample, the shadow oracle deciding its shadow ray) or "sensors" (the
+  // sensors' direct values blended).
+  std::string sourceDirect = "sample";
   // The oracle's settings with `refinement` applied.
   AlaOracleSettings oracleSettings() const {
     AlaOracleSettings o = oracle;
     o.solveTransport = refinement != "passes";
+    o.sampleSourceDirect = sourceDirect != "sensors";
     return o;
   }
   // The final gather and the cache of the "cache" mode (keys as under render.pm). Without

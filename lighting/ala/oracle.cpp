@@ -113,10 +113,13 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
 
 Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   OracleAnswers& count = answers_.local();
-  auto unknown = [&] {
-    ++count.traced;
-    return Visibility::Unknown;
-  };
+  const Visibility v = decide(hit, light);
+  ++(v == Visibility::Visible ? count.visible : v == Visibility::Occluded ? count.occluded : count.traced);
+  return v;
+}
+
+Visibility AlaShadowOracle::decide(const SurfaceHit& hit, int light) const {
+  auto unknown = [] { return Visibility::Unknown; };
   if (voters_.empty()) return unknown();
   const Vec3 side = sideFacing(scene_.lights[static_cast<std::size_t>(light)], hit);
   if (isBlack(side)) return unknown();
@@ -151,14 +154,8 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
   for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
   if (evidence || votes < settings_.shadowMinAgents) return unknown();
   if (2 * yes >= votes) return unknown();  // the median answer is YES: trace
-  if (allLit) {
-    ++count.visible;
-    return Visibility::Visible;
-  }
-  if (allShadowed) {
-    ++count.occluded;
-    return Visibility::Occluded;
-  }
+  if (allLit) return Visibility::Visible;
+  if (allShadowed) return Visibility::Occluded;
   return unknown();
 }
 
@@ -177,7 +174,8 @@ std::size_t AlaShadowOracle::networkBytes() const {
 }
 
 AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm,
-                                         const AlaOracleSettings& settings, const framework::Comm* comm)
+                                         const AlaOracleSettings& settings, const framework::Comm* comm,
+                                         const PhotonMaps* caustics)
     : scene_(scene), settings_(settings) {
   const framework::Comm one;
   const framework::Comm& ranks = comm ? *comm : one;
@@ -197,6 +195,15 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
     }
   }
   index_.build(std::move(points));
+  if (caustics && !caustics->caustic().empty()) {
+    // One density estimate per sensor (no random numbers: thread-independent). Every rank holds
+    // the same caustic map (docs/distributed.md), so every rank computes them all.
+    caustic_.resize(direct_.size());
+    tbb::parallel_for(std::size_t{0}, caustic_.size(), [&](std::size_t s) {
+      caustic_[s] = caustics->causticIrradiance(position(s), normals_[s]);
+      direct_[s] += caustic_[s];
+    });
+  }
   // Table 1: the median for irradiance is "the mean distance between objects": the mean edge
   // length of the proximity network.
   const framework::MessageGraph& g = swarm.simulation().graph("proximity");
@@ -489,12 +496,21 @@ bool AlaIrradianceOracle::total(const Vec3& p, const Vec3& n, Rgb& out) const {
   return true;
 }
 
-// The total irradiance at `at`: the sensors' where they serve; elsewhere one light sample plus
-// a cosine ray onwards (final_gather.h's unservedIrradiance), so a region no sensor reaches (a
-// room lit only through a doorway) still passes its indirect light on.
+// The total irradiance at `at`. Where sensors serve: their indirect (and caustic) blend plus the
+// direct light of one light sample there (its shadow ray asked to the shadow oracle), or with
+// sampleSourceDirect off their total blend. Elsewhere one light sample plus a cosine ray onwards
+// (final_gather.h's unservedIrradiance), so a region no sensor reaches (a room lit only through a
+// doorway) still passes its indirect light on.
 Rgb AlaIrradianceOracle::totalOrContinue(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const {
-  return unservedIrradiance(scene_, at.p, at.n, sampler, rays,
-                            [&](const Vec3& p, const Vec3& n, Rgb& E) { return total(p, n, E); });
+  return unservedIrradiance(scene_, at.p, at.n, sampler, rays, [&](const Vec3& p, const Vec3& n, Rgb& E) {
+    if (!settings_.sampleSourceDirect) return total(p, n, E);
+    const Blend b = blend(p, n, settings_.sourceLookup, [&](std::uint32_t s) {
+      return caustic_.empty() ? indirect_[s] : indirect_[s] + caustic_[s];
+    });
+    if (b.used == 0) return false;
+    E = b.value + sampleDirectIrradiance(scene_, p, n, 1, sampler, rays, shadowOracle_);
+    return true;
+  });
 }
 
 Rgb AlaIrradianceOracle::irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const {

@@ -79,6 +79,13 @@ struct AlaOracleSettings {
   // Sensors looked at where a gather ray lands (the source of the final gather and of the
   // refinement): the closest ones on that surface, inverse-distance weighted.
   int sourceLookup = 4;
+  // true (AlaSettings::sourceDirect "sample", the default): where a render-time gather ray lands,
+  // the sensors give the indirect irradiance and the direct part is one light sample there, its
+  // shadow ray asked to the shadow oracle (useShadowOracle). false ("sensors"): the sensors'
+  // direct values are blended too. Blending direct light over sensors whose normals differ by up
+  // to acos(irradianceNormalCos) brightens the dark side of a shadow terminator (the floor under
+  // the bunny read the lit flank's direct light: 2-3 times the reference there; docs/ala.md).
+  bool sampleSourceDirect = true;
 };
 
 struct OracleAnswers {
@@ -102,6 +109,11 @@ class AlaShadowOracle : public ShadowOracle {
  public:
   AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
   Visibility visibility(const SurfaceHit& hit, int light) const override;
+  // The same answers, not counted: the light samples at gather rays' landing points
+  // (AlaOracleSettings::sampleSourceDirect) ask here, so that the counts stay the camera hits'
+  // shadow questions (the per-pixel AOV's; and the cache, built on every rank, is not counted
+  // once per rank).
+  const ShadowOracle& uncounted() const { return uncounted_; }
   OracleAnswers answers() const;
   void setAnswers(const OracleAnswers& total);  // replaces the counts (the sums over ranks)
   std::size_t bytes() const;                    // the voters
@@ -115,6 +127,15 @@ class AlaShadowOracle : public ShadowOracle {
     std::uint8_t state;  // 0: every penumbra sample unblocked, 2: every one blocked, 1: mixed or none
     bool reflected;      // cast by a reflection (casting.h): its penumbra sensors are its evidence
   };
+  struct Uncounted final : ShadowOracle {
+    explicit Uncounted(const AlaShadowOracle& o) : oracle(o) {}
+    Visibility visibility(const SurfaceHit& hit, int light) const override {
+      return oracle.decide(hit, light);
+    }
+    const AlaShadowOracle& oracle;
+  };
+  Visibility decide(const SurfaceHit& hit, int light) const;
+  Uncounted uncounted_{*this};
   const Scene& scene_;
   AlaOracleSettings settings_;
   std::shared_ptr<const framework::SpatialIndex> agents_;
@@ -139,8 +160,11 @@ class AlaIrradianceOracle : public GatherSource {
  public:
   // Over several ranks (`comm`), the sensors' probes and their gathers of the refinement are split
   // by sensor index range and joined (docs/distributed.md): every rank holds the same oracle.
+  // `caustics` (a caustic photon map, or null): its irradiance at each sensor is light arriving
+  // there after mirrors and glass (L S+ D), which the sensors' light samples cannot see; it joins
+  // the light the sensors pass on (the transport's source terms and the render-time blend).
   AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings,
-                      const framework::Comm* comm = nullptr);
+                      const framework::Comm* comm = nullptr, const PhotonMaps* caustics = nullptr);
   // Indirect irradiance at (p, n): interpolated from sensors or recomputed with `sampler`.
   Rgb indirect(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const;
   OracleAnswers answers() const;
@@ -164,6 +188,9 @@ class AlaIrradianceOracle : public GatherSource {
   Rgb irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const override;
   // The same without the fallback; false where no sensor serves.
   bool total(const Vec3& p, const Vec3& n, Rgb& out) const;
+  // The oracle that answers the shadow rays of the light samples at gather rays' landing points
+  // (sampleSourceDirect); null: every one is traced.
+  void useShadowOracle(const ShadowOracle* oracle) { shadowOracle_ = oracle; }
 
  private:
   struct Blend {
@@ -173,7 +200,8 @@ class AlaIrradianceOracle : public GatherSource {
   };
   template <typename Value>
   Blend blend(const Vec3& p, const Vec3& n, int k, Value&& value) const;
-  // total(), or where no sensor serves one light sample plus a cosine ray onwards (oracle.cpp).
+  // Where sensors serve, their indirect blend plus one light sample (sampleSourceDirect) or
+  // total(); where none serves, one light sample plus a cosine ray onwards (oracle.cpp).
   Rgb totalOrContinue(const SensorSite& at, Sampler& sampler, std::uint64_t* rays) const;
   // Does sensor `s` (at squared distance d2) serve the point p on the surface query q?
   bool serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const;
@@ -197,7 +225,10 @@ class AlaIrradianceOracle : public GatherSource {
 
   const Scene& scene_;
   AlaOracleSettings settings_;
+  const ShadowOracle* shadowOracle_ = nullptr;
   std::vector<Vec3> normals_;
+  // Each sensor's caustic irradiance (empty without a caustic map); also counted in direct_.
+  std::vector<Rgb> caustic_;
   std::vector<Rgb> direct_, indirect_;
   struct SensorPoint {
     Vec3 position;

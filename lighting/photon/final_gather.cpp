@@ -7,7 +7,7 @@
 namespace lighting {
 
 Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples,
-                           Sampler& sampler, std::uint64_t* rays) {
+                           Sampler& sampler, std::uint64_t* rays, const ShadowOracle* oracle) {
   Rgb E(0.0f);
   if (lightSamples <= 0) return E;
   SurfaceHit from;
@@ -22,8 +22,12 @@ Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int
     if (!scene.lights[static_cast<std::size_t>(light)].sampleLi(p, u, ls) || !(ls.pdf > 0)) continue;
     const float cosTheta = dot(ls.wi, n);
     if (cosTheta <= 0) continue;
-    if (rays) ++*rays;
-    if (scene.occluded(scene.spawnRayTo(from, ls.point))) continue;
+    const Visibility v = oracle ? oracle->visibility(from, light) : Visibility::Unknown;
+    if (v == Visibility::Occluded) continue;
+    if (v == Visibility::Unknown) {
+      if (rays) ++*rays;
+      if (scene.occluded(scene.spawnRayTo(from, ls.point))) continue;
+    }
     E += ls.radiance * (cosTheta / (pmf * ls.pdf));
   }
   return E / static_cast<float>(lightSamples);

@@ -16,6 +16,7 @@
 #include "lighting/core/sampler.h"
 #include "lighting/photon/gather_settings.h"
 #include "lighting/photon/photon_maps.h"
+#include "lighting/render/direct_light.h"
 #include "lighting/render/integrator.h"
 
 namespace lighting {
@@ -43,9 +44,10 @@ constexpr int kUnservedBounces = 4;
 constexpr int kGatherSpecularDepth = 6;
 
 // Direct irradiance at (p, n) by `lightSamples` light samples, each with a shadow ray (counted
-// in `rays`).
+// in `rays`) unless `oracle` answers for it.
 Rgb sampleDirectIrradiance(const Scene& scene, const Vec3& p, const Vec3& n, int lightSamples,
-                           Sampler& sampler, std::uint64_t* rays = nullptr);
+                           Sampler& sampler, std::uint64_t* rays = nullptr,
+                           const ShadowOracle* oracle = nullptr);
 // One cosine ray from (p, n), through mirrors and glass, to the next diffuse surface: p and n
 // move there and `f` takes the ray's weight x that surface's albedo (cosine and pi cancel).
 // False when the ray leaves the scene or meets an emitter.

@@ -77,6 +77,10 @@ void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, const S
 }
 
 Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const {
+  return albedo * causticIrradiance(p, n) * kInvPi;
+}
+
+Rgb PhotonMaps::causticIrradiance(const Vec3& p, const Vec3& n) const {
   if (caustic_.empty()) return Rgb(0.0f);
   std::vector<Neighbour>& nb = tlsNeighbours;
   const float maxR2 = causticRadius_ * causticRadius_;
@@ -105,8 +109,7 @@ Rgb PhotonMaps::causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo)
     if (!free.allows(n, ph.position - p, r)) continue;
     sum += ph.power * (1.0f - std::sqrt(q.distance2) / (k * r));
   }
-  Rgb E = sum / ((1.0f - 2.0f / (3.0f * k)) * kPi * r2);
-  return albedo * E * kInvPi;
+  return sum / ((1.0f - 2.0f / (3.0f * k)) * kPi * r2);
 }
 
 bool PhotonMaps::lookupIrradiance(const Vec3& p, const Vec3& n, Rgb& out) const {

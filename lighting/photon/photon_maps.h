@@ -25,6 +25,8 @@ class PhotonMaps {
   // Outgoing radiance of caustic photons at a diffuse point (albedo / pi times the
   // cone-filtered irradiance of the k nearest caustic photons on this side).
   Rgb causticRadiance(const Vec3& p, const Vec3& n, const Rgb& albedo) const;
+  // The cone-filtered irradiance itself (0 where no caustic photon on this side is near).
+  Rgb causticIrradiance(const Vec3& p, const Vec3& n) const;
   // Irradiance at a diffuse point from the nearest radiance photon that serves it (its surface,
   // its disc, its free polygon); false (out untouched) where none does.
   bool lookupIrradiance(const Vec3& p, const Vec3& n, Rgb& out) const;

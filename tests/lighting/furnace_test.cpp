@@ -45,4 +45,21 @@ TEST_P(Furnace, SphereLightInsideDiffuseSphere) {
 
 INSTANTIATE_TEST_SUITE_P(EveryIntegrator, Furnace, ::testing::Values("path", "pm", "ala"));
 
+// The same closed sphere with the light inside a glass ball: every path from the light reaches
+// the wall through glass, so no light sample from a diffuse point sees the light (L S+ D ... E
+// only). The path tracer finds the light through the glass by BSDF sampling and is the
+// reference; pm and ala must carry the light the caustic photons bring (ala: its irradiance
+// sensors read the caustic map, oracle.h; without it ALA's mean was 0.0475 against the path
+// tracer's 0.0941).
+TEST(Furnace, LightInsideGlassBallPmAndAlaAgainstThePathTracer) {
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-glass-shell.json"));
+  const double reference = testutil::meanChannel(testutil::render(*scene, "path", 24, 24, 256, 5).image, 0);
+  for (const char* integrator : {"pm", "ala"}) {
+    auto r = testutil::render(*scene, integrator, 24, 24, 4, 1);
+    const double mean = testutil::meanChannel(r.image, 0);
+    std::cout << "[ furnace glass ball ] " << integrator << ": mean " << mean << " (path " << reference << ")\n";
+    EXPECT_NEAR(mean, reference, 0.03 * reference) << integrator;
+  }
+}
+
 }  // namespace
