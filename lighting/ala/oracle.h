@@ -108,6 +108,8 @@ struct OracleAnswers {
 class AlaShadowOracle : public ShadowOracle {
  public:
   AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, const AlaOracleSettings& settings);
+  AlaShadowOracle(const AlaShadowOracle&) = delete;  // uncounted() refers to this object
+  AlaShadowOracle& operator=(const AlaShadowOracle&) = delete;
   Visibility visibility(const SurfaceHit& hit, int light) const override;
   // The same answers, not counted: the light samples at gather rays' landing points
   // (AlaOracleSettings::sampleSourceDirect) ask here, so that the counts stay the camera hits'

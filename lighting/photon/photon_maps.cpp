@@ -58,8 +58,17 @@ void PhotonMaps::build(TracedPhotons traced, const PhotonMapSettings& s, const S
           break;
         }
       }
+      // The estimate is read at a photon, and r is set by the k-th neighbour when k were found:
+      // counting the photon itself and the one on the boundary overestimates a uniform density
+      // by k / (k - 2) (+4% for k = 50; with m other photons of a Poisson process inside r, the
+      // disc holds m - 1 strictly inside on average, and r^2 pi lambda ~ Gamma(m)). Both are
+      // left out, so a uniform density is estimated without bias.
+      const bool boundary = static_cast<int>(nb.size()) == s.irradiancePhotons;
+      const std::size_t self = i * stride;
       Rgb sum(0.0f);
-      for (const Neighbour& n : nb) {
+      for (std::size_t j = 0; j < nb.size(); ++j) {
+        const Neighbour& n = nb[j];
+        if (n.index == self || (boundary && j + 1 == nb.size())) continue;
         const Photon& p = photons[n.index];
         if (onSameSurface(q, p.position, p.normal) && dot(p.wi, at.normal) > 0 &&
             free.allows(at.normal, p.position - at.position, r))

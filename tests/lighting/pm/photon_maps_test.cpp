@@ -144,3 +144,48 @@ TEST(PhotonTracer, MapsDoNotDependOnThreadCount) {
 }
 
 }  // namespace
+
+// Radiance photons (Christensen 1999) estimate the irradiance at a photon from its k nearest.
+// Counting the photon itself and the k-th (whose distance sets the radius) overestimated a
+// uniform density by k / (k - 2): +4.2% for the default k = 50, which showed as pm's +2.2% mean
+// on the two-rooms scene (docs/results.md). Uniform photons on the middle of a large floor, read
+// away from their square's edges: the mean estimate must be the density within 1.5%.
+TEST(PhotonMaps, RadiancePhotonsEstimateAUniformDensityWithoutBias) {
+  const std::string dir = testutil::tempDir("radiance-photon-bias").string();
+  auto scene = lighting::loadScene(testutil::writeFile(dir + "/floor.json", R"({
+    "camera": { "position": [0, 5, -1], "look_at": [0, 0, 0], "fov": 60 },
+    "film": { "width": 8, "height": 8 },
+    "materials": [ { "name": "white", "type": "diffuse", "albedo": [0.5, 0.5, 0.5] } ],
+    "lights": [ { "name": "lamp", "type": "point", "position": [0, 4, 0], "intensity": [1, 1, 1] } ],
+    "shapes": [ { "name": "floor", "type": "quad", "corner": [-5, 0, -5], "edge_u": [10, 0, 0],
+                  "edge_v": [0, 0, 10], "material": "white" } ] })"));
+  const float half = 3.0f, power = 1e-3f;
+  const int count = 40000;
+  lighting::TracedPhotons traced;
+  framework::CounterRng rng(7, 1, 2, 3);
+  lighting::Sampler sampler(rng);
+  for (int i = 0; i < count; ++i) {
+    lighting::Vec2 u = sampler.next2D();
+    lighting::Photon p;
+    p.position = {(2 * u.x - 1) * half, 0.0f, (2 * u.y - 1) * half};
+    p.wi = p.normal = {0, 1, 0};
+    p.power = lighting::Rgb(power);
+    p.light = 0;
+    traced.global.push_back(p);
+  }
+  lighting::PhotonMaps maps;
+  maps.build(std::move(traced), lighting::PhotonMapSettings{}, *scene, true);
+  const double density = count * power / (4.0 * half * half);
+  double sum = 0;
+  int used = 0;
+  for (const lighting::RadiancePhoton& rp : maps.radiance().records()) {
+    if (std::fabs(rp.position.x) > half - 2 * rp.reach || std::fabs(rp.position.z) > half - 2 * rp.reach)
+      continue;
+    sum += rp.irradiance.x;
+    ++used;
+  }
+  ASSERT_GT(used, 1000);
+  std::cout << "[ radiance photons ] mean estimate / density: " << sum / used / density << " over " << used
+            << " radiance photons\n";
+  EXPECT_NEAR(sum / used / density, 1.0, 0.015);
+}
