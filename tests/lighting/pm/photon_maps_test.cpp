@@ -35,17 +35,14 @@ bool skipped(const nlohmann::json& stats, const std::string& stage) {
   return false;
 }
 
-// FLANN's own count for a tree over the same positions, built here independently, plus the
-// reordered copy of the positions the single-index tree keeps.
+// The tree's size counted here independently (point_kd_tree.h): a node (20 bytes) per node of a
+// median-split tree with leaves of at most 8 points, and the leaf-ordered copy of the positions
+// (3 floats and an index per record). No two photons of these maps share a position.
+std::size_t treeNodes(std::size_t n) { return n <= 8 ? 1 : 1 + treeNodes(n / 2) + treeNodes(n - n / 2); }
 template <typename Record>
 std::size_t independentTreeBytes(const std::vector<Record>& records) {
   if (records.empty()) return 0;
-  std::vector<float> xyz;
-  for (const Record& r : records) xyz.insert(xyz.end(), {r.position.x, r.position.y, r.position.z});
-  flann::Matrix<float> m(xyz.data(), records.size(), 3);
-  flann::KDTreeSingleIndex<flann::L2_Simple<float>> index(m, flann::KDTreeSingleIndexParams(10, true));
-  index.buildIndex();
-  return static_cast<std::size_t>(index.usedMemory()) + records.size() * 3 * sizeof(float);
+  return treeNodes(records.size()) * 20 + records.size() * 16;
 }
 
 TEST(PhotonMaps, MemoryFiguresAreCountTimesRecordSizePlusTree) {
