@@ -10,7 +10,7 @@
 ala_layer(ala_framework_core core LINKS nlohmann_json::nlohmann_json)
 ala_layer(ala_framework_model model LINKS ala_framework_core)
 ala_layer(ala_framework_storage storage LINKS ala_framework_model)
-ala_layer(ala_framework_graph graph LINKS ala_framework_storage Boost::boost flann_headers TBB::tbb)
+ala_layer(ala_framework_graph graph LINKS ala_framework_storage Boost::boost TBB::tbb)
 ala_layer(ala_framework_sim sim LINKS ala_framework_graph TBB::tbb)
 ala_layer(ala_framework_expr expr LINKS ala_framework_sim TBB::tbb PRIVATE_LINKS PkgConfig::MUPARSER)
 ala_layer(ala_framework_io io LINKS ala_framework_expr)

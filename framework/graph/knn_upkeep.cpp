@@ -1,4 +1,5 @@
 #include "framework/graph/knn_upkeep.h"
+#include "framework/graph/kd_tree.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -11,17 +12,9 @@ namespace framework {
 
 namespace {
 
-// The squared distance as the kd-tree computes it (flann::L2_Simple<float>: the squares of the
+// The squared distance as the kd-tree computes it (kd_tree.h: the squares of the
 // component differences, added in float, in order), so that rows sort exactly as its results.
-float distance2(const Vec3& a, const Vec3& b) {
-  float r = 0, d = a.x - b.x;
-  r += d * d;
-  d = a.y - b.y;
-  r += d * d;
-  d = a.z - b.z;
-  r += d * d;
-  return r;
-}
+float distance2(const Vec3& a, const Vec3& b) { return KdTree::distance2(&a.x, &b.x); }
 
 struct Candidate {
   std::uint32_t index;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <flann/flann.hpp>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -61,8 +60,7 @@ void requireFinitePositions(std::span<const Vec3> points, std::span<const AgentI
 }
 
 struct SpatialIndex::Impl {
-  using Tree = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
-  std::unique_ptr<Tree> tree;
+  KdTree tree;
 };
 
 SpatialIndex::SpatialIndex() : impl_(std::make_unique<Impl>()) {}
@@ -76,61 +74,28 @@ void SpatialIndex::build(std::span<const Vec3> points, std::span<const AgentId> 
   requireFinitePositions(points, ids, what);
   points_.assign(points.begin(), points.end());
   ids_.assign(ids.begin(), ids.end());
-  impl_->tree.reset();
-  if (points_.empty()) return;
-  flann::Matrix<float> data(reinterpret_cast<float*>(points_.data()), points_.size(), 3);
-  // reorder=true: the tree keeps its own copy of the points in leaf order, so a leaf's points
-  // are contiguous in memory (a few times faster queries for 12 bytes per point).
-  impl_->tree = std::make_unique<Impl::Tree>(data, flann::KDTreeSingleIndexParams(10, true));
-  impl_->tree->buildIndex();
+  impl_->tree.build(points_.size(), [&](std::size_t i) -> const Vec3& { return points_[i]; });
 }
 
 std::size_t SpatialIndex::bytes() const {
-  std::size_t b = points_.size() * sizeof(Vec3) + ids_.size() * sizeof(AgentId);
-  if (impl_->tree)
-    b += static_cast<std::size_t>(impl_->tree->usedMemory()) + points_.size() * 3 * sizeof(float);
-  return b;
-}
-
-void SpatialIndex::order(std::vector<Neighbour>& result) const {
-  std::sort(result.begin(), result.end(), [&](const Neighbour& a, const Neighbour& b) {
-    return a.distance2 != b.distance2 ? a.distance2 < b.distance2 : ids_[a.index] < ids_[b.index];
-  });
+  return points_.size() * sizeof(Vec3) + ids_.size() * sizeof(AgentId) + impl_->tree.bytes();
 }
 
 std::vector<SpatialIndex::Neighbour> SpatialIndex::kNearest(const Vec3& q, std::size_t k) const {
   std::vector<Neighbour> out;
-  k = std::min(k, points_.size());
-  if (k == 0) return out;
-  flann::KNNSimpleResultSet<float> result(k);
   const float query[3] = {q.x, q.y, q.z};
-  impl_->tree->findNeighbors(result, query, flann::SearchParams(-1, 0.0f, true));
-  std::vector<std::size_t> indices(k);
-  std::vector<float> dists(k);
-  std::size_t n = std::min(result.size(), k);
-  result.copy(indices.data(), dists.data(), n, true);
-  out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) out.push_back({static_cast<std::uint32_t>(indices[i]), dists[i]});
-  order(out);
+  impl_->tree.knn(query, std::min(k, points_.size()), std::numeric_limits<float>::infinity(), out, byId());
   return out;
 }
 
 std::vector<SpatialIndex::Neighbour> SpatialIndex::withinRadius(const Vec3& q, float radius) const {
   std::vector<Neighbour> out;
   if (points_.empty() || !(radius >= 0)) return out;
-  // FLANN keeps points with distance strictly below its bound; the next float above r^2 makes
-  // the query inclusive.
-  float bound = std::nextafter(radius * radius, std::numeric_limits<float>::infinity());
-  flann::RadiusResultSet<float> result(bound);
+  // The tree keeps points with distance strictly below its bound; the next float above r^2
+  // makes the query inclusive.
+  const float bound = std::nextafter(radius * radius, std::numeric_limits<float>::infinity());
   const float query[3] = {q.x, q.y, q.z};
-  impl_->tree->findNeighbors(result, query, flann::SearchParams(-1, 0.0f, true));
-  std::size_t n = result.size();
-  std::vector<std::size_t> indices(n);
-  std::vector<float> dists(n);
-  result.copy(indices.data(), dists.data(), n, true);
-  out.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) out.push_back({static_cast<std::uint32_t>(indices[i]), dists[i]});
-  order(out);
+  impl_->tree.within(query, bound, out, byId());
   return out;
 }
 
@@ -146,33 +111,25 @@ std::vector<std::uint32_t> SpatialIndex::kNearestOfEach(std::size_t k, std::size
   // cache. Each result goes to its own row, so the order changes speed, not results.
   std::vector<std::uint32_t> queryOrder = mortonOrder(points_);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
-    flann::KNNSimpleResultSet<float> result(want);
-    std::vector<std::size_t> indices(want);
-    std::vector<float> dists(want);
-    std::vector<Neighbour> row;
-    const flann::SearchParams params(-1, 0.0f, true);
+    std::vector<Neighbour> found, row;
     for (std::size_t q = range.begin(); q != range.end(); ++q) {
       const std::size_t i = queryOrder[q];
-      result.clear();
-      impl_->tree->findNeighbors(result, &points_[i].x, params);
-      std::size_t got = std::min(result.size(), want);
-      result.copy(indices.data(), dists.data(), got, true);
+      impl_->tree.knn(&points_[i].x, want, std::numeric_limits<float>::infinity(), found, byId());
       row.clear();
       bool selfSeen = false;
-      for (std::size_t j = 0; j < got; ++j) {
-        if (indices[j] == i) {
+      for (const Neighbour& nb : found) {
+        if (nb.index == i) {
           selfSeen = true;
           continue;
         }
-        row.push_back({static_cast<std::uint32_t>(indices[j]), dists[j]});
+        row.push_back(nb);
       }
-      order(row);
       // Every point is finite (build refuses others), so the exact search finds `want` points;
       // a shorter row would be read past its end below.
       if (row.size() < rowLength + (selfSeen ? 0 : 1))
         throw std::logic_error("SpatialIndex::kNearestOfEach: the kd-tree returned too few neighbours");
-      // Without the point itself among the results (other points at distance 0), drop the
-      // farthest instead so that every row has the same length.
+      // Without the point itself among the results (other points at distance 0 with smaller
+      // ids), drop the farthest instead so that every row has the same length.
       if (!selfSeen) row.pop_back();
       for (std::size_t j = 0; j < rowLength; ++j) {
         table[i * rowLength + j] = row[j].index;

@@ -1,7 +1,7 @@
 #pragma once
-// Spatial queries over agent positions: k nearest and within radius, through an exact FLANN
-// kd-tree (KDTreeSingleIndex). Results are indices into the point set, ordered by distance and
-// then by agent id, so equal distances never make the order depend on the tree's layout.
+// Spatial queries over agent positions: k nearest and within radius, through an exact kd-tree
+// (kd_tree.h). Results are indices into the point set, ordered by distance and then by agent id,
+// so equal distances never make the membership or the order depend on the tree's layout.
 // Queries are const and thread-safe; build once, query from many threads.
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "framework/core/agent_id.h"
+#include "framework/graph/kd_tree.h"
 #include "framework/model/value_type.h"
 
 namespace framework {
@@ -23,10 +24,7 @@ void requireFinitePositions(std::span<const Vec3> points, std::span<const AgentI
 
 class SpatialIndex {
  public:
-  struct Neighbour {
-    std::uint32_t index;  // into the points given to build()
-    float distance2;      // squared Euclidean distance
-  };
+  using Neighbour = KdNeighbour;
 
   SpatialIndex();
   ~SpatialIndex();
@@ -38,8 +36,8 @@ class SpatialIndex {
   void build(std::span<const Vec3> points, std::span<const AgentId> ids,
              std::string_view what = "spatial index");
   std::size_t size() const { return points_.size(); }
-  // Memory held: the copied points and ids, FLANN's node pool and index permutation
-  // (usedMemory) and the leaf-ordered copy of the points the tree keeps.
+  // Memory held: the copied points and ids, the tree's nodes and the leaf-ordered copy of the
+  // points it keeps.
   std::size_t bytes() const;
   const std::vector<Vec3>& points() const { return points_; }
 
@@ -55,7 +53,10 @@ class SpatialIndex {
 
  private:
   struct Impl;
-  void order(std::vector<Neighbour>& result) const;
+  // Equal distances are ordered by agent id.
+  auto byId() const {
+    return [this](std::uint32_t i) { return ids_[i]; };
+  }
   std::vector<Vec3> points_;
   std::vector<AgentId> ids_;
   std::unique_ptr<Impl> impl_;

@@ -57,7 +57,8 @@ TEST(Furnace, LightInsideGlassBallPmAndAlaAgainstThePathTracer) {
   for (const char* integrator : {"pm", "ala"}) {
     auto r = testutil::render(*scene, integrator, 24, 24, 4, 1);
     const double mean = testutil::meanChannel(r.image, 0);
-    std::cout << "[ furnace glass ball ] " << integrator << ": mean " << mean << " (path " << reference << ")\n";
+    std::cout << "[ furnace glass ball ] " << integrator << ": mean " << mean << " (path " << reference
+              << ")\n";
     EXPECT_NEAR(mean, reference, 0.03 * reference) << integrator;
   }
 }
