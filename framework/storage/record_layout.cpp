@@ -40,6 +40,9 @@ void RecordLayout::failType(const std::string& name, ValueType declared, ValueTy
 }
 
 void RecordLayout::initialise(std::byte* record) const {
+  // A layout without fields (a message that carries nothing) has no bytes, and its record may be
+  // the null data() of an empty buffer: memset on a null pointer is undefined even for 0 bytes.
+  if (recordSize_ == 0) return;
   std::memset(record, 0, recordSize_);
   for (std::size_t i = 0; i < fields_.size(); ++i)
     std::visit([&](const auto& x) { storeField(record + offsets_[i], x); }, fields_[i].initial);

@@ -27,6 +27,20 @@ void checkAlaLimits(const framework::json::Document& doc) {
                "every lookup; the paper's network has k = 8)");
     }
 }
+
+// The swarm deploys its sensors by the step of its agents' gold miner: a model without one is
+// valid for the framework but would render with no sensor at all (issue 12).
+void requireDeployment(const framework::json::Document& doc, const framework::ModelDescription& model) {
+  for (const auto& b : model.behaviours())
+    if (b.function() == "ala.gold_miner" && b.agentType() == "Agent") return;
+  const framework::json::Node root = doc.root();
+  const auto behaviours = root.find("behaviours");
+  (behaviours ? *behaviours : root)
+      .fail(
+          "ALA needs a behaviour of agent type 'Agent' with \"function\": \"ala.gold_miner\" (the "
+          "sensors' deployment, 'deploy' in the built-in model); this model has none, so no sensor "
+          "would be deployed");
+}
 }  // namespace
 
 std::string alaModelName(const std::string& modelFile) {
@@ -45,6 +59,7 @@ framework::ModelDescription loadAlaModel(const std::string& modelFile) {
   // The framework's checks first (types, names, strictness), then ALA's limits on what they let by.
   framework::ModelDescription model = framework::loadModel(doc, registry);
   checkAlaLimits(doc);
+  requireDeployment(doc, model);
   return model;
 }
 

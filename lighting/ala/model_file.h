@@ -7,6 +7,8 @@
 //                         a population in the file would be allocated, and deployed at the origin
 //   graphs[].k            a kNN graph's k in [1, kMaxAlaKnnK]: the kNN search is exact, every
 //                         agent keeps k edges and the oracles read them at every lookup
+//   behaviours            one of agent type 'Agent' bound to "ala.gold_miner": the sensors'
+//                         deployment (without it the swarm would render with no sensor)
 // The gold miner's counts (max_sensors, light samples, gather rays) are bounded where the
 // behaviour reads them (gold_miner.cpp).
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "framework/core/strict_json.h"
+#include "lighting/ala/model_file.h"
 #include "lighting/ala/swarm.h"
 #include "lighting/ala/vec_bridge.h"
 #include "lighting/app/registry.h"
@@ -182,6 +183,25 @@ TEST(AlaGoldMiner, RetunedWithoutRecompilingOneSensorPerKind) {
   swarm.build(cornell(), o);
   const auto& sensors = swarm.agents().sensors();
   for (std::size_t i = 0; i < swarm.agents().size(); ++i) EXPECT_LE(sensors.count(i), 4u);
+}
+
+// A model without the gold miner is a valid framework model, but the swarm would deploy no
+// sensor (it rendered with 0 sensors): refused while it is read, naming the file and its path.
+TEST(AlaGoldMiner, AModelWithoutTheDeploymentIsRefusedNamingTheFile) {
+  auto dir = testutil::tempDir("ala-gold-miner-none");
+  const std::string none = testutil::sourcePath("tests/fuzz/corpus/model/no-behaviours.json");
+  const std::string smallest =
+      testutil::writeFile(dir / "smallest.json", R"({"model": "m", "agents": [{"name": "Agent"}]})");
+  for (const auto& [file, path] : {std::pair{none, ": behaviours: "}, std::pair{smallest, ": <root>: "}}) {
+    try {
+      (void)lighting::loadAlaModel(file);
+      ADD_FAILURE() << file << ": expected an error";
+    } catch (const framework::json::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file + path + "ALA needs a behaviour"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_GE(lighting::loadAlaModel("").behaviours().size(), 1u);  // the built-in model deploys
 }
 
 }  // namespace

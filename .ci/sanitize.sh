@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The sanitizer step of CI: the README's second command ends with it, after the Release suite
+# (docs/reliability.md, "Sanitizers"). A second build directory, build-asan, with clang:
+# AddressSanitizer + UndefinedBehaviorSanitizer (any report fatal) and libFuzzer's coverage,
+# -O1 -gline-tables-only (cheap to compile, enough for the reports' stacks). Under it: the
+# suite but the tests that take 10 s or more under the sanitizers (the end-to-end renders and
+# error curves, the multi-rank runs, the long simulations; the Release suite runs them) and the
+# checks that run none of our code (Format, Install); then each fuzz target for
+# ALA_FUZZ_SECONDS (default 10) from its seed corpus. Exits non-zero on any failure or report.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fuzz_seconds=${ALA_FUZZ_SECONDS:-10}
+flags="-O1 -gline-tables-only"
+phase() {  # the wall seconds so far and the CPU time (user, sys) of the commands run so far
+  echo "sanitize: $1 at ${SECONDS} s; CPU time of the commands so far (user sys): $(times | tail -1)"
+}
+# Measured in docs/reliability.md ("Sanitizers"): each of these took 10 s or more under ASan.
+slow='^(Format|Install)\.|^(Energy|Mpi|PathReference|CacheGradients|Furnace|Scale|PathFurnace|Aov|SimulateCli|ShowCli|RunModelCli|LuddCli|DiffCli|ExpressionExamples|KnnUpkeep|KnnNetwork|PointKdTree|AlaIntegrator|AlaOracle)\.|^(Leak|EveryIntegrator)/|^Scheduler\.(OneAndTwo|ChangingThreads)|^StrictJson\.MarkSubtreeReadIsLinear$|^CliReliability\.Interrupt|^ExpressionColumns\.(Flocking|EveryKind)'
+
+cmake -S . -B build-asan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" \
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$flags" -DALA_SANITIZE=ON -DALA_FUZZ=ON
+cmake --build build-asan -j2
+phase "build-asan built"
+export ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-asan --output-on-failure -j2 -E "$slow"
+phase "the suite passed under ASan and UBSan"
+for t in strict_json scene model obj; do
+  work=build-asan/fuzz-run/$t
+  rm -rf "$work" && mkdir -p "$work/corpus"
+  echo "sanitize: fuzz_$t for ${fuzz_seconds} s"
+  build-asan/tests/fuzz/fuzz_$t -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$work/" -print_final_stats=1 "$work/corpus" "tests/fuzz/corpus/$t"
+done
+phase "the fuzz targets ran clean"
