@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The sanitizer step of CI: the README's second command ends with it, after the Release suite
-# (docs/reliability.md, "Sanitizers"). A second build directory, build-asan, with clang:
+# The sanitizer step meant for CI, after the Release suite (docs/reliability.md, "Sanitizers").
+# Not yet called by .ci/run or the README's second command: it has not been run to completion
+# from a clean directory, and its time in CI is an estimate. A second build directory, build-asan, with clang:
 # AddressSanitizer + UndefinedBehaviorSanitizer (any report fatal) and libFuzzer's coverage,
 # -O1 -gline-tables-only (cheap to compile, enough for the reports' stacks). Under it: the
 # suite but the tests that take 10 s or more under the sanitizers (the end-to-end renders and
