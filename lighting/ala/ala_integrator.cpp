@@ -96,7 +96,6 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     caustic_->build(std::move(traced), ps, scene, false);
     causticSeconds_ = secondsSince(t0);
   }
-  throwIfStopped(options.stop, "tracing the caustic photons");
   auto tr = std::chrono::steady_clock::now();
   irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings(),
                                                       options.comm, caustics_ ? caustic_.get() : nullptr);

@@ -119,12 +119,11 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
 }
 
 Visibility AlaShadowOracle::decide(const SurfaceHit& hit, int light) const {
-  auto unknown = [] { return Visibility::Unknown; };
-  if (voters_.empty()) return unknown();
+  if (voters_.empty()) return Visibility::Unknown;
   const Vec3 side = sideFacing(scene_.lights[static_cast<std::size_t>(light)], hit);
-  if (isBlack(side)) return unknown();
+  if (isBlack(side)) return Visibility::Unknown;
   auto nearest = agents_->kNearest(toFramework(hit.p), 1);
-  if (nearest.empty()) return unknown();
+  if (nearest.empty()) return Visibility::Unknown;
   const std::uint32_t closest = nearest.front().index;
   const float r2 = radius_ * radius_;
   int votes = 0, yes = 0;
@@ -152,11 +151,11 @@ Visibility AlaShadowOracle::decide(const SurfaceHit& hit, int light) const {
   };
   consider(closest);
   for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
-  if (evidence || votes < settings_.shadowMinAgents) return unknown();
-  if (2 * yes >= votes) return unknown();  // the median answer is YES: trace
+  if (evidence || votes < settings_.shadowMinAgents) return Visibility::Unknown;
+  if (2 * yes >= votes) return Visibility::Unknown;  // the median answer is YES: trace
   if (allLit) return Visibility::Visible;
   if (allShadowed) return Visibility::Occluded;
-  return unknown();
+  return Visibility::Unknown;
 }
 
 OracleAnswers AlaShadowOracle::answers() const {
