@@ -31,7 +31,7 @@ endif()
 # outside project that the Install.* test builds against an installed tree).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS ${ALA_EXPORTED_TARGETS} flann_headers EXPORT alaTargets
+install(TARGETS ${ALA_EXPORTED_TARGETS} EXPORT alaTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ala ala-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libembree-dev libtbb-dev libflann-dev liblz4-dev libboost-graph-dev
+  libembree-dev libtbb-dev libboost-graph-dev
   libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev

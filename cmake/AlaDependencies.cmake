@@ -15,18 +15,7 @@ endif()
 if(NOT TARGET PkgConfig::MUPARSER)
   pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET GLOBAL muparser)
 endif()
-# FLANN is used header-only (its kd-trees); flann.pc requires hdf5, which we do not need.
-# Its serialisation headers include lz4.
-if(NOT TARGET PkgConfig::LZ4)
-  pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET GLOBAL liblz4)
-endif()
-find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
-# The build defines flann_headers (exported with the project's targets); the installed package
-# gets it from alaTargets.cmake.
 if(NOT ALA_FROM_INSTALLED_PACKAGE)
-  add_library(flann_headers INTERFACE)
-  target_include_directories(flann_headers SYSTEM INTERFACE ${FLANN_INCLUDE_DIR})
-  target_link_libraries(flann_headers INTERFACE PkgConfig::LZ4)
   find_package(CLI11 REQUIRED)  # the programs only
 endif()
 # MPI (Open MPI's C API) is optional: -DALA_MPI=ON by default when it is found; without it the

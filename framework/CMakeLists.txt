@@ -2,7 +2,7 @@
 #   core     ids, counter-based random numbers, strict JSON reading
 #   model    declarations: agents, variables, sensor kinds, graphs, behaviours, their order
 #   storage  structure-of-arrays populations and sensor stores
-#   graph    message graphs (Boost.Graph CSR), mailboxes, the FLANN spatial index
+#   graph    message graphs (Boost.Graph CSR), mailboxes, the spatial index (graph/kd_tree.h)
 #   sim      the scheduler, behaviour binding, agent contexts
 #   expr     expression behaviours: bodies written in the model file (muparser)
 #   io       model files, snapshots, reduction logs
