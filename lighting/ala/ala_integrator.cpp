@@ -64,8 +64,15 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   so.modelFile = settings_.modelFile;
   so.stop = options.stop;
   so.comm = options.comm;
+  if (settings_.unreadSensors == "skip") {
+    so.deployOnly = {"irradiance"};  // the irradiance oracle's
+    if (settings_.shadowOracle) so.deployOnly.push_back("penumbra");  // the shadow oracle's
+  }
   swarm_->build(scene, so);
   throwIfStopped(options.stop, "deploying the sensors");
+  for (const std::string& kind : swarm_->skippedKinds())
+    skipped_.emplace_back(kind + "_sensors",
+                          "ALA: no oracle reads them (unread_sensors: \"deploy\" deploys them)");
   shadow_.reset();
   if (settings_.shadowOracle)
     shadow_ = std::make_unique<AlaShadowOracle>(scene, *swarm_, settings_.oracleSettings());

@@ -32,6 +32,7 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("refine_rays", o.refineRays, 1, 65536);
   v.integer("source_lookup", o.sourceLookup, 1, 1024);
   v.text("source_direct", s.sourceDirect);
+  v.text("unread_sensors", s.unreadSensors);
   v.text("refinement", s.refinement);
   v.integer("transport_rays", o.transportRays, 1, 65536);
   v.integer("transport_steps", o.transportSteps, 1, 100000);
@@ -52,6 +53,8 @@ AlaSettings AlaSettings::fromJson(const framework::json::Node& object) {
     object.at("refinement").fail("expected \"solve\" or \"passes\", got \"" + s.refinement + "\"");
   if (s.sourceDirect != "sample" && s.sourceDirect != "sensors")
     object.at("source_direct").fail("expected \"sample\" or \"sensors\", got \"" + s.sourceDirect + "\"");
+  if (s.unreadSensors != "skip" && s.unreadSensors != "deploy")
+    object.at("unread_sensors").fail("expected \"skip\" or \"deploy\", got \"" + s.unreadSensors + "\"");
   try {
     s.gather.validate("ala settings");
   } catch (const std::invalid_argument& e) {

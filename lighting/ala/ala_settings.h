@@ -47,6 +47,11 @@ struct AlaSettings {
   // "sample" (one light sample, the shadow oracle deciding its shadow ray) or "sensors" (the
   // sensors' direct values blended).
   std::string sourceDirect = "sample";
+  // Sensor kinds that no oracle reads (the built-in model's geometry and proximity sensors,
+  // which only steer their own deployment): "skip" (not deployed when they come after every
+  // kind the oracles read, AlaSwarmOptions::deployOnly; the image is the same) or "deploy" (the
+  // model's whole deployment, as `ala simulate` runs it).
+  std::string unreadSensors = "skip";
   // The oracle's settings with `refinement` applied.
   AlaOracleSettings oracleSettings() const {
     AlaOracleSettings o = oracle;

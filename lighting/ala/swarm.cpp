@@ -1,5 +1,6 @@
 #include "lighting/ala/swarm.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -30,6 +31,37 @@ const framework::Simulation& AlaSwarm::simulation() const {
 
 void AlaSwarm::release() { sim_.reset(); }
 
+std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model, const std::vector<std::string>& read) {
+  std::vector<std::string> dropped;
+  if (read.empty()) return dropped;
+  const auto isRead = [&](const nlohmann::json& kind) {
+    return kind.is_string() && std::find(read.begin(), read.end(), kind.get<std::string>()) != read.end();
+  };
+  for (const auto& b : model.behaviours()) {
+    if (b.function() != "ala.gold_miner" || b.agentType() != "Agent") continue;
+    nlohmann::json parameters = b.parameters();
+    auto kinds = parameters.find("kinds");
+    // A malformed list is left to the gold miner's own checks, which name its JSON path.
+    if (kinds == parameters.end() || !kinds->is_array()) continue;
+    // At least one kind stays, so that a model that deploys only unread kinds still fails or
+    // deploys as the model says.
+    while (kinds->size() > 1 && !isRead(kinds->back())) {
+      if (kinds->back().is_string()) {
+        const std::string name = kinds->back().get<std::string>();
+        if (std::find(dropped.begin(), dropped.end(), name) == dropped.end()) dropped.insert(dropped.begin(), name);
+      }
+      // The per-kind bound of a dropped kind goes with it (the parameters are read strictly).
+      auto perKind = parameters.find("max_sensors_per_kind");
+      if (kinds->back().is_string() && perKind != parameters.end() && perKind->is_object())
+        perKind->erase(kinds->back().get<std::string>());
+      kinds->erase(kinds->size() - 1);
+    }
+    const framework::ParameterOrigin origin = b.parameterOrigin();
+    model.behaviour(b.name()).setParameters(std::move(parameters), origin);
+  }
+  return dropped;
+}
+
 void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
   begin(scene, o);
   phases_.runAll();
@@ -38,6 +70,7 @@ void AlaSwarm::build(const Scene& scene, const AlaSwarmOptions& o) {
 void AlaSwarm::begin(const Scene& scene, const AlaSwarmOptions& o) {
   modelName_ = alaModelName(o.modelFile);
   framework::ModelDescription model = loadAlaModel(o.modelFile);  // model_file.h: ALA's limits too
+  skippedKinds_ = trimUnreadKinds(model, o.deployOnly);
   sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
   phases_ = framework::PhaseSequence();
   // The options are copied: the phases run later.

@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "framework/sim/phase_sequence.h"
 #include "framework/sim/simulation.h"
@@ -33,7 +34,19 @@ struct AlaSwarmOptions {
   const std::atomic<bool>* stop = nullptr;  // polled by casting and before each phase (core/interrupt.h)
   // The ranks the casting and the deployment are split over (distributed_cast.h).
   const framework::Comm* comm = nullptr;
+  // The sensor kinds the caller reads (a renderer: the kinds its oracles read); empty: deploy
+  // every kind the model lists. A gold miner's kinds that no caller reads and that come after
+  // the last kind it reads are not deployed (trimUnreadKinds); leading ones stay, so the kinds
+  // that are deployed get the same sensors either way.
+  std::vector<std::string> deployOnly;
 };
+
+// Drops from every `ala.gold_miner` behaviour of agent type 'Agent' the trailing kinds of its
+// "kinds" parameter that are not in `read`, and returns the dropped kinds (in model order, each
+// once). Exact: a kind's sensors depend only on the kinds before it in the list (the shared
+// `max_sensors` bound counts them, the random stream is keyed by the kind's place), so the
+// kinds kept are deployed sensor for sensor as with the whole list. An empty `read` drops none.
+std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model, const std::vector<std::string>& read);
 
 // The model lighting/ala/ala_model.json as it was when the program was built (embedded, so an
 // installed or moved binary has it); it is installed as share/ala/ala_model.json to copy and
@@ -80,6 +93,8 @@ class AlaSwarm {
   double castSeconds() const { return phases_.seconds("cast"); }
   double networkSeconds() const { return phases_.seconds("network"); }
   double deploySeconds() const { return phases_.seconds("deploy"); }
+  // The sensor kinds not deployed because no caller reads them (AlaSwarmOptions::deployOnly).
+  const std::vector<std::string>& skippedKinds() const { return skippedKinds_; }
 
  private:
   void castPhase(const Scene& scene, const AlaSwarmOptions& options);
@@ -87,6 +102,7 @@ class AlaSwarm {
   std::shared_ptr<const framework::SpatialIndex> agentIndex_;
   std::unique_ptr<framework::Simulation> sim_;
   std::string modelName_;
+  std::vector<std::string> skippedKinds_;
   CastResult cast_;
   framework::PhaseSequence phases_;
 };

@@ -101,6 +101,32 @@ TEST(AlaIntegrator, ReportsItsStructuresAndSkipsThePhotonMaps) {
   EXPECT_GE(s["memory"]["ala_agents_bytes"].get<std::uint64_t>(), agents * 60);
 }
 
+// The geometry and proximity sensors steer only their own deployment, so the render skips
+// them: the image is byte-identical to the whole deployment's, and the stats say so.
+TEST(AlaIntegrator, SensorsNoOracleReadsAreSkippedWithTheSameImage) {
+  lighting::AlaSettings deploy = agents(5000);
+  deploy.unreadSensors = "deploy";
+  lighting::AlaIntegrator skip(agents(5000)), whole(deploy);
+  lighting::RenderResult a = skip.render(cornell(), options(32, 2, 2));
+  lighting::RenderResult b = whole.render(cornell(), options(32, 2, 2));
+  ASSERT_EQ(a.image.pixels.size(), b.image.pixels.size());
+  EXPECT_EQ(std::memcmp(a.image.pixels.data(), b.image.pixels.data(), a.image.pixels.size() * sizeof(lighting::Rgb)),
+            0);
+  const auto& perKind = a.stats["ala"]["sensors_per_kind"];
+  EXPECT_EQ(perKind["geometry"], 0);
+  EXPECT_EQ(perKind["proximity"], 0);
+  EXPECT_EQ(perKind["penumbra"], b.stats["ala"]["sensors_per_kind"]["penumbra"]);
+  EXPECT_EQ(perKind["irradiance"], b.stats["ala"]["sensors_per_kind"]["irradiance"]);
+  EXPECT_GT(b.stats["ala"]["sensors_per_kind"]["geometry"].get<std::uint64_t>(), 0u);
+  std::set<std::string> skipped, skippedWhole;
+  for (const auto& e : a.stats["skipped"]) skipped.insert(e["stage"].get<std::string>());
+  for (const auto& e : b.stats["skipped"]) skippedWhole.insert(e["stage"].get<std::string>());
+  EXPECT_TRUE(skipped.count("geometry_sensors"));
+  EXPECT_TRUE(skipped.count("proximity_sensors"));
+  EXPECT_FALSE(skippedWhole.count("geometry_sensors"));
+  EXPECT_EQ(a.stats["settings"]["unread_sensors"], "skip");
+}
+
 TEST(AlaIntegrator, SkipsTheCausticMapWithoutSpecularSurfaces) {
   auto dir = testutil::tempDir("ala-integrator-diffuse");
   auto scene = lighting::loadScene(testutil::writeFile(dir / "floor.json", R"({
