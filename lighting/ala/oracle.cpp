@@ -349,13 +349,26 @@ void AlaIrradianceOracle::solveTransport(std::uint64_t seed, const framework::Co
     }
   }
   transport_.rays = static_cast<std::uint64_t>(R) * N;
-  for (const auto& row : rows) transport_.links += row.size();
   for (std::uint64_t u : unservedCount) transport_.unserved += u;
-  std::vector<Rgb> next(N);
+  // The rows in one array (CSR), so that a step streams through them.
+  std::vector<std::size_t> offsets(N + 1, 0);
+  for (std::size_t s = 0; s < N; ++s) offsets[s + 1] = offsets[s] + rows[s].size();
+  transport_.links = offsets[N];
+  std::vector<Link> links;
+  links.reserve(offsets[N]);
+  for (auto& row : rows) {
+    links.insert(links.end(), row.begin(), row.end());
+    std::vector<Link>().swap(row);
+  }
+  // What each sensor passes on (direct + indirect), once per step: one read per link. The sums
+  // are the ones the step would form itself, so the values are the same to the bit.
+  std::vector<Rgb> next(N), outgoing(N);
   for (int step = 0; step < settings_.transportSteps; ++step) {
+    tbb::parallel_for(std::size_t{0}, N, [&](std::size_t s) { outgoing[s] = direct_[s] + indirect_[s]; });
     tbb::parallel_for(std::size_t{0}, N, [&](std::size_t s) {
       Rgb E = constant[s];
-      for (const Link& l : rows[s]) E += l.coefficient * (direct_[l.sensor] + indirect_[l.sensor]);
+      for (std::size_t l = offsets[s]; l < offsets[s + 1]; ++l)
+        E += links[l].coefficient * outgoing[links[l].sensor];
       next[s] = E;
     });
     double change = 0, total = 0;
