@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
-# The sanitizer step meant for CI, after the Release suite (docs/reliability.md, "Sanitizers").
-# Not yet called by .ci/run or the README's second command: it has not been run to completion
-# from a clean directory, and its time in CI is an estimate. A second build directory, build-asan, with clang:
-# AddressSanitizer + UndefinedBehaviorSanitizer (any report fatal) and libFuzzer's coverage,
-# -O1 -gline-tables-only (cheap to compile, enough for the reports' stacks). Under it: the
-# suite but the tests that take 10 s or more under the sanitizers (the end-to-end renders and
+# The sanitizer step of CI, run by the README's second command (and so by .ci/run) after the
+# Release suite (docs/reliability.md, "Sanitizers"). A second build directory, build-asan, with
+# clang: AddressSanitizer + UndefinedBehaviorSanitizer (any report fatal) and libFuzzer's
+# coverage, -O1 -gline-tables-only (cheap to compile, enough for the reports' stacks). Under it:
+# the suite but the tests that take 10 s or more under the sanitizers (the end-to-end renders and
 # error curves, the multi-rank runs, the long simulations; the Release suite runs them) and the
 # checks that run none of our code (Format, Install); then each fuzz target for
 # ALA_FUZZ_SECONDS (default 10) from its seed corpus. Exits non-zero on any failure or report.
+# Measured from a clean directory (docs/reliability.md): 1,822 s to build, 210 s of tests, 48 s
+# of fuzzing on a loaded 2-core machine; 3,107 CPU-seconds in all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fuzz_seconds=${ALA_FUZZ_SECONDS:-10}
 flags="-O1 -gline-tables-only"
-phase() {  # the wall seconds so far and the CPU time (user, sys) of the commands run so far
-  echo "sanitize: $1 at ${SECONDS} s; CPU time of the commands so far (user sys): $(times | tail -1)"
+phase() {  # the wall seconds so far, then the CPU time (user, sys) of the commands run so far
+  # (`times` itself, not in a command substitution: a subshell's children are not the script's)
+  echo "sanitize: $1 at ${SECONDS} s; CPU time so far (the shell's, then its commands' user sys):"
+  times
 }
 # Measured in docs/reliability.md ("Sanitizers"): each of these took 10 s or more under ASan.
 slow='^(Format|Install)\.|^(Energy|Mpi|PathReference|CacheGradients|Furnace|Scale|PathFurnace|Aov|SimulateCli|ShowCli|RunModelCli|LuddCli|DiffCli|ExpressionExamples|KnnUpkeep|KnnNetwork|PointKdTree|AlaIntegrator|AlaOracle)\.|^(Leak|EveryIntegrator)/|^Scheduler\.(OneAndTwo|ChangingThreads)|^StrictJson\.MarkSubtreeReadIsLinear$|^CliReliability\.Interrupt|^ExpressionColumns\.(Flocking|EveryKind)'

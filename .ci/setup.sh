@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox clang-format
+  clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
 )
 
