@@ -65,7 +65,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   so.stop = options.stop;
   so.comm = options.comm;
   if (settings_.unreadSensors == "skip") {
-    so.deployOnly = {"irradiance"};  // the irradiance oracle's
+    so.deployOnly = {"irradiance"};                                   // the irradiance oracle's
     if (settings_.shadowOracle) so.deployOnly.push_back("penumbra");  // the shadow oracle's
   }
   swarm_->build(scene, so);

@@ -46,7 +46,8 @@ struct AlaSwarmOptions {
 // once). Exact: a kind's sensors depend only on the kinds before it in the list (the shared
 // `max_sensors` bound counts them, the random stream is keyed by the kind's place), so the
 // kinds kept are deployed sensor for sensor as with the whole list. An empty `read` drops none.
-std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model, const std::vector<std::string>& read);
+std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model,
+                                         const std::vector<std::string>& read);
 
 // The model lighting/ala/ala_model.json as it was when the program was built (embedded, so an
 // installed or moved binary has it); it is installed as share/ala/ala_model.json to copy and

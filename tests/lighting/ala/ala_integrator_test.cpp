@@ -110,7 +110,8 @@ TEST(AlaIntegrator, SensorsNoOracleReadsAreSkippedWithTheSameImage) {
   lighting::RenderResult a = skip.render(cornell(), options(32, 2, 2));
   lighting::RenderResult b = whole.render(cornell(), options(32, 2, 2));
   ASSERT_EQ(a.image.pixels.size(), b.image.pixels.size());
-  EXPECT_EQ(std::memcmp(a.image.pixels.data(), b.image.pixels.data(), a.image.pixels.size() * sizeof(lighting::Rgb)),
+  EXPECT_EQ(std::memcmp(a.image.pixels.data(), b.image.pixels.data(),
+                        a.image.pixels.size() * sizeof(lighting::Rgb)),
             0);
   const auto& perKind = a.stats["ala"]["sensors_per_kind"];
   EXPECT_EQ(perKind["geometry"], 0);

@@ -133,7 +133,8 @@ TEST(AlaSwarm, OnlyTrailingUnreadKindsAreTrimmedFromTheGoldMiner) {
   const std::string file = testutil::writeFile(dir / "model.json", text);
 
   framework::ModelDescription m = lighting::loadAlaModel(file);
-  EXPECT_EQ(lighting::trimUnreadKinds(m, {"irradiance"}), (std::vector<std::string>{"proximity", "penumbra"}));
+  EXPECT_EQ(lighting::trimUnreadKinds(m, {"irradiance"}),
+            (std::vector<std::string>{"proximity", "penumbra"}));
   EXPECT_EQ(kindsOf(m), (std::vector<std::string>{"geometry", "irradiance"}));
 
   framework::ModelDescription all = lighting::loadAlaModel(file);
