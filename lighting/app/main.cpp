@@ -150,6 +150,8 @@ int runRender(const RenderArgs& a, const framework::Comm& world) {
   // unwritable place is found before the render, and the outputs land together or not at all.
   std::vector<std::string> targets = {a.output, png};
   if (!a.statsPath.empty()) targets.push_back(a.statsPath);
+  const std::size_t firstAov = targets.size();
+  for (const std::string& p : lighting::aovPngPaths(a.output, aovs)) targets.push_back(p);
   std::optional<lighting::StagedOutputs> staged;
   if (world.isRoot()) staged.emplace(targets);
   // The first SIGINT or SIGTERM stops the workers at a tile boundary; what they did is written
@@ -169,20 +171,26 @@ int runRender(const RenderArgs& a, const framework::Comm& world) {
   }
   if (!world.isRoot()) return stop.load() ? 128 + lighting::interruptSignal() : 0;
   r.stats["scene"] = a.scene;
-  lighting::writeImageTo(staged->temporary(0), r.image);
-  lighting::writePngSrgbTo(staged->temporary(1), r.image);
-  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged->temporary(2), r.stats.dump(2) + "\n");
-  staged->commit();
-  // The AOV layers (--aov): the EXR rewritten with them (atomically) and one PNG per layer,
-  // after the plain outputs are committed; the stats then list them.
+  // Every output into its staged temporary, then all committed together: the EXR (with the
+  // AOV layers, --aov), the PNG, the stats and one PNG per AOV layer.
   std::vector<std::string> aovPngs;
-  if (!r.aovs.empty()) {
-    aovPngs = lighting::writeImageWithAovs(a.output, r.image, r.aovs);
+  if (r.aovs.empty()) {
+    lighting::writeImageTo(staged->temporary(0), r.image);
+  } else {
+    const auto stagedFile = [&](const std::string& path) -> std::string {
+      if (path == a.output) return staged->temporary(0);
+      for (std::size_t i = firstAov; i < targets.size(); ++i)
+        if (targets[i] == path) return staged->temporary(i);
+      throw std::logic_error("the AOV output '" + path + "' was not staged");
+    };
+    aovPngs = lighting::writeImageWithAovs(a.output, r.image, r.aovs, stagedFile);
     nlohmann::json layers = nlohmann::json::array();
     for (const auto& l : r.aovs) layers.push_back(l.name);
     r.stats["aovs"] = {{"layers", layers}, {"png", aovPngs}};
-    if (!a.statsPath.empty()) lighting::writeTextFile(a.statsPath, r.stats.dump(2) + "\n");
   }
+  lighting::writePngSrgbTo(staged->temporary(1), r.image);
+  if (!a.statsPath.empty()) lighting::writeTextFileTo(staged->temporary(2), r.stats.dump(2) + "\n");
+  staged->commit();
   lighting::setInterruptFlag(nullptr);
   if (stop.load()) {
     if (r.partial)

@@ -94,7 +94,9 @@ std::vector<AovLayer> AovFilm::layers(int samples) const {
 }
 
 std::vector<std::string> writeImageWithAovs(const std::string& exrPath, const Image& image,
-                                            const std::vector<AovLayer>& layers) {
+                                            const std::vector<AovLayer>& layers,
+                                            const std::function<std::string(const std::string&)>& fileFor) {
+  const auto file = [&](const std::string& path) { return fileFor ? fileFor(path) : path; };
   const std::size_t n = image.pixels.size();
   std::vector<std::string> names = {"R", "G", "B"};
   for (const AovLayer& l : layers)
@@ -106,7 +108,7 @@ std::vector<std::string> writeImageWithAovs(const std::string& exrPath, const Im
     for (const AovLayer& l : layers)
       for (std::size_t c = 0; c < l.channels.size(); ++c) *d++ = l.at(p, c);
   }
-  writeExrChannels(exrPath, image.width, image.height, names, data);
+  writeExrChannels(file(exrPath), image.width, image.height, names, data);
 
   std::vector<std::string> written;
   const std::string stem = replaceExtension(exrPath, "");
@@ -116,23 +118,23 @@ std::vector<std::string> writeImageWithAovs(const std::string& exrPath, const Im
       Image albedo(image.width, image.height);
       for (std::size_t p = 0; p < n; ++p) albedo.pixels[p] = Rgb(l.at(p, 0), l.at(p, 1), l.at(p, 2));
       written.push_back(stem + ".albedo.png");
-      writePngSrgb(written.back(), albedo);
+      writePngSrgb(file(written.back()), albedo);
     } else if (l.name == "normal") {
       for (std::size_t p = 0; p < n; ++p)
         for (int c = 0; c < 3; ++c) rgb[p][c] = 0.5f * (l.at(p, c) + 1.0f);
       written.push_back(stem + ".normal.png");
-      writeColourPng(written.back(), image.width, image.height, rgb);
+      writeColourPng(file(written.back()), image.width, image.height, rgb);
     } else if (l.name == "depth") {
       std::vector<double> depth(l.values.begin(), l.values.end());
       const double far = depth.empty() ? 0.0 : *std::max_element(depth.begin(), depth.end());
       written.push_back(stem + ".depth.png");
-      writeFalseColourPng(written.back(), image.width, image.height, depth, 0.0, far);
+      writeFalseColourPng(file(written.back()), image.width, image.height, depth, 0.0, far);
     } else {
       for (std::size_t c = 0; c < l.channels.size(); ++c) {
         std::vector<double> share(n);
         for (std::size_t p = 0; p < n; ++p) share[p] = l.at(p, c);
         written.push_back(stem + "." + l.name + "." + l.channels[c] + ".png");
-        writeFalseColourPng(written.back(), image.width, image.height, share, 0.0, 1.0);
+        writeFalseColourPng(file(written.back()), image.width, image.height, share, 0.0, 1.0);
       }
     }
   }

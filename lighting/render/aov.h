@@ -17,6 +17,7 @@
 // ray per sample, not counted in the statistics); the oracle layers are the decisions the
 // estimators record in their RayCounts, which the driver keeps per sample when AOVs are on.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,9 +65,12 @@ class AovFilm {
 // beside it, one PNG per layer: <stem>.albedo.png (sRGB), <stem>.normal.png ((n + 1) / 2),
 // <stem>.depth.png (false colour, 0 to the farthest depth), <stem>.oracle.<channel>.png (false
 // colour, share 0 blue to 1 red); the false-colour ones carry their colour bar below
-// (film/false_colour.h). Returns the PNGs written.
-std::vector<std::string> writeImageWithAovs(const std::string& exrPath, const Image& image,
-                                            const std::vector<AovLayer>& layers);
+// (film/false_colour.h). Returns the PNGs' paths. `fileFor(path)` names the file each output
+// is written to (the EXR's path included): by default the path itself; `ala render` passes its
+// staged temporaries (film/staged_outputs.h), so that the layers land with the other outputs.
+std::vector<std::string> writeImageWithAovs(
+    const std::string& exrPath, const Image& image, const std::vector<AovLayer>& layers,
+    const std::function<std::string(const std::string&)>& fileFor = {});
 // The PNGs writeImageWithAovs will write for `selection`, known before the render (the output
 // check of `ala render`).
 std::vector<std::string> aovPngPaths(const std::string& exrPath, const AovSelection& selection);

@@ -112,20 +112,47 @@ TEST(CliReliability, OutputDirectoriesAreCreatedOnlyForAValidRun) {
 
 // Starts a long render of the Cornell box to `out` (and `stats`), waits until its
 // temporaries are staged (just before the pixels start), and returns its pid.
-pid_t startLongRender(const std::filesystem::path& dir, const std::string& out, const std::string& stats) {
+// `staged`: the files the run stages before its render (out/, its two outputs, the stats, and
+// the AOV PNGs of `extra`).
+pid_t startLongRender(const std::filesystem::path& dir, const std::string& out, const std::string& stats,
+                      const std::vector<std::string>& extra = {}, std::size_t staged = 4) {
   std::string ala = std::string(ALA_BINARY_DIR) + "/ala";
   std::vector<std::string> args = {ala,  "render", cornell(), "--integrator", "path", "--spp", "4096",
                                    "-q", "-o",     out,       "--stats",      stats};
+  args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   if (::posix_spawn(&pid, ala.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return 0;
   auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (filesIn(dir).size() < 4 && std::chrono::steady_clock::now() < deadline)
+  while (filesIn(dir).size() < staged && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(filesIn(dir).size(), 4u) << "the temporaries never appeared";  // out/, 2 in out/, 1 beside
+  EXPECT_EQ(filesIn(dir).size(), staged) << "the temporaries never appeared";  // out/, 2 in out/, 1 beside
   return pid;
+}
+
+// The AOV PNGs are staged with the other outputs before the render (an unwritable place would
+// be found before any work) and committed with them: an interrupted render with --aov leaves
+// the partial EXR with its layers, every PNG, the stats listing them, and no temporary.
+TEST(CliReliability, AovOutputsAreStagedAndCommittedWithTheOthers) {
+  auto dir = testutil::tempDir("interrupt-aov");
+  std::string out = (dir / "out" / "x.exr").string(), stats = (dir / "s.json").string();
+  pid_t pid = startLongRender(dir, out, stats, {"--aov", "albedo,depth"}, 6);
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"out", "out/x.albedo.png", "out/x.depth.png", "out/x.exr",
+                                                    "out/x.png", "s.json"}));
+  auto s = testutil::readJson(stats);
+  EXPECT_EQ(s["partial"], true);
+  EXPECT_EQ(s["aovs"]["png"], (nlohmann::json{(dir / "out" / "x.albedo.png").string(),
+                                              (dir / "out" / "x.depth.png").string()}));
+  EXPECT_EQ(lighting::readImage(out).width, 512);
 }
 
 TEST(CliReliability, InterruptKeepsThePartialImageAndNoTemporary) {
