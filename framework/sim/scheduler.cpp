@@ -18,6 +18,10 @@ void Simulation::initialise() {
   environment_->lock(true);
   try {
     for (const auto& b : initBehaviours_) runBehaviour(b);
+  } catch (const StepInterrupted&) {
+    environment_->lock(false);
+    interrupted_ = true;
+    throw;
   } catch (...) {
     environment_->lock(false);
     throw;
@@ -33,6 +37,9 @@ void Simulation::initialise() {
 }
 
 void Simulation::step() {
+  if (interrupted_)
+    throw std::logic_error(
+        "Simulation::step: an earlier step was interrupted half done; the simulation cannot go on");
   if (!initialised_) initialise();
   bindGraphs(false);         // agents added or custom edges edited since the last step
   environment_->lock(true);  // every agent of the step sees the same environment
@@ -41,6 +48,10 @@ void Simulation::step() {
       for (const auto& b : layers_[l]) runBehaviour(b);
       for (std::size_t g : sameStepAfter_[l]) deliver(g);  // read by the later layers
     }
+  } catch (const StepInterrupted&) {
+    environment_->lock(false);
+    interrupted_ = true;
+    throw;
   } catch (...) {
     environment_->lock(false);
     throw;
@@ -79,6 +90,9 @@ void Simulation::runBehaviour(const BoundBehaviour& b) {
                     last = sliced ? std::min(slice_.last, n) : n;
   inArena([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256), [&](const auto& range) {
+      if (config_.stop && config_.stop->load(std::memory_order_relaxed))
+        throw StepInterrupted("behaviour '" + b.description->name() + "' of agent type '" +
+                              pop.description().name() + "' stopped in step " + std::to_string(step_));
       ThreadScratch& scratch = scratch_->local.local();
       AgentContext ctx(*this, b, scratch);
       if (b.block) {

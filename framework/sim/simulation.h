@@ -12,11 +12,13 @@
 
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,16 @@ void requirePopulationFits(const AgentDescription& agents);
 struct SimulationConfig {
   std::uint64_t seed = 0;
   int threads = 0;  // 0: all hardware threads
+  // Polled before each block of agents a behaviour runs over (blocks of 256): once it is set,
+  // the step stops where it is and step() throws StepInterrupted. nullptr: never polled.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// A step stopped by SimulationConfig::stop. The step was left half done (some agents ran their
+// behaviours, none of its effects were applied), so the simulation refuses every later step.
+class StepInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct AgentLocation {
@@ -155,6 +167,7 @@ class Simulation {
   std::vector<bool> populationChanged_;  // per type, since graphs were last bound
   std::uint64_t step_ = 0;
   bool initialised_ = false;
+  bool interrupted_ = false;  // a step was stopped half done (StepInterrupted)
   struct Slice {
     int agentType = -1;
     std::size_t first = 0, last = 0;

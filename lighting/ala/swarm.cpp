@@ -31,7 +31,8 @@ const framework::Simulation& AlaSwarm::simulation() const {
 
 void AlaSwarm::release() { sim_.reset(); }
 
-std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model, const std::vector<std::string>& read) {
+std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model,
+                                         const std::vector<std::string>& read) {
   std::vector<std::string> dropped;
   if (read.empty()) return dropped;
   const auto isRead = [&](const nlohmann::json& kind) {
@@ -48,7 +49,8 @@ std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model, con
     while (kinds->size() > 1 && !isRead(kinds->back())) {
       if (kinds->back().is_string()) {
         const std::string name = kinds->back().get<std::string>();
-        if (std::find(dropped.begin(), dropped.end(), name) == dropped.end()) dropped.insert(dropped.begin(), name);
+        if (std::find(dropped.begin(), dropped.end(), name) == dropped.end())
+          dropped.insert(dropped.begin(), name);
       }
       // The per-kind bound of a dropped kind goes with it (the parameters are read strictly).
       auto perKind = parameters.find("max_sensors_per_kind");
@@ -71,7 +73,9 @@ void AlaSwarm::begin(const Scene& scene, const AlaSwarmOptions& o) {
   modelName_ = alaModelName(o.modelFile);
   framework::ModelDescription model = loadAlaModel(o.modelFile);  // model_file.h: ALA's limits too
   skippedKinds_ = trimUnreadKinds(model, o.deployOnly);
-  sim_ = std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads});
+  // The stop is polled inside the deployment's step too (every block of 256 agents).
+  sim_ =
+      std::make_unique<framework::Simulation>(model, framework::SimulationConfig{o.seed, o.threads, o.stop});
   phases_ = framework::PhaseSequence();
   // The options are copied: the phases run later.
   phases_.add(kAlaPhases[0], [this, &scene, o] { castPhase(scene, o); });
@@ -81,10 +85,14 @@ void AlaSwarm::begin(const Scene& scene, const AlaSwarmOptions& o) {
   });
   phases_.add(kAlaPhases[2], [this, o] {
     throwIfStopped(o.stop, "deploying the sensors");
-    if (o.comm)
-      stepAgentsOver(*o.comm, *sim_, "Agent");  // split over the ranks (distributed_cast.h)
-    else
-      sim_->step();
+    try {
+      if (o.comm)
+        stepAgentsOver(*o.comm, *sim_, "Agent");  // split over the ranks (distributed_cast.h)
+      else
+        sim_->step();
+    } catch (const framework::StepInterrupted&) {
+      throw Interrupted("deploying the sensors");
+    }
   });
 }
 

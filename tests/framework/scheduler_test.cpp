@@ -2,6 +2,8 @@
 // order, births and deaths applied at the step's end, and access checks.
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "framework/io/snapshot.h"
 #include "framework/sim/simulation.h"
 #include "tests/framework/test_models.h"
@@ -98,6 +100,46 @@ TEST(Scheduler, LayersRunInOrderAndEffectsLandAtTheStepEnd) {
   EXPECT_EQ(pop.column<double>("x")[0], 7.0);
   EXPECT_EQ(pop.column<double>("x")[2], -199.0);
   EXPECT_EQ(pop.size(), 4u);
+}
+
+// A stop set while a behaviour runs ends the step at the next block of agents: step() throws
+// StepInterrupted naming the behaviour, the agents of the later blocks never ran, the step's
+// end (births, deaths, messages, the step count) never came, and the simulation refuses to go on.
+TEST(Scheduler, AStopInsideAStepEndsItAtTheNextBlockOfAgents) {
+  std::atomic<bool> stop{false};
+  std::atomic<int> ran{0};
+  BehaviourRegistry r;
+  r.add("count", [&](BehaviourSetup& s) {
+    auto x = s.write<double>("x");
+    return AgentFunction([&, x](AgentContext& a) {
+      a.set(x, a.get(x) + 1);
+      if (++ran == 300) stop = true;
+    });
+  });
+  ModelDescription m("m", r);
+  m.newAgent("A").newVariable<double>("x", 0.0).setInitialCount(10000);
+  m.agent("A").newBehaviour("count", "count").writes("x");
+  Simulation sim(m, {.seed = 0, .threads = 1, .stop = &stop});
+  try {
+    sim.step();
+    FAIL() << "the step ran to its end";
+  } catch (const StepInterrupted& e) {
+    EXPECT_NE(std::string(e.what()).find("behaviour 'count' of agent type 'A'"), std::string::npos)
+        << e.what();
+  }
+  // The block that set it ran to its end (TBB's blocks hold up to 256 agents, or more when
+  // one thread takes a larger share); the later ones did not begin.
+  EXPECT_GE(ran.load(), 300);
+  EXPECT_LT(ran.load(), 10000);
+  EXPECT_EQ(sim.stepCount(), 0u);
+  EXPECT_THROW(sim.step(), std::logic_error);
+  // Without the flag set, the same model steps every agent.
+  std::atomic<bool> never{false};
+  ran = 0;
+  Simulation whole(m, {.seed = 0, .threads = 2, .stop = &never});
+  whole.step();
+  EXPECT_EQ(ran.load(), 10000);
+  EXPECT_EQ(whole.stepCount(), 1u);
 }
 
 TEST(Scheduler, AgentsAddedBetweenStepsJoinGraphsAndSteps) {
