@@ -42,8 +42,9 @@ void requirePopulationFits(const AgentDescription& agents);
 struct SimulationConfig {
   std::uint64_t seed = 0;
   int threads = 0;  // 0: all hardware threads
-  // Polled before each block of agents a behaviour runs over (blocks of 256): once it is set,
-  // the step stops where it is and step() throws StepInterrupted. nullptr: never polled.
+  // Polled before each block of agents a behaviour runs over (blocks of 256; the init
+  // behaviours' too): once it is set, the step stops where it is and step() (or initialise())
+  // throws StepInterrupted. nullptr: never polled.
   const std::atomic<bool>* stop = nullptr;
 };
 
