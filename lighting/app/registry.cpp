@@ -84,7 +84,7 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const nlohma
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene,
-                                           const nlohmann::json& overrides) {
+                                           const nlohmann::json& overrides, const nlohmann::json& extra) {
   const Entry& entry = find(name);
   nlohmann::json settings = nlohmann::json::object();
   auto it = scene.defaults.integratorSettings.find(name);
@@ -108,6 +108,8 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene&
                                     }() + ")"));
       settings[key] = value;
     }
+  if (extra.is_object())
+    for (const auto& [key, value] : extra.items()) settings[key] = value;
   return create(entry, settings, scene.sourceFile, "render." + name);
 }
 

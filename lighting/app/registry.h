@@ -24,9 +24,11 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name,
 //   from a scene: its "render.<name>" object, the scene-wide counts (render.photons and
 //   render.agents, for the integrators that take them) where that object has none, then
 //   `overrides` (the command line's --photons, --agents), which must name count settings the
-//   integrator takes (else std::invalid_argument).
+//   integrator takes (else std::invalid_argument), then `extra`: settings a program sets for its
+//   own use (not the user's), any the integrator reads, e.g. ala-bench's {"keep_swarm": true}.
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, const Scene& scene,
-                                           const nlohmann::json& overrides = nlohmann::json::object());
+                                           const nlohmann::json& overrides = nlohmann::json::object(),
+                                           const nlohmann::json& extra = nlohmann::json::object());
 // Where each setting of `integrator` (created as above, from `scene` and `overrides`) was
 // given, for Integrator::preflight's messages: "--photons 2000000000" (an override),
 // "scene.json: render.ala.photons = 2000000000", "scene.json: render.photons = ...", or "the
