@@ -35,27 +35,25 @@ std::vector<std::string> trimUnreadKinds(framework::ModelDescription& model,
                                          const std::vector<std::string>& read) {
   std::vector<std::string> dropped;
   if (read.empty()) return dropped;
-  const auto isRead = [&](const nlohmann::json& kind) {
-    return kind.is_string() && std::find(read.begin(), read.end(), kind.get<std::string>()) != read.end();
+  const auto isRead = [&](const std::string& kind) {
+    return std::find(read.begin(), read.end(), kind) != read.end();
   };
   for (const auto& b : model.behaviours()) {
     if (b.function() != "ala.gold_miner" || b.agentType() != "Agent") continue;
     nlohmann::json parameters = b.parameters();
     auto kinds = parameters.find("kinds");
-    // A malformed list is left to the gold miner's own checks, which name its JSON path.
+    // A malformed list, or a kind that is not a name, is left to the gold miner's own checks,
+    // which name its JSON path: the trim stops there.
     if (kinds == parameters.end() || !kinds->is_array()) continue;
     // At least one kind stays, so that a model that deploys only unread kinds still fails or
     // deploys as the model says.
-    while (kinds->size() > 1 && !isRead(kinds->back())) {
-      if (kinds->back().is_string()) {
-        const std::string name = kinds->back().get<std::string>();
-        if (std::find(dropped.begin(), dropped.end(), name) == dropped.end())
-          dropped.insert(dropped.begin(), name);
-      }
+    while (kinds->size() > 1 && kinds->back().is_string() && !isRead(kinds->back().get<std::string>())) {
+      const std::string name = kinds->back().get<std::string>();
+      if (std::find(dropped.begin(), dropped.end(), name) == dropped.end())
+        dropped.insert(dropped.begin(), name);
       // The per-kind bound of a dropped kind goes with it (the parameters are read strictly).
       auto perKind = parameters.find("max_sensors_per_kind");
-      if (kinds->back().is_string() && perKind != parameters.end() && perKind->is_object())
-        perKind->erase(kinds->back().get<std::string>());
+      if (perKind != parameters.end() && perKind->is_object()) perKind->erase(name);
       kinds->erase(kinds->size() - 1);
     }
     const framework::ParameterOrigin origin = b.parameterOrigin();

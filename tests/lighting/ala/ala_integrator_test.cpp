@@ -35,6 +35,14 @@ lighting::AlaSettings agents(std::int64_t n, lighting::AlaSettings s = {}) {
   return s;
 }
 
+// The same image to the byte (same size, same bits in every channel of every pixel).
+void expectSameBytes(const lighting::Image& a, const lighting::Image& b) {
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.bytes()), 0);
+}
+
 // Measured 0.0251 at 128x128, 4 spp, 50,000 agents (docs/ala.md).
 TEST(AlaIntegrator, CornellRelMseAgainstThePathTracedReference) {
   lighting::AlaIntegrator ala(agents(50000));
@@ -70,10 +78,7 @@ TEST(AlaIntegrator, OneAndTwoThreadsGiveByteIdenticalImages) {
   lighting::AlaIntegrator a(agents(8000)), b(agents(8000));
   lighting::RenderResult one = a.render(cornell(), options(64, 2, 1));
   lighting::RenderResult two = b.render(cornell(), options(64, 2, 2));
-  ASSERT_EQ(one.image.pixels.size(), two.image.pixels.size());
-  EXPECT_EQ(std::memcmp(one.image.pixels.data(), two.image.pixels.data(),
-                        one.image.pixels.size() * sizeof(lighting::Rgb)),
-            0);
+  expectSameBytes(one.image, two.image);
   EXPECT_EQ(one.stats["ala"], two.stats["ala"]);
 }
 
@@ -109,10 +114,7 @@ TEST(AlaIntegrator, SensorsNoOracleReadsAreSkippedWithTheSameImage) {
   lighting::AlaIntegrator skip(agents(5000)), whole(deploy);
   lighting::RenderResult a = skip.render(cornell(), options(32, 2, 2));
   lighting::RenderResult b = whole.render(cornell(), options(32, 2, 2));
-  ASSERT_EQ(a.image.pixels.size(), b.image.pixels.size());
-  EXPECT_EQ(std::memcmp(a.image.pixels.data(), b.image.pixels.data(),
-                        a.image.pixels.size() * sizeof(lighting::Rgb)),
-            0);
+  expectSameBytes(a.image, b.image);
   const auto& perKind = a.stats["ala"]["sensors_per_kind"];
   EXPECT_EQ(perKind["geometry"], 0);
   EXPECT_EQ(perKind["proximity"], 0);
