@@ -6,7 +6,9 @@
 # the suite but the tests that take 10 s or more under the sanitizers (the end-to-end renders and
 # error curves, the multi-rank runs, the long simulations; the Release suite runs them) and the
 # checks that run none of our code (Format, Install); then each fuzz target for
-# ALA_FUZZ_SECONDS (default 10) from its seed corpus. Exits non-zero on any failure or report.
+# ALA_FUZZ_SECONDS (default 10) from its seed corpus; then .ci/tsan.sh, the ThreadSanitizer
+# build of the parallel tests (a third build directory, build-tsan, against a TBB built with
+# ThreadSanitizer). Exits non-zero on any failure or report.
 # Measured from a clean directory (docs/reliability.md): 1,822 s to build, 210 s of tests, 48 s
 # of fuzzing on a loaded 2-core machine; 3,107 CPU-seconds in all.
 set -euo pipefail
@@ -38,3 +40,4 @@ for t in strict_json scene model obj; do
     -artifact_prefix="$work/" -print_final_stats=1 "$work/corpus" "tests/fuzz/corpus/$t"
 done
 phase "the fuzz targets ran clean"
+bash .ci/tsan.sh

@@ -10,7 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox clang-format
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev curl xz-utils
   libopenmpi-dev openmpi-bin
 )
 

@@ -27,12 +27,23 @@ if(ALA_WERROR)
 endif()
 
 # -DALA_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer on every target of the
-# build (not of an installed tree), any report fatal; docs/reliability.md. Not part of CI.
+# build (not of an installed tree), any report fatal; docs/reliability.md. CI: .ci/sanitize.sh.
 option(ALA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ALA_SANITIZE)
   set(ALA_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(ala_build_options INTERFACE $<BUILD_INTERFACE:${ALA_SANITIZE_FLAGS}>)
   target_link_options(ala_build_options INTERFACE $<BUILD_INTERFACE:${ALA_SANITIZE_FLAGS}>)
+endif()
+# -DALA_TSAN=ON (clang): ThreadSanitizer on every target of the build. It sees TBB's own
+# synchronisation only when TBB itself is built with it: .ci/tsan.sh builds Debian's oneTBB
+# source with -DTBB_SANITIZE=thread and points TBB_DIR at it (docs/reliability.md).
+option(ALA_TSAN "Build with ThreadSanitizer (needs a TBB built with it: .ci/tsan.sh)" OFF)
+if(ALA_TSAN)
+  if(ALA_SANITIZE)
+    message(FATAL_ERROR "ALA_TSAN and ALA_SANITIZE cannot be combined: use two build directories")
+  endif()
+  target_compile_options(ala_build_options INTERFACE $<BUILD_INTERFACE:-fsanitize=thread>)
+  target_link_options(ala_build_options INTERFACE $<BUILD_INTERFACE:-fsanitize=thread>)
 endif()
 # -DALA_FUZZ=ON (clang): the libFuzzer targets of tests/fuzz/ (their replay drivers are always built).
 option(ALA_FUZZ "Build the libFuzzer targets (clang only)" OFF)

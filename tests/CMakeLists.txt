@@ -58,6 +58,11 @@ endif()
 # Fuzz targets and the replay of their seed corpus (docs/reliability.md).
 add_subdirectory(fuzz)
 
+# The ThreadSanitizer build's canary (docs/reliability.md, "Sanitizers").
+if(ALA_TSAN)
+  add_subdirectory(sanitizers)
+endif()
+
 # Formatting: every C++ file of the tree as the project's .clang-format wants it.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
 if(CLANG_FORMAT)
