@@ -2,6 +2,8 @@
 // integrator with what the benchmark reads afterwards.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "lighting/ala/ala_integrator.h"
 #include "lighting/app/registry.h"
 #include "tests/bench/run.h"
@@ -38,12 +40,7 @@ TEST(BenchRun, AKeptAlaIntegratorKeepsItsSwarm) {
   // Keeping the swarm changes what is kept, not the image.
   ASSERT_EQ(plain.image.width, kept.image.width);
   ASSERT_EQ(plain.image.height, kept.image.height);
-  ASSERT_EQ(plain.image.pixels.size(), kept.image.pixels.size());
-  for (std::size_t i = 0; i < plain.image.pixels.size(); ++i) {
-    EXPECT_EQ(plain.image.pixels[i].x, kept.image.pixels[i].x) << i;
-    EXPECT_EQ(plain.image.pixels[i].y, kept.image.pixels[i].y) << i;
-    EXPECT_EQ(plain.image.pixels[i].z, kept.image.pixels[i].z) << i;
-  }
+  EXPECT_EQ(0, std::memcmp(plain.image.pixels.data(), kept.image.pixels.data(), plain.image.bytes()));
 }
 
 }  // namespace
