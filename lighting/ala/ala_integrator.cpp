@@ -204,6 +204,7 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
   for (const auto& [stage, reason] : skipped_) addSkipped(stats, stage, reason);
   stats["ala"] = swarmFigures_;
   stats["ala"]["irradiance_median_distance"] = irradiance_->medianDistance();
+  stats["ala"]["guide_agents"] = irradiance_->guideAgents();
   stats["ala"]["caustic_photons_emitted"] = causticEmitted_;
   stats["ala"]["swarm_kept"] = !swarm_->released();
   OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{};

@@ -38,6 +38,8 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("transport_steps", o.transportSteps, 1, 100000);
   v.number("transport_tolerance", o.transportTolerance, 0.0, 1.0);
   v.text("irradiance", s.irradianceMode);
+  v.integer("guide_agents", o.guideAgents, 0, 10000);
+  v.number("guide_radius", o.guideRadius, 1e-6, 1.0);
   visitGatherCacheFields(s.gather, v);
 }
 

@@ -59,16 +59,10 @@ struct AlaSettings {
     o.sampleSourceDirect = sourceDirect != "sensors";
     return o;
   }
-  // The final gather and the cache of the "cache" mode (keys as under render.pm). Without
-  // photon-flux importance the extra rays would only favour the first strata, so ALA's
-  // default spends its 192 rays on 8 x 24 strata instead.
-  GatherCacheSettings gather = [] {
-    GatherCacheSettings g;
-    g.gatherTheta = 8;
-    g.gatherPhi = 24;
-    g.gatherExtra = 0;
-    return g;
-  }();
+  // The final gather and the cache of the "cache" mode (keys and defaults as under render.pm:
+  // 6 x 18 strata and 84 extra rays, which the reflected agents' flux steers, as pm's global
+  // photons steer its own; AlaOracleSettings::guideAgents, docs/ala.md).
+  GatherCacheSettings gather;
 
   static AlaSettings fromJson(const framework::json::Node& object);
   nlohmann::json toJson() const;

@@ -25,13 +25,14 @@ struct Part {
 // albedo, a cosine direction on the arriving side, stored at the next diffuse surface it lands
 // on, for up to maxBounces reflections.
 void reflect(const Scene& scene, const CastOptions& o, std::int64_t index, int light, SurfaceHit hit, Vec3 n,
-             float travelled, Sampler& sampler, Part& out) {
+             float travelled, Rgb power, Sampler& sampler, Part& out) {
   const std::int64_t casts = o.agents;
   for (int bounce = 1; bounce <= o.maxBounces; ++bounce) {
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
     const float survive = std::min(1.0f, maxComponent(m.albedo));
     const Vec2 u = sampler.next2D();
     if (!(sampler.next1D() < survive)) return;
+    power = power * m.albedo / survive;
     const Vec3 dir = normalize(Frame(n).toWorld(sampleCosineHemisphere(u)));
     // Through mirrors and glass as a photon would go; an emitter or the outside ends it.
     SpecularWalk walk;
@@ -41,7 +42,8 @@ void reflect(const Scene& scene, const CastOptions& o, std::int64_t index, int l
     travelled += walk.distance;
     n = walk.n;
     const SurfaceHit next = walk.hit;
-    out.agents.push_back({next.p, n, light, index + bounce * casts, 0, travelled, bounce});
+    power = power * walk.weight;
+    out.agents.push_back({next.p, n, light, index + bounce * casts, 0, travelled, bounce, walk.wo, power});
     hit = next;
   }
 }
@@ -56,6 +58,7 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
   LightEmission e = leaveLight(scene, light, uPos, uDir);
   Ray ray = e.ray;
   const Vec3 direction = ray.direction;
+  const Rgb power = e.flux / (pmf * static_cast<float>(o.agents));
   float travelled = 0;
   int crossings = 0;
   // The first surface's agent, reflected once the straight clones are stored, so that the
@@ -72,7 +75,10 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
     if (m.isDiffuse()) {
       Vec3 n = dot(hit.ns, direction) < 0 ? hit.ns : -hit.ns;
-      out.agents.push_back({hit.p, n, light, index, crossings, travelled, 0});
+      if (crossings == 0)
+        out.agents.push_back({hit.p, n, light, index, 0, travelled, 0, -direction, power});
+      else
+        out.agents.push_back({hit.p, n, light, index, crossings, travelled, 0});
       if (crossings == 0) {
         reflectFirst = true;
         first = hit;
@@ -86,7 +92,7 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
     travelled += scene.offsetFor(hit.p);
   }
   if (reflectFirst && o.maxBounces > 0)
-    reflect(scene, o, index, light, first, firstNormal, firstDistance, sampler, out);
+    reflect(scene, o, index, light, first, firstNormal, firstDistance, power, sampler, out);
 }
 }  // namespace
 

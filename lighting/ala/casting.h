@@ -38,6 +38,11 @@ struct CastAgent {
   std::int32_t crossings = 0;  // surfaces crossed between the light and this agent
   float lightDistance = 0;     // length of the ray from the light to here
   std::int32_t bounces = 0;    // reflections between the light and this agent (0: cast directly)
+  // The light the agent carries, as a photon would: the unit direction back along the ray that
+  // brought it (towards the light or the surface it was reflected from), and its flux (W,
+  // already divided by the casts). A clone carries none (0): it is not light, only a crossing.
+  Vec3 wi{0.0f};
+  Rgb power{0.0f};
 };
 
 // Surfaces one agent ray is followed through (casting) and one penumbra ray counts (sensors):

@@ -194,6 +194,15 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
     }
   }
   index_.build(std::move(points));
+  if (settings_.guideAgents > 0) {
+    // Only the reflected agents: like the photon mapper's global photons, they carry the light
+    // that arrives after a diffuse bounce, which is what the gather integrates (the agents cast
+    // straight from the lights point at the lights, whose light the gather does not count).
+    std::vector<Photon> guide;
+    for (const CastAgent& a : swarm.cast().agents)
+      if (a.bounces > 0) guide.push_back({a.position, a.wi, a.normal, a.power, a.light});
+    guide_.build(std::move(guide));
+  }
   if (caustics && !caustics->caustic().empty()) {
     // One density estimate per sensor (no random numbers: thread-independent). Every rank holds
     // the same caustic map (docs/distributed.md), so every rank computes them all.
@@ -560,6 +569,12 @@ Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler
   return E;
 }
 
+bool AlaIrradianceOracle::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
+                                        std::vector<float>& cells) const {
+  return guideHistogram(guide_, settings_.guideAgents, settings_.guideRadius * scene_.radius(), p, frame,
+                        thetaCells, phiCells, cells);
+}
+
 OracleAnswers AlaIrradianceOracle::answers() const {
   OracleAnswers a;
   answers_.combine_each([&](const OracleAnswers& c) { a.add(c); });
@@ -570,7 +585,8 @@ void AlaIrradianceOracle::setAnswers(const OracleAnswers& total) { OracleAnswers
 
 std::size_t AlaIrradianceOracle::bytes() const {
   return normals_.capacity() * sizeof(Vec3) + (direct_.capacity() + indirect_.capacity()) * sizeof(Rgb) +
-         free_.capacity() * sizeof(FreeDisc) + reach_.capacity() * sizeof(float) + index_.bytes();
+         free_.capacity() * sizeof(FreeDisc) + reach_.capacity() * sizeof(float) + index_.bytes() +
+         guide_.bytes();
 }
 
 }  // namespace lighting

@@ -86,6 +86,13 @@ struct AlaOracleSettings {
   // to acos(irradianceNormalCos) brightens the dark side of a shadow terminator (the floor under
   // the bunny read the lit flank's direct light: 2-3 times the reference there; docs/ala.md).
   bool sampleSourceDirect = true;
+  // The final gather's guide (fluxHistogram): the light the reflected agents carry (casting.h:
+  // agents cast from the lights and reflected as photons, each with the direction it arrived
+  // from and its flux), read as the photon mapper reads its global photons (Jensen 1995): the
+  // `guideAgents` nearest within guideRadius x the scene's radius. 0: no guide (every stratum
+  // gets the same rays).
+  int guideAgents = 80;
+  float guideRadius = 0.15f;
 };
 
 struct OracleAnswers {
@@ -190,6 +197,11 @@ class AlaIrradianceOracle : public GatherSource {
   Rgb irradiance(const Vec3& p, const Vec3& n, Sampler& sampler, RayCounts& counts) const override;
   // The same without the fallback; false where no sensor serves.
   bool total(const Vec3& p, const Vec3& n, Rgb& out) const;
+  // GatherSource: the flux of the reflected agents near p by the direction they arrived from,
+  // which steers the gather's extra rays (guideHistogram, photon_maps.h). False where none is near.
+  bool fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
+                     std::vector<float>& cells) const override;
+  std::size_t guideAgents() const { return guide_.size(); }
   // The oracle that answers the shadow rays of the light samples at gather rays' landing points
   // (sampleSourceDirect); null: every one is traced.
   void useShadowOracle(const ShadowOracle* oracle) { shadowOracle_ = oracle; }
@@ -241,6 +253,8 @@ class AlaIrradianceOracle : public GatherSource {
   float searchRadius2() const;
   const Vec3& position(std::size_t s) const { return index_.records()[s].position; }
   float median_ = 0;
+  // The reflected agents as photons (position, arrival direction, normal, flux), the gather's guide.
+  PointKdTree<Photon> guide_;
   mutable tbb::enumerable_thread_specific<OracleAnswers> answers_;
 };
 

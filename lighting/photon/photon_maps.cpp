@@ -147,16 +147,21 @@ Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
 
 bool PhotonMaps::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
                                std::vector<float>& cells) const {
+  return guideHistogram(global_, settings_.guidePhotons, guideRadius_, p, frame, thetaCells, phiCells, cells);
+}
+
+bool guideHistogram(const PointKdTree<Photon>& guide, int nearest, float radius, const Vec3& p,
+                    const Frame& frame, int thetaCells, int phiCells, std::vector<float>& cells) {
   cells.assign(static_cast<std::size_t>(thetaCells * phiCells), 0.0f);
-  if (global_.empty()) return false;
+  if (guide.empty()) return false;
   std::vector<Neighbour>& nb = tlsNeighbours;
-  global_.knn(p, settings_.guidePhotons, guideRadius_ * guideRadius_, nb);
+  guide.knn(p, nearest, radius * radius, nb);
   bool any = false;
   // The guide only allocates rays (the estimate stays unbiased whatever it says), so the cheap
-  // tests suffice: photons of this surface's disc that arrived from this side.
-  const SurfaceQuery sq = surfaceQuery(p, frame.n, guideRadius_, kPhotonSurfaceCos);
+  // tests suffice: records of this surface's disc that arrived from this side.
+  const SurfaceQuery sq = surfaceQuery(p, frame.n, radius, kPhotonSurfaceCos);
   for (const Neighbour& q : nb) {
-    const Photon& ph = global_.records()[q.index];
+    const Photon& ph = guide.records()[q.index];
     if (!onSameSurface(sq, ph.position, ph.normal)) continue;
     Vec3 local = frame.toLocal(ph.wi);
     if (local.z <= 0) continue;

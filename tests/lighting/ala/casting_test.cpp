@@ -164,3 +164,60 @@ TEST(AlaCasting, ReflectedAgentsReachTheSurfacesOnlyIndirectLightReaches) {
     }
   EXPECT_EQ(k, straight.agents.size());
 }
+
+// Agents carry light as photons do (casting.h): in a closed box (with a shelf under the lamp)
+// every cast ray's first surface is diffuse, so the first-hit agents carry the lamp's whole flux
+// (4 pi I) and point back at it; Russian roulette keeps the reflected agents' flux unbiased
+// (albedo x the flux after one bounce); the clones under the shelf carry none.
+TEST(AlaCasting, AgentsCarryTheLampsFluxAsPhotonsDo) {
+  const char* box = R"({
+    "camera": {"position": [0.5, 0.5, 0.1], "look_at": [0.5, 0.5, 1], "fov": 60},
+    "film": {"width": 8, "height": 8},
+    "materials": [{"name": "grey", "type": "diffuse", "albedo": [0.6, 0.3, 0.15]}],
+    "lights": [{"name": "bulb", "type": "point", "position": [0.3, 0.6, 0.45], "intensity": [2, 2, 2]}],
+    "shapes": [
+      {"name": "floor", "type": "quad", "corner": [0, 0, 0], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1], "material": "grey"},
+      {"name": "ceiling", "type": "quad", "corner": [0, 1, 0], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1], "material": "grey"},
+      {"name": "front", "type": "quad", "corner": [0, 0, 0], "edge_u": [1, 0, 0], "edge_v": [0, 1, 0], "material": "grey"},
+      {"name": "back", "type": "quad", "corner": [0, 0, 1], "edge_u": [1, 0, 0], "edge_v": [0, 1, 0], "material": "grey"},
+      {"name": "left", "type": "quad", "corner": [0, 0, 0], "edge_u": [0, 0, 1], "edge_v": [0, 1, 0], "material": "grey"},
+      {"name": "right", "type": "quad", "corner": [1, 0, 0], "edge_u": [0, 0, 1], "edge_v": [0, 1, 0], "material": "grey"},
+      {"name": "shelf", "type": "quad", "corner": [0.15, 0.3, 0.3], "edge_u": [0.3, 0, 0], "edge_v": [0, 0, 0.3], "material": "grey"}
+    ]
+  })";
+  auto dir = testutil::tempDir("ala-casting-flux");
+  auto scene = lighting::loadScene(testutil::writeFile(dir / "box.json", box));
+  lighting::CastOptions o;
+  o.agents = 40000;
+  o.seed = 17;
+  lighting::CastResult r = lighting::castAgents(*scene, o);
+  const lighting::Vec3 lamp(0.3f, 0.6f, 0.45f);
+  const double flux = 4.0 * 3.14159265358979 * 2.0;
+  double first[3] = {0, 0, 0}, once[3] = {0, 0, 0};
+  int firstCount = 0, clones = 0, reflected = 0;
+  for (const lighting::CastAgent& a : r.agents) {
+    if (a.bounces == 0 && a.crossings == 0) {
+      ++firstCount;
+      for (int c = 0; c < 3; ++c) first[c] += a.power[c];
+      ASSERT_GT(lighting::dot(a.wi, lighting::normalize(lamp - a.position)), 0.999f);
+    } else if (a.bounces == 0) {
+      ++clones;
+      ASSERT_EQ(a.power, lighting::Rgb(0.0f));
+    } else {
+      ++reflected;
+      ASSERT_GT(lighting::dot(a.wi, a.normal), 0.0f);  // arrived from the side it faces
+      if (a.bounces == 1)
+        for (int c = 0; c < 3; ++c) once[c] += a.power[c];
+    }
+  }
+  EXPECT_EQ(firstCount, 40000);
+  EXPECT_GT(clones, 0);
+  EXPECT_GT(reflected, 20000);
+  const double albedo[3] = {0.6, 0.3, 0.15};
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(first[c] / flux, 1.0, 1e-4) << c;
+    // One bounce survives with probability 0.6 (the largest albedo): about 24,000 agents, so the
+    // sum's relative spread is about 0.6%; 3% is five of those.
+    EXPECT_NEAR(once[c] / (albedo[c] * flux), 1.0, 0.03) << c;
+  }
+}

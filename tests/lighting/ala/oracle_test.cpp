@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lighting/ala/oracle.h"
 #include "lighting/app/registry.h"
 #include "lighting/core/sampler.h"
+#include "lighting/photon/final_gather.h"
 #include "tests/lighting/test_util.h"
 
 namespace {
@@ -82,6 +85,63 @@ TEST(AlaOracle, IrradianceInterpolatesMostLookupsAndIsFinite) {
   lighting::Rgb E = oracle.indirect({2.78f, 0.0f, 2.8f}, {0, 1, 0}, s, counts);
   EXPECT_TRUE(lighting::isFinite(E));
   EXPECT_GT(lighting::luminance(E), 0.1f);
+}
+
+// The final gather's guide (AlaOracleSettings::guideAgents): the reflected agents' flux steers
+// the extra rays, as pm's global photons do. The estimate must stay unbiased (the same mean as
+// the unguided gather of as many rays) and get less noisy where the indirect light comes from
+// one side: the floor next to the red wall, lit indirectly mostly by that wall and the floor.
+TEST(AlaOracle, TheAgentsGuideTheGatherWithoutBiasAndWithLessNoise) {
+  const lighting::Scene& scene = cornell();
+  lighting::AlaSwarm swarm;
+  lighting::AlaSwarmOptions o;
+  o.agents = 12500;
+  o.seed = 13;
+  o.threads = 2;
+  swarm.build(scene, o);
+  lighting::AlaOracleSettings guided;
+  lighting::AlaOracleSettings unguided = guided;
+  unguided.guideAgents = 0;
+  lighting::AlaIrradianceOracle withGuide(scene, swarm, guided), without(scene, swarm, unguided);
+  EXPECT_GT(withGuide.guideAgents(), 5000u);
+  EXPECT_EQ(without.guideAgents(), 0u);
+  lighting::GatherCacheSettings g;  // 6 x 18 strata + 84 guided rays
+  lighting::GatherCacheSettings flat = g;
+  flat.gatherTheta = 8;  // 192 rays on 8 x 24 strata, none guided
+  flat.gatherPhi = 24;
+  flat.gatherExtra = 0;
+  const lighting::FinalGather guidedGather(scene, withGuide, g), flatGather(scene, without, flat);
+  lighting::Ray down;
+  down.origin = {5.2f, 2.0f, 1.2f};
+  down.direction = {0, -1, 0};
+  lighting::SurfaceHit hit;
+  ASSERT_TRUE(scene.intersect(down, hit));
+  ASSERT_LT(hit.p.y, 0.01f);  // the floor
+  const lighting::Vec3 n = hit.ns.y > 0 ? hit.ns : -hit.ns;
+  auto moments = [&](const lighting::FinalGather& gather, int rays, double& mean, double& variance) {
+    const int runs = 64;
+    double sum = 0, sum2 = 0;
+    for (int i = 0; i < runs; ++i) {
+      lighting::Sampler s(21, lighting::RandomDomain::Bench, static_cast<std::uint64_t>(i));
+      lighting::RayCounts counts;
+      const lighting::GatherResult r = gather.gather(hit, n, s, counts);
+      EXPECT_EQ(r.rays, rays);
+      const double y = lighting::luminance(r.irradiance);
+      sum += y;
+      sum2 += y * y;
+    }
+    mean = sum / runs;
+    variance = (sum2 / runs - mean * mean) * runs / (runs - 1);
+  };
+  double mGuided = 0, vGuided = 0, mFlat = 0, vFlat = 0;
+  moments(guidedGather, 192, mGuided, vGuided);
+  moments(flatGather, 192, mFlat, vFlat);
+  std::cout << "guided: mean " << mGuided << ", variance " << vGuided << "; unguided: mean " << mFlat
+            << ", variance " << vFlat << "\n";
+  ASSERT_GT(mFlat, 0.0);
+  // The means of 64 gathers each, within 4 standard errors of their difference.
+  EXPECT_NEAR(mGuided, mFlat, 4.0 * std::sqrt((vGuided + vFlat) / 64.0));
+  EXPECT_LT(vGuided, 0.8 * vFlat);
 }
 
 }  // namespace
