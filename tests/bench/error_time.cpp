@@ -75,15 +75,54 @@ Curves measureCurves(const CurveSettings& s) {
     for (const Budget& budget : ladder(*scene, name, s.quick)) {
       LadderPoint p;
       p.integrator = name;
-      p.run = runIntegrator(*scene, name, budget, s.run);
-      const std::string what = describeBudget(name, p.run.budget);
-      p.score = scoreAgainst(p.run.image, curves.reference, what);
-      p.run.image = lighting::Image();  // the ladder keeps figures, not images
+      std::vector<Score> scores;
+      std::string what;
+      double seconds = 0, prepare = 0, render = 0;
+      for (int k = 0; k < std::max(1, s.seeds); ++k) {
+        RunSettings r = s.run;
+        r.seed = s.run.seed + static_cast<std::uint64_t>(k);
+        RunResult run = runIntegrator(*scene, name, budget, r);
+        what = describeBudget(name, run.budget);
+        scores.push_back(scoreAgainst(run.image, curves.reference, what));
+        p.relmsePerSeed.push_back(scores.back().relmse);
+        seconds += run.seconds;
+        prepare += run.prepareSeconds;
+        render += run.renderSeconds;
+        run.image = lighting::Image();  // the ladder keeps figures, not images
+        if (k == 0) p.run = std::move(run);
+        if (s.seeds > 1)
+          std::cerr << "ala-bench: " << what << ", seed " << r.seed << ": " << p.relmsePerSeed.back() << "\n";
+      }
+      const double n = static_cast<double>(scores.size());
+      p.run.seconds = seconds / n;
+      p.run.prepareSeconds = prepare / n;
+      p.run.renderSeconds = render / n;
+      p.score = averageScores(scores, curves.reference, what);
       std::cerr << "ala-bench: " << what << ": " << p.run.seconds << " s, relMSE " << p.score.relmse
                 << (p.score.judgement.judgeable ? "" : " (below 5 x floor: not judged)") << "\n";
       curves.points.push_back(std::move(p));
     }
   return curves;
+}
+
+Score averageScores(const std::vector<Score>& scores, const Reference& reference, const std::string& what) {
+  if (scores.empty()) throw std::invalid_argument("averageScores: no score");
+  if (scores.size() == 1) return scores.front();
+  Score mean;
+  for (const Score& s : scores) {
+    mean.relmse += s.relmse;
+    mean.relmseRaw += s.relmseRaw;
+    mean.rmse += s.rmse;
+    mean.meanBias += s.meanBias;
+    mean.nonfinitePixels += s.nonfinitePixels;
+  }
+  const double n = static_cast<double>(scores.size());
+  mean.relmse /= n;
+  mean.relmseRaw /= n;
+  mean.rmse /= n;
+  mean.meanBias /= n;
+  mean.judgement = judgeAgainstFloor(mean.relmse, reference.floor, reference.spp, what);
+  return mean;
 }
 
 nlohmann::json pointJson(const LadderPoint& p) {
@@ -93,6 +132,7 @@ nlohmann::json pointJson(const LadderPoint& p) {
                       {"memory_bytes", p.run.memoryBytes},
                       {"time", p.run.stats["time"]}};
   j.update(scoreJson(p.score));
+  if (p.relmsePerSeed.size() > 1) j["relmse_per_seed"] = p.relmsePerSeed;
   return j;
 }
 

@@ -25,11 +25,13 @@ namespace bench {
 // (`time_span`).
 std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick);
 
-// One run of a ladder, scored.
+// One run of a ladder, scored; with several seeds (CurveSettings::seeds), the first seed's run
+// with the seeds' mean times, and the mean of their scores (averageScores).
 struct LadderPoint {
   std::string integrator;
   RunResult run;  // image dropped after scoring
   Score score;
+  std::vector<double> relmsePerSeed;  // corrected, one per seed
   bool usable() const { return score.judgement.judgeable && score.nonfinitePixels == 0; }
 };
 
@@ -50,8 +52,15 @@ struct CurveSettings {
   RunSettings run;
   int referenceSpp = 0;
   bool quick = false;
+  // Seeds per rung (run.seed, run.seed + 1, ...): each point is the mean of their errors and
+  // times. The record noise of the irradiance caches is low-frequency and changes with the
+  // seed, so one seed's error at the top rungs can be 20% off the mean (docs/results.md).
+  int seeds = 1;
 };
 Curves measureCurves(const CurveSettings& settings);
+// The mean of several seeds' scores of one budget (relmse, relmse_raw, rmse, mean_bias; the
+// non-finite pixels summed), judged against the floor as one error.
+Score averageScores(const std::vector<Score>& scores, const Reference& reference, const std::string& what);
 
 // The JSON of one run: integrator, budget, seconds, relmse, relmse_raw, rmse, nonfinite_pixels,
 // memory_bytes, below_floor, time (the stats' phase times).

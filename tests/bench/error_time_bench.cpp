@@ -24,6 +24,7 @@ struct ErrorTimeArgs {
   bool quick = false;
   std::vector<std::string> integrators = {"path", "pm", "ala"};
   int referenceSpp = 16384;
+  int seeds = 1;
   std::string out = "bench-out";
 };
 
@@ -47,6 +48,9 @@ void registerErrorTime(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"path", "pm", "ala"}));
   addReferenceSppOption(cmd, args->referenceSpp);
+  cmd->add_option("--seeds", args->seeds,
+                  "Seeds per rung (1, 2, ...): each point is the mean of their errors and times")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--out", args->out, "Folder for the CSV, JSON and PNG files (created if missing)");
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;
@@ -65,6 +69,7 @@ void registerErrorTime(CLI::App& app) {
     settings.run = runSettings(c);
     settings.referenceSpp = args->referenceSpp;
     settings.quick = args->quick;
+    settings.seeds = args->seeds;
     Curves curves = measureCurves(settings);
 
     namespace fs = std::filesystem;
@@ -93,6 +98,7 @@ void registerErrorTime(CLI::App& app) {
                           {"height", c.height},
                           {"threads", c.threads},
                           {"quick", args->quick},
+                          {"seeds", args->seeds},
                           {"integrators", curves.integrators},
                           {"reference", referenceJson(curves.reference)},
                           {"points", points},

@@ -109,3 +109,32 @@ TEST(ErrorTime, CurvesThatDoNotOverlapAboveTheFloorAreAResultNotARefusal) {
 }
 
 }  // namespace
+
+// --seeds: a point is the mean of its seeds' scores, judged as one error. Two seeds at 0.004 and
+// 0.0055 against a floor of 0.001 (judged from 0.005): each alone would be judged differently,
+// their mean 0.00475 is not judged; the non-finite pixels add up.
+TEST(ErrorTime, SeveralSeedsAreAveragedAndJudgedAsOne) {
+  bench::Reference ref;
+  ref.floor = 0.001;
+  ref.spp = 4096;
+  bench::Score a, b;
+  a.relmse = 0.004;
+  a.relmseRaw = 0.005;
+  a.rmse = 0.1;
+  a.meanBias = -0.01;
+  a.nonfinitePixels = 1;
+  b.relmse = 0.0055;
+  b.relmseRaw = 0.0065;
+  b.rmse = 0.3;
+  b.meanBias = 0.03;
+  b.nonfinitePixels = 2;
+  const bench::Score m = bench::averageScores({a, b}, ref, "ala 4 spp");
+  EXPECT_DOUBLE_EQ(m.relmse, 0.00475);
+  EXPECT_DOUBLE_EQ(m.relmseRaw, 0.00575);
+  EXPECT_DOUBLE_EQ(m.rmse, 0.2);
+  EXPECT_DOUBLE_EQ(m.meanBias, 0.01);
+  EXPECT_EQ(m.nonfinitePixels, 3);
+  EXPECT_FALSE(m.judgement.judgeable);
+  EXPECT_TRUE(bench::averageScores({b}, ref, "ala 4 spp").judgement.judgeable == b.judgement.judgeable);
+  EXPECT_THROW(bench::averageScores({}, ref, "ala"), std::invalid_argument);
+}
