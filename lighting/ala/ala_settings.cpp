@@ -40,6 +40,7 @@ void visitFields(Settings& s, Visitor&& v) {
   v.text("irradiance", s.irradianceMode);
   v.integer("guide_agents", o.guideAgents, 0, 10000);
   v.number("guide_radius", o.guideRadius, 1e-6, 1.0);
+  v.integer("guide_min_agents", o.guideMinAgents, 1, 10000);
   visitGatherCacheFields(s.gather, v);
 }
 

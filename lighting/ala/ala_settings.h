@@ -59,10 +59,16 @@ struct AlaSettings {
     o.sampleSourceDirect = sourceDirect != "sensors";
     return o;
   }
-  // The final gather and the cache of the "cache" mode (keys and defaults as under render.pm:
-  // 6 x 18 strata and 84 extra rays, which the reflected agents' flux steers, as pm's global
-  // photons steer its own; AlaOracleSettings::guideAgents, docs/ala.md).
-  GatherCacheSettings gather;
+  // The final gather and the cache of the "cache" mode (keys as under render.pm): 8 x 24 strata
+  // of one ray each, and 84 extra rays that the reflected agents' flux steers, as pm's global
+  // photons steer its own (AlaOracleSettings::guideAgents). pm's 6 x 18 strata lost to 8 x 24
+  // in the room lit through a doorway, guide or not (docs/ala.md, "The gather's guide").
+  GatherCacheSettings gather = [] {
+    GatherCacheSettings g;
+    g.gatherTheta = 8;
+    g.gatherPhi = 24;
+    return g;
+  }();
 
   static AlaSettings fromJson(const framework::json::Node& object);
   nlohmann::json toJson() const;

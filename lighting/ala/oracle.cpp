@@ -571,8 +571,15 @@ Rgb AlaIrradianceOracle::indirect(const Vec3& p, const Vec3& n, Sampler& sampler
 
 bool AlaIrradianceOracle::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
                                         std::vector<float>& cells) const {
-  return guideHistogram(guide_, settings_.guideAgents, settings_.guideRadius * scene_.radius(), p, frame,
-                        thetaCells, phiCells, cells);
+  const int counted = guideHistogram(guide_, settings_.guideAgents, settings_.guideRadius * scene_.radius(),
+                                     p, frame, thetaCells, phiCells, cells);
+  // Too few agents make a histogram that sends the extra rays to a few cells at random; the
+  // gather is then better without one (the extra rays go to the first strata, allocate()).
+  if (counted < settings_.guideMinAgents) {
+    std::fill(cells.begin(), cells.end(), 0.0f);
+    return false;
+  }
+  return true;
 }
 
 OracleAnswers AlaIrradianceOracle::answers() const {

@@ -93,6 +93,7 @@ struct AlaOracleSettings {
   // gets the same rays).
   int guideAgents = 80;
   float guideRadius = 0.15f;
+  int guideMinAgents = 16;  // fewer agents of that surface near the record: no guide there
 };
 
 struct OracleAnswers {

@@ -147,16 +147,17 @@ Rgb PhotonMaps::irradiance(const Vec3& p, const Vec3& n) const {
 
 bool PhotonMaps::fluxHistogram(const Vec3& p, const Frame& frame, int thetaCells, int phiCells,
                                std::vector<float>& cells) const {
-  return guideHistogram(global_, settings_.guidePhotons, guideRadius_, p, frame, thetaCells, phiCells, cells);
+  return guideHistogram(global_, settings_.guidePhotons, guideRadius_, p, frame, thetaCells, phiCells,
+                        cells) > 0;
 }
 
-bool guideHistogram(const PointKdTree<Photon>& guide, int nearest, float radius, const Vec3& p,
-                    const Frame& frame, int thetaCells, int phiCells, std::vector<float>& cells) {
+int guideHistogram(const PointKdTree<Photon>& guide, int nearest, float radius, const Vec3& p,
+                   const Frame& frame, int thetaCells, int phiCells, std::vector<float>& cells) {
   cells.assign(static_cast<std::size_t>(thetaCells * phiCells), 0.0f);
-  if (guide.empty()) return false;
+  if (guide.empty()) return 0;
   std::vector<Neighbour>& nb = tlsNeighbours;
   guide.knn(p, nearest, radius * radius, nb);
-  bool any = false;
+  int counted = 0;
   // The guide only allocates rays (the estimate stays unbiased whatever it says), so the cheap
   // tests suffice: records of this surface's disc that arrived from this side.
   const SurfaceQuery sq = surfaceQuery(p, frame.n, radius, kPhotonSurfaceCos);
@@ -171,9 +172,9 @@ bool guideHistogram(const PointKdTree<Photon>& guide, int nearest, float radius,
     int j = std::min(thetaCells - 1, static_cast<int>(sin2 * thetaCells));
     int k = std::min(phiCells - 1, static_cast<int>(phi * (0.5f * kInvPi) * phiCells));
     cells[static_cast<std::size_t>(j * phiCells + k)] += average(ph.power);
-    any = true;
+    ++counted;
   }
-  return any;
+  return counted;
 }
 
 }  // namespace lighting

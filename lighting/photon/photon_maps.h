@@ -14,10 +14,11 @@ namespace lighting {
 
 // Flux arriving at p from each cell of the (sin^2 theta, phi) grid around `frame`, from the `nearest`
 // records of `guide` within `radius` that lie on p's surface and arrived from its side
-// (thetaCells * phiCells entries, row-major by theta; Jensen 1995). False if none is near. The
-// photon mapper's guide is its global photons; ALA's, its reflected agents (oracle.h).
-bool guideHistogram(const PointKdTree<Photon>& guide, int nearest, float radius, const Vec3& p,
-                    const Frame& frame, int thetaCells, int phiCells, std::vector<float>& cells);
+// (thetaCells * phiCells entries, row-major by theta; Jensen 1995). Returns how many records
+// counted (0: none is near). The photon mapper's guide is its global photons; ALA's, its
+// reflected agents (oracle.h).
+int guideHistogram(const PointKdTree<Photon>& guide, int nearest, float radius, const Vec3& p,
+                   const Frame& frame, int thetaCells, int phiCells, std::vector<float>& cells);
 
 class PhotonMaps {
  public:

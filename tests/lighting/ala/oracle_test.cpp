@@ -20,14 +20,19 @@ const lighting::Scene& cornell() {
   return *scene;
 }
 
+// The Cornell box's swarm of `agents` casts, on two threads.
+void buildSwarm(lighting::AlaSwarm& swarm, std::int64_t agents, std::uint64_t seed) {
+  lighting::AlaSwarmOptions o;
+  o.agents = agents;
+  o.seed = seed;
+  o.threads = 2;
+  swarm.build(cornell(), o);
+}
+
 TEST(AlaOracle, ShadowAnswersAreNeverWrongOnTheCornellBox) {
   const lighting::Scene& scene = cornell();
   lighting::AlaSwarm swarm;
-  lighting::AlaSwarmOptions o;
-  o.agents = 20000;
-  o.seed = 11;
-  o.threads = 2;
-  swarm.build(scene, o);
+  buildSwarm(swarm, 20000, 11);
   lighting::AlaOracleSettings settings;
   lighting::AlaShadowOracle oracle(scene, swarm, settings);
   // Surface points: the first hits of rays from random points inside the box, in random
@@ -71,11 +76,7 @@ TEST(AlaOracle, ShadowAnswersAreNeverWrongOnTheCornellBox) {
 TEST(AlaOracle, IrradianceInterpolatesMostLookupsAndIsFinite) {
   const lighting::Scene& scene = cornell();
   lighting::AlaSwarm swarm;
-  lighting::AlaSwarmOptions o;
-  o.agents = 20000;
-  o.seed = 12;
-  o.threads = 2;
-  swarm.build(scene, o);
+  buildSwarm(swarm, 20000, 12);
   lighting::AlaIrradianceOracle oracle(scene, swarm, {});
   EXPECT_GT(oracle.sensors(), 10000u);
   EXPECT_GT(oracle.medianDistance(), 0.0f);
@@ -94,11 +95,7 @@ TEST(AlaOracle, IrradianceInterpolatesMostLookupsAndIsFinite) {
 TEST(AlaOracle, TheAgentsGuideTheGatherWithoutBiasAndWithLessNoise) {
   const lighting::Scene& scene = cornell();
   lighting::AlaSwarm swarm;
-  lighting::AlaSwarmOptions o;
-  o.agents = 12500;
-  o.seed = 13;
-  o.threads = 2;
-  swarm.build(scene, o);
+  buildSwarm(swarm, 12500, 13);
   lighting::AlaOracleSettings guided;
   lighting::AlaOracleSettings unguided = guided;
   unguided.guideAgents = 0;
