@@ -75,11 +75,10 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
     const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
     if (m.isDiffuse()) {
       Vec3 n = dot(hit.ns, direction) < 0 ? hit.ns : -hit.ns;
-      if (crossings == 0)
+      if (crossings > 0) {
+        out.agents.push_back({hit.p, n, light, index, crossings, travelled, 0});  // a clone: no light
+      } else {
         out.agents.push_back({hit.p, n, light, index, 0, travelled, 0, -direction, power});
-      else
-        out.agents.push_back({hit.p, n, light, index, crossings, travelled, 0});
-      if (crossings == 0) {
         reflectFirst = true;
         first = hit;
         firstNormal = n;

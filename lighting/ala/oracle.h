@@ -89,8 +89,8 @@ struct AlaOracleSettings {
   // The final gather's guide (fluxHistogram): the light the reflected agents carry (casting.h:
   // agents cast from the lights and reflected as photons, each with the direction it arrived
   // from and its flux), read as the photon mapper reads its global photons (Jensen 1995): the
-  // `guideAgents` nearest within guideRadius x the scene's radius. 0: no guide (every stratum
-  // gets the same rays).
+  // `guideAgents` nearest within guideRadius x the scene's radius. 0: no guide (the extra rays
+  // then go to the first strata, final_gather.cpp's allocate).
   int guideAgents = 80;
   float guideRadius = 0.15f;
   int guideMinAgents = 16;  // fewer agents of that surface near the record: no guide there

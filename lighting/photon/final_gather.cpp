@@ -107,9 +107,11 @@ GatherResult FinalGather::gather(const SurfaceHit& hit, const Vec3& n, Sampler& 
   std::vector<int>& count = tlsCount;
   std::vector<Rgb>& radiance = tlsRadiance;
   std::vector<float>& invDistance = tlsInvDistance;
-  source_.fluxHistogram(hit.p, frame, M, N, flux);
   count.assign(cells, 1);
-  allocate(flux, settings_.gatherExtra, count);
+  if (settings_.gatherExtra > 0) {  // the guide only places extra rays (none: no kNN search)
+    source_.fluxHistogram(hit.p, frame, M, N, flux);
+    allocate(flux, settings_.gatherExtra, count);
+  }
   radiance.assign(cells, Rgb(0.0f));
   invDistance.assign(cells, 0.0f);
 

@@ -135,6 +135,6 @@ TEST(ErrorTime, SeveralSeedsAreAveragedAndJudgedAsOne) {
   EXPECT_DOUBLE_EQ(m.meanBias, 0.01);
   EXPECT_EQ(m.nonfinitePixels, 3);
   EXPECT_FALSE(m.judgement.judgeable);
-  EXPECT_TRUE(bench::averageScores({b}, ref, "ala 4 spp").judgement.judgeable == b.judgement.judgeable);
+  EXPECT_DOUBLE_EQ(bench::averageScores({b}, ref, "ala 4 spp").relmse, b.relmse);  // one seed: as it was
   EXPECT_THROW(bench::averageScores({}, ref, "ala"), std::invalid_argument);
 }

@@ -40,10 +40,11 @@ TEST(Energy, CornellBoxMeanAgainstTheShippedReference) {
 // photon or sensor serves returned nothing (pm) or direct light only (ala), and ALA's sensors
 // stopped after 4 refinement passes; both now go on from such points (final_gather.h) and ALA's
 // sensors solve their light exchange (oracle.h).
-// ALA's doorway mean at 16 spp, seeds 1-4, against the path tracer's 0.2688 (session 9): 0.2768,
-// 0.2702, 0.2732, 0.2710 (+1.5% on average; +1.3% before the agents guided the gather: 0.2718,
-// 0.2709, 0.2767, 0.2697). The seed-to-seed spread, about 1.1%, is as large as a 2% bound on one
-// seed's mean allows, so the test takes the mean of four seeds and bounds it at 3%.
+// ALA's doorway mean at 16 spp, seeds 1-4, against the path tracer's 0.2688 (session 9, `ala
+// render` and oiiotool's channel means): 0.2741, 0.2703, 0.2771, 0.2683 (+1.4% on average; +1.3%
+// before the agents guided the gather: 0.2718, 0.2709, 0.2767, 0.2697). The seed-to-seed spread,
+// about 1.1%, is as large as a 2% bound on one seed's mean allows, so the test takes the mean of
+// four seeds and bounds it at 3%.
 TEST(Energy, TestScenesMeanAgainstThePathTracer) {
   const Case cases[] = {{"leak-two-rooms.json", 0.02, 0.02}, {"leak-doorway.json", 0.02, 0.03}};
   for (const Case& c : cases) {
