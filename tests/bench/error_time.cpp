@@ -76,8 +76,8 @@ Curves measureCurves(const CurveSettings& s) {
       LadderPoint p;
       p.integrator = name;
       std::vector<Score> scores;
+      std::vector<RunResult> runs;
       std::string what;
-      double seconds = 0, prepare = 0, render = 0;
       for (int k = 0; k < std::max(1, s.seeds); ++k) {
         RunSettings r = s.run;
         r.seed = s.run.seed + static_cast<std::uint64_t>(k);
@@ -85,24 +85,56 @@ Curves measureCurves(const CurveSettings& s) {
         what = describeBudget(name, run.budget);
         scores.push_back(scoreAgainst(run.image, curves.reference, what));
         p.relmsePerSeed.push_back(scores.back().relmse);
-        seconds += run.seconds;
-        prepare += run.prepareSeconds;
-        render += run.renderSeconds;
         run.image = lighting::Image();  // the ladder keeps figures, not images
-        if (k == 0) p.run = std::move(run);
+        runs.push_back(std::move(run));
         if (s.seeds > 1)
           std::cerr << "ala-bench: " << what << ", seed " << r.seed << ": " << p.relmsePerSeed.back() << "\n";
       }
-      const double n = static_cast<double>(scores.size());
-      p.run.seconds = seconds / n;
-      p.run.prepareSeconds = prepare / n;
-      p.run.renderSeconds = render / n;
+      p.run = averageRuns(std::move(runs));
       p.score = averageScores(scores, curves.reference, what);
       std::cerr << "ala-bench: " << what << ": " << p.run.seconds << " s, relMSE " << p.score.relmse
                 << (p.score.judgement.judgeable ? "" : " (below 5 x floor: not judged)") << "\n";
       curves.points.push_back(std::move(p));
     }
   return curves;
+}
+
+RunResult averageRuns(std::vector<RunResult> runs) {
+  if (runs.empty()) throw std::invalid_argument("averageRuns: no run");
+  if (runs.size() == 1) return std::move(runs.front());
+  RunResult mean = std::move(runs.front());
+  const double n = static_cast<double>(runs.size());
+  double seconds = mean.seconds, prepare = mean.prepareSeconds, render = mean.renderSeconds;
+  double memory = static_cast<double>(mean.memoryBytes);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    seconds += runs[i].seconds;
+    prepare += runs[i].prepareSeconds;
+    render += runs[i].renderSeconds;
+    memory += static_cast<double>(runs[i].memoryBytes);
+  }
+  mean.seconds = seconds / n;
+  mean.prepareSeconds = prepare / n;
+  mean.renderSeconds = render / n;
+  mean.memoryBytes = static_cast<std::uint64_t>(std::llround(memory / n));
+  if (mean.stats.contains("time") && mean.stats["time"].is_object()) {
+    nlohmann::json& time = mean.stats["time"];
+    for (auto it = time.begin(); it != time.end(); ++it) {
+      if (!it.value().is_number()) continue;
+      double sum = it.value().get<double>();
+      int count = 1;
+      for (std::size_t i = 1; i < runs.size(); ++i) {
+        const nlohmann::json& stats = runs[i].stats;
+        if (!stats.contains("time") || !stats.at("time").is_object()) continue;
+        const nlohmann::json& t = stats.at("time");
+        if (t.contains(it.key()) && t.at(it.key()).is_number()) {
+          sum += t.at(it.key()).get<double>();
+          ++count;
+        }
+      }
+      it.value() = sum / count;
+    }
+  }
+  return mean;
 }
 
 Score averageScores(const std::vector<Score>& scores, const Reference& reference, const std::string& what) {

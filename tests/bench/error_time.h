@@ -25,8 +25,8 @@ namespace bench {
 // (`time_span`).
 std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick);
 
-// One run of a ladder, scored; with several seeds (CurveSettings::seeds), the first seed's run
-// with the seeds' mean times, and the mean of their scores (averageScores).
+// One run of a ladder, scored; with several seeds (CurveSettings::seeds), the seeds' runs
+// averaged (averageRuns) and the mean of their scores (averageScores).
 struct LadderPoint {
   std::string integrator;
   RunResult run;  // image dropped after scoring
@@ -58,6 +58,11 @@ struct CurveSettings {
   int seeds = 1;
 };
 Curves measureCurves(const CurveSettings& settings);
+// Several seeds' runs of one budget as one: the first run (its budget and statistics) with
+// the runs' mean wall, prepare and render seconds, mean memory, and the mean of every number
+// in the statistics' "time" object (the phase times that `paper` sums into its cast time). A
+// key that some run lacks is averaged over the runs that have it. One run comes back as it was.
+RunResult averageRuns(std::vector<RunResult> runs);
 // The mean of several seeds' scores of one budget (relmse, relmse_raw, rmse, mean_bias; the
 // non-finite pixels summed), judged against the floor as one error.
 Score averageScores(const std::vector<Score>& scores, const Reference& reference, const std::string& what);

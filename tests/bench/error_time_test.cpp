@@ -138,3 +138,35 @@ TEST(ErrorTime, SeveralSeedsAreAveragedAndJudgedAsOne) {
   EXPECT_DOUBLE_EQ(bench::averageScores({b}, ref, "ala 4 spp").relmse, b.relmse);  // one seed: as it was
   EXPECT_THROW(bench::averageScores({}, ref, "ala"), std::invalid_argument);
 }
+
+// --seeds: the runs of one rung become one, every figure the mean of the seeds' (the phase times
+// too, which `paper` sums into its cast time); a phase only one run reports is that run's.
+TEST(ErrorTime, SeveralSeedsRunsAreAveragedPhaseByPhase) {
+  bench::RunResult a, b;
+  a.seconds = 2.0;
+  a.prepareSeconds = 1.0;
+  a.renderSeconds = 0.5;
+  a.memoryBytes = 1000;
+  a.budget = {{"spp", 4}};
+  a.stats = {{"time", {{"cast_s", 0.25}, {"deploy_s", 0.5}, {"only_a_s", 3.0}, {"label", "x"}}}};
+  b.seconds = 4.0;
+  b.prepareSeconds = 3.0;
+  b.renderSeconds = 1.5;
+  b.memoryBytes = 2001;
+  b.budget = {{"spp", 8}};
+  b.stats = {{"time", {{"cast_s", 0.75}, {"deploy_s", 1.5}}}};
+  const bench::RunResult m = bench::averageRuns({a, b});
+  EXPECT_DOUBLE_EQ(m.seconds, 3.0);
+  EXPECT_DOUBLE_EQ(m.prepareSeconds, 2.0);
+  EXPECT_DOUBLE_EQ(m.renderSeconds, 1.0);
+  EXPECT_EQ(m.memoryBytes, 1501u);  // 1500.5, rounded half away from zero
+  EXPECT_DOUBLE_EQ(m.stats["time"]["cast_s"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(m.stats["time"]["deploy_s"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(m.stats["time"]["only_a_s"].get<double>(), 3.0);
+  EXPECT_EQ(m.stats["time"]["label"], "x");
+  EXPECT_EQ(m.budget["spp"], 4);  // the first seed's budget and statistics
+  const bench::RunResult one = bench::averageRuns({b});
+  EXPECT_DOUBLE_EQ(one.stats["time"]["cast_s"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(one.seconds, 4.0);
+  EXPECT_THROW(bench::averageRuns({}), std::invalid_argument);
+}

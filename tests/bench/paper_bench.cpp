@@ -20,6 +20,7 @@ struct PaperArgs {
   CommonArgs common;
   bool quick = false;
   int referenceSpp = 16384;
+  int seeds = 1;
 };
 
 // Everything a method does before its pixel loop, from its statistics: pm traces photons,
@@ -81,6 +82,9 @@ void registerPaper(CLI::App& app) {
   addCommonOptions(cmd, args->common);
   cmd->add_flag("--quick", args->quick, "The error-time --quick ladders and 128x128 (unless given)");
   addReferenceSppOption(cmd, args->referenceSpp);
+  cmd->add_option("--seeds", args->seeds,
+                  "Seeds per rung (1, 2, ...): each point, its phase times and memory are the mean of theirs")
+      ->check(CLI::Range(1, 64));
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;
     if (args->quick) {
@@ -93,6 +97,7 @@ void registerPaper(CLI::App& app) {
     settings.run = runSettings(c);
     settings.referenceSpp = args->referenceSpp;
     settings.quick = args->quick;
+    settings.seeds = args->seeds;
     Curves curves = measureCurves(settings);
 
     RatioReading equal = equalErrorTimeRatio(curves.curve("ala"), curves.curve("pm"));
@@ -104,6 +109,7 @@ void registerPaper(CLI::App& app) {
         {"height", c.height},
         {"threads", c.threads},
         {"quick", args->quick},
+        {"seeds", args->seeds},
         {"reference", referenceJson(curves.reference)},
         {"paper",
          {{"setting", "1600x1200, 4 cores, 2009; 1M photons against 50,000 agents; MB as printed"},
