@@ -83,6 +83,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   caustics_ = false;
   causticSeconds_ = 0;
   causticEmitted_ = 0;
+  causticCulled_ = 0;
   if (!scene.hasSpecular()) {
     skipped_.emplace_back("caustic_map", "no mirror or glass surface in the scene");
   } else {
@@ -96,6 +97,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     po.comm = options.comm;
     TracedPhotons traced = tracePhotons(scene, po);
     causticEmitted_ = traced.emitted;
+    causticCulled_ = traced.culled;
     caustics_ = !traced.caustic.empty();
     if (!caustics_)
       skipped_.emplace_back("caustic_map", "no photon reached a diffuse surface through mirrors or glass");
@@ -206,6 +208,7 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
   stats["ala"]["irradiance_median_distance"] = irradiance_->medianDistance();
   stats["ala"]["guide_agents"] = irradiance_->guideAgents();
   stats["ala"]["caustic_photons_emitted"] = causticEmitted_;
+  stats["ala"]["caustic_photons_culled"] = causticCulled_;  // emitted towards no specular shape: not traced
   stats["ala"]["swarm_kept"] = !swarm_->released();
   OracleAnswers s = shadow_ ? shadow_->answers() : OracleAnswers{};
   OracleAnswers i = irradiance_->answers();

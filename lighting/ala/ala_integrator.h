@@ -67,6 +67,7 @@ class AlaIntegrator : public TileIntegrator {
   std::unique_ptr<PhotonMaps> caustic_;
   double causticSeconds_ = 0, refineSeconds_ = 0, cacheSeconds_ = 0;
   std::uint64_t causticEmitted_ = 0;
+  std::uint64_t causticCulled_ = 0;
   // The swarm's figures and its framework containers' bytes, read before it is released.
   nlohmann::json swarmFigures_;
   std::uint64_t swarmBuiltBytes_ = 0;

@@ -13,6 +13,53 @@ namespace {
 // Photons per block: each block fills its own vectors; blocks are joined in order.
 constexpr std::int64_t kBlock = 2048;
 
+// When only the caustic map is wanted (ALA), a photon counts only if its first hit is a mirror
+// or glass surface: one whose emission ray misses a bounding sphere of every specular shape
+// cannot leave a caustic record, so it is not traced (a projection map in Jensen's sense, by
+// rejection: every photon keeps its own random numbers, so the map is the same photon for
+// photon). The spheres are padded well beyond float error and the spawn offset, since a
+// tight one could only lose photons and a loose one only costs rays.
+struct SpecularBounds {
+  bool active = false;  // caustic-only tracing
+  std::vector<Vec3> centre;
+  std::vector<float> radius2;
+
+  SpecularBounds(const Scene& scene, const PhotonTraceOptions& o) {
+    active = o.storeCaustic && !o.storeDirect && !o.storeGlobal && !o.storeShadow;
+    if (!active) return;
+    for (const Shape& shape : scene.shapes) {
+      if (shape.material < 0 || !scene.materials[static_cast<std::size_t>(shape.material)].isSpecular())
+        continue;
+      Vec3 c;
+      float r = 0;
+      if (shape.kind == ShapeKind::Sphere) {
+        c = shape.center;
+        r = shape.radius;
+      } else {
+        Bounds3 b;
+        for (const Vec3& p : shape.positions) b.extend(p);
+        c = 0.5f * (b.lo + b.hi);
+        for (const Vec3& p : shape.positions) r = std::max(r, length(p - c));
+      }
+      r = r * 1.001f + 16.0f * scene.offsetFor(c) + 1e-4f * scene.radius();
+      centre.push_back(c);
+      radius2.push_back(r * r);
+    }
+  }
+
+  // Whether the ray can reach some specular shape before anything else could stop it.
+  bool mayHit(const Ray& ray) const {
+    for (std::size_t i = 0; i < centre.size(); ++i) {
+      const Vec3 oc = centre[i] - ray.origin;
+      const float oc2 = dot(oc, oc);
+      if (oc2 <= radius2[i]) return true;  // the ray starts inside the sphere
+      const float along = dot(oc, ray.direction);
+      if (along > 0 && oc2 - along * along <= radius2[i]) return true;
+    }
+    return false;
+  }
+};
+
 void storeShadowPhotons(const Scene& scene, const SurfaceHit& first, const Vec3& direction, int light,
                         int depth, TracedPhotons& out) {
   SurfaceHit hit = first;
@@ -31,7 +78,8 @@ void storeShadowPhotons(const Scene& scene, const SurfaceHit& first, const Vec3&
   }
 }
 
-void traceOne(const Scene& scene, const PhotonTraceOptions& o, std::uint64_t index, TracedPhotons& out) {
+void traceOne(const Scene& scene, const PhotonTraceOptions& o, const SpecularBounds& bounds,
+              std::uint64_t index, TracedPhotons& out) {
   Sampler sampler(o.seed, RandomDomain::Photon, index);
   float pmf = 0;
   int light = scene.sampleLight(sampler.next1D(), pmf);
@@ -41,6 +89,10 @@ void traceOne(const Scene& scene, const PhotonTraceOptions& o, std::uint64_t ind
   Rgb power = e.flux / (pmf * static_cast<float>(o.photons));
   if (isBlack(power)) return;
   Ray ray = e.ray;
+  if (bounds.active && !bounds.mayHit(ray)) {
+    ++out.culled;
+    return;
+  }
   bool onlySpecular = true;
   for (int bounce = 0; bounce + 1 <= o.maxDepth; ++bounce) {
     SurfaceHit hit;
@@ -63,8 +115,9 @@ void traceOne(const Scene& scene, const PhotonTraceOptions& o, std::uint64_t ind
     } else {
       ++out.specularHits;
     }
-    // A photon is worth following only while some map still wants what it can become.
-    if (!o.storeGlobal && !(onlySpecular && o.storeCaustic)) return;
+    // A photon is worth following only while some map still wants what it can become: past a
+    // diffuse hit it can no longer become a caustic.
+    if (!o.storeGlobal && !(onlySpecular && m.isSpecular() && o.storeCaustic)) return;
     BsdfSample bs;
     Vec2 u = sampler.next2D();
     float uLobe = sampler.next1D();
@@ -87,19 +140,22 @@ void append(TracedPhotons& all, TracedPhotons&& part) {
   all.shadow.insert(all.shadow.end(), part.shadow.begin(), part.shadow.end());
   all.rays += part.rays;
   all.specularHits += part.specularHits;
+  all.culled += part.culled;
   part = TracedPhotons();
 }
 
 // The photons of blocks [firstBlock, endBlock), joined in block order.
 TracedPhotons traceBlocks(const Scene& scene, const PhotonTraceOptions& o, std::int64_t firstBlock,
                           std::int64_t endBlock) {
+  const SpecularBounds bounds(scene, o);
   std::vector<TracedPhotons> parts(
       static_cast<std::size_t>(std::max<std::int64_t>(0, endBlock - firstBlock)));
   tbb::parallel_for(firstBlock, endBlock, [&](std::int64_t b) {
     throwIfStopped(o.stop, "tracing photons");
     TracedPhotons& part = parts[static_cast<std::size_t>(b - firstBlock)];
     std::int64_t end = std::min(o.photons, (b + 1) * kBlock);
-    for (std::int64_t i = b * kBlock; i < end; ++i) traceOne(scene, o, static_cast<std::uint64_t>(i), part);
+    for (std::int64_t i = b * kBlock; i < end; ++i)
+      traceOne(scene, o, bounds, static_cast<std::uint64_t>(i), part);
   });
   TracedPhotons all;
   std::size_t nd = 0, nc = 0, ng = 0, ns = 0;
@@ -121,7 +177,7 @@ TracedPhotons traceBlocks(const Scene& scene, const PhotonTraceOptions& o, std::
 TracedPhotons allgatherPhotons(const framework::Comm& comm, TracedPhotons&& mine) {
   framework::ByteWriter out;
   out.putVector(mine.direct).putVector(mine.caustic).putVector(mine.global).putVector(mine.shadow);
-  out.put(mine.rays).put(mine.specularHits);
+  out.put(mine.rays).put(mine.specularHits).put(mine.culled);
   mine = TracedPhotons();
   std::vector<framework::Bytes> blobs = comm.allgather(out.bytes());
   TracedPhotons all;
@@ -133,6 +189,7 @@ TracedPhotons allgatherPhotons(const framework::Comm& comm, TracedPhotons&& mine
     in.appendVector(all.shadow);
     all.rays += in.get<std::uint64_t>();
     all.specularHits += in.get<std::uint64_t>();
+    all.culled += in.get<std::uint64_t>();
     blob = framework::Bytes();
   }
   return all;

@@ -24,6 +24,9 @@ struct TracedPhotons {
   std::uint64_t emitted = 0;
   std::uint64_t rays = 0;          // photon rays traced (bounces and shadow-photon rays)
   std::uint64_t specularHits = 0;  // photon hits on mirror or glass surfaces
+  // Caustic-only tracing (only storeCaustic): photons emitted towards no mirror or glass
+  // surface, which are not traced (photon_tracer.cpp, SpecularBounds).
+  std::uint64_t culled = 0;
 };
 
 struct PhotonTraceOptions {

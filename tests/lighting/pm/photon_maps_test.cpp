@@ -140,6 +140,61 @@ TEST(PhotonTracer, MapsDoNotDependOnThreadCount) {
   EXPECT_LT(power, 1.0 * emitted);
 }
 
+// Caustic-only tracing (ALA's caustic map) skips the photons whose emission ray misses a bounding
+// sphere of every mirror and glass shape: they could not leave a caustic record. The map must be
+// the same photon for photon as the caustic map of a full trace (which culls nothing), on a
+// sphere of glass and a quad mirror (scenes/caustics.json), a glass sphere beside the Cornell
+// box's bunny, and a mirror made of a mesh (a tetrahedron) with the light outside its bounds
+// and one with the light inside them.
+TEST(PhotonTracer, CausticOnlyTracingCullsWhatCannotBeACausticAndKeepsTheSameMap) {
+  const auto dir = testutil::tempDir("caustic_cull");
+  testutil::writeFile(dir / "tet.obj",
+                      "v 0 0 0\nv 0.6 0 0\nv 0 0.6 0\nv 0 0 0.6\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  auto meshScene = [&](const std::string& name, const std::string& lightCenter) {
+    return testutil::writeFile(dir / name, R"({
+  "camera": {"position": [1, 1, -3], "look_at": [1, 1, 1], "fov": 60},
+  "film": {"width": 8, "height": 8},
+  "materials": [{"name": "white", "type": "diffuse", "albedo": [0.7, 0.7, 0.7]},
+                {"name": "mirror", "type": "mirror", "reflectance": [0.9, 0.9, 0.9]},
+                {"name": "glow", "type": "emission", "radiance": [40, 40, 40]}],
+  "lights": [{"name": "bulb", "type": "sphere", "center": )" +
+                                               lightCenter + R"(, "radius": 0.05, "material": "glow"}],
+  "shapes": [
+    {"name": "floor", "type": "quad", "corner": [-2, 0, -2], "edge_u": [0, 0, 6], "edge_v": [6, 0, 0], "material": "white"},
+    {"name": "tet", "type": "mesh", "file": "tet.obj", "material": "mirror",
+     "transform": {"scale": 1.5, "translate": [0.6, 0.2, 0.8]}}]
+})");
+  };
+  const std::vector<std::string> scenes = {
+      testutil::sourcePath("scenes/caustics.json"), testutil::sourcePath("scenes/cornell-box.json"),
+      meshScene("tet-outside.json", "[1.0, 2.5, 1.0]"), meshScene("tet-inside.json", "[1.0, 0.55, 1.2]")};
+  for (const std::string& path : scenes) {
+    SCOPED_TRACE(path);
+    auto scene = lighting::loadScene(path);
+    lighting::PhotonTraceOptions all;
+    all.photons = 30000;
+    all.seed = 5;
+    lighting::PhotonTraceOptions caustic = all;
+    caustic.storeDirect = caustic.storeGlobal = caustic.storeShadow = false;
+    const lighting::TracedPhotons a = lighting::tracePhotons(*scene, all);
+    const lighting::TracedPhotons c = lighting::tracePhotons(*scene, caustic);
+    EXPECT_EQ(a.culled, 0u);
+    ASSERT_GT(a.caustic.size(), 20u);
+    ASSERT_EQ(a.caustic.size(), c.caustic.size());
+    EXPECT_EQ(0,
+              std::memcmp(a.caustic.data(), c.caustic.data(), a.caustic.size() * sizeof(lighting::Photon)));
+    EXPECT_TRUE(c.direct.empty() && c.global.empty() && c.shadow.empty());
+    EXPECT_EQ(c.emitted, a.emitted);
+    // Every photon not culled costs at least its emission ray; a culled one costs none.
+    EXPECT_LE(c.rays, c.emitted - c.culled + 32 * c.caustic.size() + 32 * c.specularHits);
+    if (path.find("inside") != std::string::npos) {
+      EXPECT_EQ(c.culled, 0u);  // the light is within the mirror's bounds: nothing can be culled
+    } else {
+      EXPECT_GT(c.culled, c.emitted / 2);  // the specular shapes fill less than half the light's view
+    }
+  }
+}
+
 }  // namespace
 
 // Radiance photons (Christensen 1999) estimate the irradiance at a photon from its k nearest.
