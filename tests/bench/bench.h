@@ -33,6 +33,8 @@ struct CommonArgs {
 void addCommonOptions(CLI::App* cmd, CommonArgs& args);
 // --reference-spp, the same flag, range and text in every benchmark that judges images.
 void addReferenceSppOption(CLI::App* cmd, int& referenceSpp);
+// --seeds S of error-time and paper (CurveSettings::seeds), in [1, 64].
+void addSeedsOption(CLI::App* cmd, int& seeds);
 // The run settings of those options (size and threads; the rest RunSettings' defaults).
 RunSettings runSettings(const CommonArgs& args);
 }  // namespace bench

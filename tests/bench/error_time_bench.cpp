@@ -48,9 +48,7 @@ void registerErrorTime(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"path", "pm", "ala"}));
   addReferenceSppOption(cmd, args->referenceSpp);
-  cmd->add_option("--seeds", args->seeds,
-                  "Seeds per rung (1, 2, ...): each point is the mean of their errors and times")
-      ->check(CLI::Range(1, 64));
+  addSeedsOption(cmd, args->seeds);
   cmd->add_option("--out", args->out, "Folder for the CSV, JSON and PNG files (created if missing)");
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;

@@ -15,6 +15,12 @@ void addReferenceSppOption(CLI::App* cmd, int& referenceSpp) {
       ->check(CLI::Range(2, 1 << 22));
 }
 
+void addSeedsOption(CLI::App* cmd, int& seeds) {
+  cmd->add_option("--seeds", seeds,
+                  "Seeds per rung (1, 2, ...): each point, its phase times and memory are the mean of theirs")
+      ->check(CLI::Range(1, 64));
+}
+
 RunSettings runSettings(const CommonArgs& args) {
   RunSettings settings;
   settings.width = args.width;

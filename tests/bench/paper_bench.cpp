@@ -82,9 +82,7 @@ void registerPaper(CLI::App& app) {
   addCommonOptions(cmd, args->common);
   cmd->add_flag("--quick", args->quick, "The error-time --quick ladders and 128x128 (unless given)");
   addReferenceSppOption(cmd, args->referenceSpp);
-  cmd->add_option("--seeds", args->seeds,
-                  "Seeds per rung (1, 2, ...): each point, its phase times and memory are the mean of theirs")
-      ->check(CLI::Range(1, 64));
+  addSeedsOption(cmd, args->seeds);
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;
     if (args->quick) {

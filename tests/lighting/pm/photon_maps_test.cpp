@@ -185,8 +185,9 @@ TEST(PhotonTracer, CausticOnlyTracingCullsWhatCannotBeACausticAndKeepsTheSameMap
               std::memcmp(a.caustic.data(), c.caustic.data(), a.caustic.size() * sizeof(lighting::Photon)));
     EXPECT_TRUE(c.direct.empty() && c.global.empty() && c.shadow.empty());
     EXPECT_EQ(c.emitted, a.emitted);
-    // Every photon not culled costs at least its emission ray; a culled one costs none.
-    EXPECT_LE(c.rays, c.emitted - c.culled + 32 * c.caustic.size() + 32 * c.specularHits);
+    // A culled photon costs no ray, and a photon goes on only after a mirror or glass hit: at most
+    // one ray per photon traced plus one per specular hit (following a diffuse hit breaks this).
+    EXPECT_LE(c.rays, c.emitted - c.culled + c.specularHits);
     if (path.find("inside") != std::string::npos) {
       EXPECT_EQ(c.culled, 0u);  // the light is within the mirror's bounds: nothing can be culled
     } else {
