@@ -64,9 +64,16 @@ class KdTree {
   // Every point with squared distance below `bound`, ordered.
   template <typename Tie>
   void within(const float* q, float bound, std::vector<KdNeighbour>& out, const Tie& tie) const {
+    within(q, bound, out, tie, [](std::uint32_t, float) { return true; });
+  }
+  // The same, keeping only the points for which keep(index, squared distance) holds: they are
+  // dropped before the sort, and the survivors come out in the order within() gives them.
+  template <typename Tie, typename Keep>
+  void within(const float* q, float bound, std::vector<KdNeighbour>& out, const Tie& tie,
+              const Keep& keep) const {
     out.clear();
     if (nodes_.empty()) return;
-    collect(0, q, bound, out);
+    collect(0, q, bound, out, keep);
     std::sort(out.begin(), out.end(),
               [&](const KdNeighbour& a, const KdNeighbour& b) { return before(a, b, tie); });
   }
@@ -166,19 +173,21 @@ class KdTree {
     if (diff * diff <= s.bound) nearest(far, s);
   }
 
-  void collect(std::uint32_t node, const float* q, float bound, std::vector<KdNeighbour>& out) const {
+  template <typename Keep>
+  void collect(std::uint32_t node, const float* q, float bound, std::vector<KdNeighbour>& out,
+               const Keep& keep) const {
     const Node& n = nodes_[node];
     if (n.axis == kLeaf) {
       for (std::uint32_t i = n.begin; i < n.end; ++i) {
         const float d = distance2(q, points_[i].x);
-        if (d < bound) out.push_back({points_[i].index, d});
+        if (d < bound && keep(points_[i].index, d)) out.push_back({points_[i].index, d});
       }
       return;
     }
     const float diff = q[n.axis] - n.split;
     const std::uint32_t near = diff < 0 ? node + 1 : n.right, far = diff < 0 ? n.right : node + 1;
-    collect(near, q, bound, out);
-    if (diff * diff < bound) collect(far, q, bound, out);
+    collect(near, q, bound, out, keep);
+    if (diff * diff < bound) collect(far, q, bound, out, keep);
   }
 
   std::vector<Node> nodes_;

@@ -11,6 +11,8 @@ namespace {
 // Ward's "in front" test refuses a record lying more than this fraction of its radius in front of
 // the query (it sees a different neighbourhood).
 constexpr float kInFrontTolerance = 0.05f;
+// Relative slack of interpolate()'s squared-distance test: far above float rounding.
+constexpr float kRefuseMargin = 1.001f;
 thread_local std::vector<Neighbour> tlsRecords;
 
 // Ward's weight: 1 / (d / R_i + sqrt(1 - n . n_i)); the record serves when that sum < a.
@@ -143,11 +145,18 @@ bool IrradianceCache::interpolate(const Vec3& p, const Vec3& n, Rgb& irradiance)
   const float a = settings_.cacheError;
   std::vector<Neighbour>& nb = tlsRecords;
   float searchRadius = a * maxRadius_;
-  tree_.withinRadius(p, searchRadius * searchRadius, nb);
+  // Most records found within a x the largest radius lie beyond a x their own, where Ward's error
+  // is at least d / R_i >= a: they are dropped before the sort and the square roots. The margin
+  // keeps every record whose error, as computed below, could still be below a.
+  const std::vector<CacheRecord>& records = tree_.records();
+  tree_.withinRadiusIf(p, searchRadius * searchRadius, nb, [&](std::uint32_t i, float d2) {
+    const float reach = a * records[i].radius;
+    return d2 <= kRefuseMargin * reach * reach;
+  });
   double weightSum = 0;
   double sum[3] = {0, 0, 0};
   for (const Neighbour& q : nb) {
-    const CacheRecord& r = tree_.records()[q.index];
+    const CacheRecord& r = records[q.index];
     float error = wardError(r, p, n);
     if (!(error < a)) continue;
     // Ward's test against records "in front" of p: they see a different neighbourhood.

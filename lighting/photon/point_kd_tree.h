@@ -43,6 +43,13 @@ class PointKdTree {
     const float q[3] = {p.x, p.y, p.z};
     tree_.within(q, radius2, out, byIndex);
   }
+  // The same, keeping only the records for which keep(index, squared distance) holds (dropped
+  // before the sort; the others in the same order).
+  template <typename Keep>
+  void withinRadiusIf(const Vec3& p, float radius2, std::vector<Neighbour>& out, const Keep& keep) const {
+    const float q[3] = {p.x, p.y, p.z};
+    tree_.within(q, radius2, out, byIndex, keep);
+  }
 
   // Records plus the tree: its nodes and the leaf-ordered copy of the positions.
   std::size_t recordBytes() const { return records_.size() * sizeof(Record); }

@@ -60,6 +60,7 @@ TEST(PointKdTree, MatchesBruteForceWithTiesDuplicatesAndFlatClouds) {
     tree.build(std::move(records));
     ASSERT_EQ(tree.size(), copy.size());
     std::vector<lighting::Neighbour> got;
+    std::size_t dropped = 0;
     for (int q = 0; q < 300; ++q) {
       lighting::Vec3 p{uniform(), cloud == 1 ? 0.5f : uniform(), uniform()};
       if (q % 3 == 0) p = copy[static_cast<std::size_t>(q) * 5 % copy.size()].position;  // on a point
@@ -70,8 +71,18 @@ TEST(PointKdTree, MatchesBruteForceWithTiesDuplicatesAndFlatClouds) {
         }
       }
       tree.withinRadius(p, 0.01f, got);
-      expectSame(got, bruteForce(copy, p, copy.size(), 0.01f));
+      const std::vector<lighting::Neighbour> all = bruteForce(copy, p, copy.size(), 0.01f);
+      expectSame(got, all);
+      // A filter (as the irradiance cache's own-radius test) keeps the others in the same order.
+      auto keep = [&](std::uint32_t i, float d2) { return copy[i].tag % 3 != 0 && d2 > 1e-4f; };
+      tree.withinRadiusIf(p, 0.01f, got, keep);
+      std::vector<lighting::Neighbour> kept;
+      for (const lighting::Neighbour& n : all)
+        if (keep(n.index, n.distance2)) kept.push_back(n);
+      dropped += all.size() - kept.size();
+      expectSame(got, kept);
     }
+    EXPECT_GT(dropped, 0u);  // the filter had something to drop
   }
 }
 
