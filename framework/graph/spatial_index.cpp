@@ -21,7 +21,10 @@ std::uint32_t spreadBits(std::uint32_t x) {
   return x;
 }
 
-std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& p) {
+}  // namespace
+
+std::vector<std::uint32_t> mortonOrder(std::span<const Vec3> p) {
+  if (p.empty()) return {};
   Vec3 lo = p.front(), hi = p.front();
   for (const Vec3& x : p) {
     lo = Vec3(std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z));
@@ -42,7 +45,6 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& p) {
   for (std::size_t i = 0; i < p.size(); ++i) order[i] = static_cast<std::uint32_t>(keys[i]);
   return order;
 }
-}  // namespace
 
 void requireFinitePositions(std::span<const Vec3> points, std::span<const AgentId> ids,
                             std::string_view what) {
@@ -83,9 +85,13 @@ std::size_t SpatialIndex::bytes() const {
 
 std::vector<SpatialIndex::Neighbour> SpatialIndex::kNearest(const Vec3& q, std::size_t k) const {
   std::vector<Neighbour> out;
+  kNearest(q, k, out);
+  return out;
+}
+
+void SpatialIndex::kNearest(const Vec3& q, std::size_t k, std::vector<Neighbour>& out) const {
   const float query[3] = {q.x, q.y, q.z};
   impl_->tree.knn(query, std::min(k, points_.size()), std::numeric_limits<float>::infinity(), out, byId());
-  return out;
 }
 
 std::vector<SpatialIndex::Neighbour> SpatialIndex::withinRadius(const Vec3& q, float radius) const {

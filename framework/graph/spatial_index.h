@@ -22,6 +22,11 @@ namespace framework {
 void requireFinitePositions(std::span<const Vec3> points, std::span<const AgentId> ids,
                             std::string_view what);
 
+// The indices of `points` in Morton (Z-curve) order over their bounding box (10 bits per axis,
+// ties by index): points near each other in space come out near each other in the order, so a
+// table stored in it keeps neighbours in the same cache lines. No random numbers.
+std::vector<std::uint32_t> mortonOrder(std::span<const Vec3> points);
+
 class SpatialIndex {
  public:
   using Neighbour = KdNeighbour;
@@ -43,6 +48,9 @@ class SpatialIndex {
 
   // The min(k, size()) points nearest to q (q itself included when it is a point).
   std::vector<Neighbour> kNearest(const Vec3& q, std::size_t k) const;
+  // The same into `out` (cleared first), which keeps its capacity: no allocation per query once
+  // it has grown, for callers that ask millions of times (ALA's shadow oracle, per shadow ray).
+  void kNearest(const Vec3& q, std::size_t k, std::vector<Neighbour>& out) const;
   // Every point with distance <= radius from q.
   std::vector<Neighbour> withinRadius(const Vec3& q, float radius) const;
   // For every indexed point, its k nearest other points (itself excluded), ordered as above:

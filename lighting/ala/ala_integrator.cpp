@@ -109,7 +109,7 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   irradiance_ = std::make_unique<AlaIrradianceOracle>(scene, *swarm_, settings_.oracleSettings(),
                                                       options.comm, caustics_ ? caustic_.get() : nullptr);
   throwIfStopped(options.stop, "refining the irradiance sensors");
-  irradiance_->useShadowOracle(shadow_ ? &shadow_->uncounted() : nullptr);
+  irradiance_->useShadowOracle(shadow_ && settings_.sourceShadowOracle ? &shadow_->uncounted() : nullptr);
   refineSeconds_ = secondsSince(tr);
   summariseSwarm();
   if (!settings_.keepSwarm) swarm_->release();  // the oracles hold what rendering reads

@@ -32,6 +32,7 @@ void visitFields(Settings& s, Visitor&& v) {
   v.integer("refine_rays", o.refineRays, 1, 65536);
   v.integer("source_lookup", o.sourceLookup, 1, 1024);
   v.text("source_direct", s.sourceDirect);
+  v.flag("source_shadow_oracle", s.sourceShadowOracle);
   v.text("unread_sensors", s.unreadSensors);
   v.text("refinement", s.refinement);
   v.integer("transport_rays", o.transportRays, 1, 65536);

@@ -47,6 +47,12 @@ struct AlaSettings {
   // "sample" (one light sample, the shadow oracle deciding its shadow ray) or "sensors" (the
   // sensors' direct values blended).
   std::string sourceDirect = "sample";
+  // Does that light sample's shadow ray ask the agents' shadow oracle (true) or is it traced
+  // (false, the default)? A gather ray's landing point is a new point each time, and there the
+  // oracle's vote (the nearest agent's kd-tree search and its ~16 voters) cost more than the
+  // shadow ray it saves: the Cornell box's cache records took 0.159 s traced against 0.225 s
+  // asked (medians of 5, 128x128, 25,000 casts; docs/ala.md). The camera hits still ask it.
+  bool sourceShadowOracle = false;
   // Sensor kinds that no oracle reads (the built-in model's geometry and proximity sensors,
   // which only steer their own deployment): "skip" (not deployed when they come after every
   // kind the oracles read, AlaSwarmOptions::deployOnly; the image is the same) or "deploy" (the

@@ -1,7 +1,9 @@
 #include "lighting/ala/oracle.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <span>
 
 #include <tbb/parallel_for.h>
 
@@ -60,7 +62,8 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
     : scene_(scene),
       settings_(settings),
       agents_(swarm.agentIndex()),
-      radius_(settings.shadowRadius * scene.radius()) {
+      radius_(settings.shadowRadius * scene.radius()),
+      serial_(nextSerial()) {
   const framework::AgentPopulation& pop = swarm.agents();
   const framework::SensorStore& sensors = pop.sensors();
   const auto value = sensors.field<float>("penumbra", "value");
@@ -71,9 +74,16 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
   auto light = pop.column<std::int32_t>("light");
   auto crossings = pop.column<std::int32_t>("crossings");
   auto bounces = pop.column<std::int32_t>("bounces");
+  // The voters in Morton order of their positions (slots): an agent's network neighbours lie
+  // near it, so a query reads a few cache lines instead of one per voter. The answers do not
+  // depend on the order (vote() counts and ANDs over the voters).
+  const std::vector<std::uint32_t> order =
+      framework::mortonOrder(std::span<const framework::Vec3>(position.data(), pop.size()));
+  slotOf_.assign(pop.size(), 0);
+  for (std::size_t s = 0; s < order.size(); ++s) slotOf_[order[s]] = static_cast<std::uint32_t>(s);
   voters_.resize(pop.size());
   for (std::size_t i = 0; i < pop.size(); ++i) {
-    Voter& v = voters_[i];
+    Voter& v = voters_[slotOf_[i]];
     v.position = fromFramework(position[i]);
     v.normal = fromFramework(normal[i]);
     v.light = light[i];
@@ -100,8 +110,9 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
   for (const framework::GraphEdge& e : g.edges()) {
     auto a = pop.indexOf(e.from), b = pop.indexOf(e.to);
     if (!a || !b) continue;
-    pairs.emplace_back(static_cast<std::uint32_t>(*a), static_cast<std::uint32_t>(*b));
-    if (!g.directed()) pairs.emplace_back(static_cast<std::uint32_t>(*b), static_cast<std::uint32_t>(*a));
+    const std::uint32_t sa = slotOf_[*a], sb = slotOf_[*b];
+    pairs.emplace_back(sa, sb);
+    if (!g.directed()) pairs.emplace_back(sb, sa);
   }
   std::sort(pairs.begin(), pairs.end());
   offsets_.assign(pop.size() + 1, 0);
@@ -109,6 +120,11 @@ AlaShadowOracle::AlaShadowOracle(const Scene& scene, const AlaSwarm& swarm, cons
   for (std::size_t i = 0; i < pop.size(); ++i) offsets_[i + 1] += offsets_[i];
   neighbours_.resize(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) neighbours_[k] = pairs[k].second;
+}
+
+std::uint64_t AlaShadowOracle::nextSerial() {
+  static std::atomic<std::uint64_t> serials{0};
+  return ++serials;  // never 0, the serial of no oracle
 }
 
 Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
@@ -119,12 +135,32 @@ Visibility AlaShadowOracle::visibility(const SurfaceHit& hit, int light) const {
 }
 
 Visibility AlaShadowOracle::decide(const SurfaceHit& hit, int light) const {
+  // The last question asked on this thread, and its answer: a camera hit asks once per light
+  // sample (AlaSettings::directSamples), all at the same point, and the answer depends on the
+  // point, its normal and the light only.
+  struct Last {
+    std::uint64_t oracle = 0;
+    Vec3 p, ng;
+    int light = -1;
+    Visibility answer = Visibility::Unknown;
+  };
+  thread_local Last last;
+  if (last.oracle == serial_ && last.light == light && last.p.x == hit.p.x && last.p.y == hit.p.y &&
+      last.p.z == hit.p.z && last.ng.x == hit.ng.x && last.ng.y == hit.ng.y && last.ng.z == hit.ng.z)
+    return last.answer;
+  const Visibility answer = vote(hit, light);
+  last = {serial_, hit.p, hit.ng, light, answer};
+  return answer;
+}
+
+Visibility AlaShadowOracle::vote(const SurfaceHit& hit, int light) const {
   if (voters_.empty()) return Visibility::Unknown;
   const Vec3 side = sideFacing(scene_.lights[static_cast<std::size_t>(light)], hit);
   if (isBlack(side)) return Visibility::Unknown;
-  auto nearest = agents_->kNearest(toFramework(hit.p), 1);
+  thread_local std::vector<framework::SpatialIndex::Neighbour> nearest;
+  agents_->kNearest(toFramework(hit.p), 1, nearest);
   if (nearest.empty()) return Visibility::Unknown;
-  const std::uint32_t closest = nearest.front().index;
+  const std::uint32_t closest = slotOf_[nearest.front().index];
   const float r2 = radius_ * radius_;
   int votes = 0, yes = 0;
   bool allLit = true, allShadowed = true;
@@ -149,8 +185,12 @@ Visibility AlaShadowOracle::decide(const SurfaceHit& hit, int light) const {
     if (!((v.reflected || v.crossings == 0) && v.state == 0)) allLit = false;
     if (!((v.reflected || v.crossings > 0) && v.state == 2)) allShadowed = false;
   };
+  // Once there is evidence of an obstacle, or one voter that is not lit and one that is not
+  // shadowed, every answer below is Unknown: the remaining voters cannot change it.
+  auto settled = [&] { return evidence || (!allLit && !allShadowed); };
   consider(closest);
-  for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1]; ++k) consider(neighbours_[k]);
+  for (std::uint32_t k = offsets_[closest]; k < offsets_[closest + 1] && !settled(); ++k)
+    consider(neighbours_[k]);
   if (evidence || votes < settings_.shadowMinAgents) return Visibility::Unknown;
   if (2 * yes >= votes) return Visibility::Unknown;  // the median answer is YES: trace
   if (allLit) return Visibility::Visible;
@@ -166,7 +206,9 @@ OracleAnswers AlaShadowOracle::answers() const {
 
 void AlaShadowOracle::setAnswers(const OracleAnswers& total) { OracleAnswers::assign(answers_, total); }
 
-std::size_t AlaShadowOracle::bytes() const { return voters_.capacity() * sizeof(Voter); }
+std::size_t AlaShadowOracle::bytes() const {
+  return voters_.capacity() * sizeof(Voter) + slotOf_.capacity() * sizeof(std::uint32_t);
+}
 
 std::size_t AlaShadowOracle::networkBytes() const {
   return (offsets_.capacity() + neighbours_.capacity()) * sizeof(std::uint32_t);

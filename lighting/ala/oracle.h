@@ -126,7 +126,7 @@ class AlaShadowOracle : public ShadowOracle {
   const ShadowOracle& uncounted() const { return uncounted_; }
   OracleAnswers answers() const;
   void setAnswers(const OracleAnswers& total);  // replaces the counts (the sums over ranks)
-  std::size_t bytes() const;                    // the voters
+  std::size_t bytes() const;                    // the voters and their slots
   std::size_t networkBytes() const;             // their proximity network
 
  private:
@@ -144,14 +144,18 @@ class AlaShadowOracle : public ShadowOracle {
     }
     const AlaShadowOracle& oracle;
   };
-  Visibility decide(const SurfaceHit& hit, int light) const;
+  Visibility decide(const SurfaceHit& hit, int light) const;  // vote(), remembered per thread
+  Visibility vote(const SurfaceHit& hit, int light) const;
+  static std::uint64_t nextSerial();
   Uncounted uncounted_{*this};
   const Scene& scene_;
   AlaOracleSettings settings_;
   std::shared_ptr<const framework::SpatialIndex> agents_;
-  std::vector<Voter> voters_;
-  std::vector<std::uint32_t> offsets_, neighbours_;  // the proximity network, by population index
+  std::vector<Voter> voters_;                        // by slot (Morton order)
+  std::vector<std::uint32_t> slotOf_;                // population index -> slot
+  std::vector<std::uint32_t> offsets_, neighbours_;  // the proximity network, by slot
   float radius_ = 0;
+  std::uint64_t serial_;  // this oracle among all built in the process: the key of decide()'s memory
   mutable tbb::enumerable_thread_specific<OracleAnswers> answers_;
 };
 

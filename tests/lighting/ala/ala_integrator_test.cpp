@@ -74,6 +74,25 @@ TEST(AlaIntegrator, ShadowOracleDoesNotChangeTheImage) {
   EXPECT_EQ(b.stats["shadow_rays"]["skipped"], 0);
 }
 
+// The light samples at gather rays' landing points trace their shadow rays by default; asking
+// the shadow oracle there instead (source_shadow_oracle) must give the same image, since where it
+// answers it is right, and the default must trace the rays the oracle would have answered
+// (counted in rays.indirect with the gathers' other rays).
+TEST(AlaIntegrator, LandingPointsTraceTheirShadowRaysUnlessAskedToTheOracle) {
+  lighting::AlaSettings asked = agents(8000);
+  asked.sourceShadowOracle = true;
+  lighting::AlaIntegrator traced(agents(8000)), oracle(asked);
+  lighting::RenderResult a = traced.render(cornell(), options(48, 2, 2));
+  lighting::RenderResult b = oracle.render(cornell(), options(48, 2, 2));
+  expectSameBytes(a.image, b.image);
+  EXPECT_EQ(a.stats["settings"]["source_shadow_oracle"], false);
+  EXPECT_EQ(b.stats["settings"]["source_shadow_oracle"], true);
+  EXPECT_GT(a.stats["rays"]["indirect"].get<std::uint64_t>(),
+            b.stats["rays"]["indirect"].get<std::uint64_t>());
+  // The camera hits' questions are asked either way, and counted alike.
+  EXPECT_EQ(a.stats["oracle"]["shadow"], b.stats["oracle"]["shadow"]);
+}
+
 TEST(AlaIntegrator, OneAndTwoThreadsGiveByteIdenticalImages) {
   lighting::AlaIntegrator a(agents(8000)), b(agents(8000));
   lighting::RenderResult one = a.render(cornell(), options(64, 2, 1));

@@ -73,6 +73,45 @@ TEST(AlaOracle, ShadowAnswersAreNeverWrongOnTheCornellBox) {
   EXPECT_LE(wrong, answered / 2000);  // at most 0.05% of the answers
 }
 
+// The oracle remembers the last question asked on each thread (a camera hit asks once per light
+// sample): the same question gets the answer a fresh one gets, and the memory is per oracle, so
+// another oracle's question at the same point in between changes neither answer.
+TEST(AlaOracle, RepeatedQuestionsGetTheAnswersOfFreshOnes) {
+  const lighting::Scene& scene = cornell();
+  lighting::AlaSwarm swarmA, swarmB;
+  buildSwarm(swarmA, 6000, 3);
+  buildSwarm(swarmB, 1500, 4);
+  lighting::AlaOracleSettings settings;
+  lighting::AlaShadowOracle a(scene, swarmA, settings), b(scene, swarmB, settings);
+  std::vector<lighting::SurfaceHit> hits;
+  const lighting::Bounds3& box = scene.bounds();
+  for (std::uint64_t i = 0; hits.size() < 3000 && i < 100000; ++i) {
+    lighting::Sampler s(7, lighting::RandomDomain::Bench, i);
+    lighting::Ray ray;
+    ray.origin = {0.5f * (box.lo.x + box.hi.x), 0.5f * (box.lo.y + box.hi.y), 0.5f * (box.lo.z + box.hi.z)};
+    ray.direction = lighting::sampleUniformSphere(s.next2D());
+    lighting::SurfaceHit hit;
+    if (scene.intersect(ray, hit) && hit.light < 0) hits.push_back(hit);
+  }
+  ASSERT_EQ(hits.size(), 3000u);
+  std::vector<lighting::Visibility> aloneA, aloneB;
+  for (const auto& h : hits) aloneA.push_back(a.visibility(h, 0));
+  for (const auto& h : hits) aloneB.push_back(b.visibility(h, 0));
+  int differ = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    EXPECT_EQ(b.visibility(hits[i], 0), aloneB[i]) << i;
+    EXPECT_EQ(a.visibility(hits[i], 0), aloneA[i]) << i;
+    EXPECT_EQ(a.visibility(hits[i], 0), aloneA[i]) << i;
+    EXPECT_EQ(b.visibility(hits[i], 0), aloneB[i]) << i;
+    differ += aloneA[i] != aloneB[i] ? 1 : 0;
+  }
+  // The two swarms answer differently at some points, so a memory shared between the oracles
+  // would fail the checks above.
+  EXPECT_GT(differ, 10);
+  const lighting::OracleAnswers counted = a.answers();
+  EXPECT_EQ(counted.traced + counted.visible + counted.occluded, 3u * hits.size());  // every ask counted
+}
+
 TEST(AlaOracle, IrradianceInterpolatesMostLookupsAndIsFinite) {
   const lighting::Scene& scene = cornell();
   lighting::AlaSwarm swarm;
