@@ -66,33 +66,63 @@ bool Curves::hasExcluded(const std::string& integrator) const {
   return false;
 }
 
+std::vector<RunOrder> runOrder(const std::vector<std::size_t>& rungs, int seeds) {
+  std::vector<RunOrder> order;
+  std::size_t most = 0;
+  for (std::size_t n : rungs) most = std::max(most, n);
+  for (std::size_t rung = 0; rung < most; ++rung)
+    for (int seed = 0; seed < std::max(1, seeds); ++seed)
+      for (std::size_t i = 0; i < rungs.size(); ++i)
+        if (rung < rungs[i]) order.push_back({i, rung, seed});
+  return order;
+}
+
 Curves measureCurves(const CurveSettings& s) {
   Curves curves;
   curves.integrators = s.integrators;
   curves.reference = loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads);
   auto scene = lighting::loadScene(s.scenePath);
-  for (const std::string& name : s.integrators)
-    for (const Budget& budget : ladder(*scene, name, s.quick)) {
+  const int seeds = std::max(1, s.seeds);
+  struct Pending {
+    std::vector<Score> scores;
+    std::vector<RunResult> runs;
+    std::vector<double> relmse;
+    std::string what;
+  };
+  std::vector<std::vector<Budget>> ladders;
+  std::vector<std::vector<Pending>> pending;
+  std::vector<std::size_t> rungs;
+  for (const std::string& name : s.integrators) {
+    ladders.push_back(ladder(*scene, name, s.quick));
+    pending.emplace_back(ladders.back().size());
+    rungs.push_back(ladders.back().size());
+  }
+  // Rung by rung, seed by seed, the methods in turn (runOrder): a slower stretch of a shared
+  // machine falls on all methods' runs of a rung alike instead of on one method's whole ladder.
+  // Every run has its own seed, so the order changes no figure but the seconds.
+  for (const RunOrder& o : runOrder(rungs, seeds)) {
+    const std::string& name = s.integrators[o.integrator];
+    Pending& p = pending[o.integrator][o.rung];
+    RunSettings r = s.run;
+    r.seed = s.run.seed + static_cast<std::uint64_t>(o.seed);
+    RunResult run = runIntegrator(*scene, name, ladders[o.integrator][o.rung], r);
+    p.what = describeBudget(name, run.budget);
+    p.scores.push_back(scoreAgainst(run.image, curves.reference, p.what));
+    p.relmse.push_back(p.scores.back().relmse);
+    run.image = lighting::Image();  // the ladder keeps figures, not images
+    p.runs.push_back(std::move(run));
+    if (seeds > 1)
+      std::cerr << "ala-bench: " << p.what << ", seed " << r.seed << ": " << p.relmse.back() << "\n";
+  }
+  // The points in the order of the methods and their ladders.
+  for (std::size_t i = 0; i < s.integrators.size(); ++i)
+    for (Pending& q : pending[i]) {
       LadderPoint p;
-      p.integrator = name;
-      std::vector<Score> scores;
-      std::vector<RunResult> runs;
-      std::string what;
-      for (int k = 0; k < std::max(1, s.seeds); ++k) {
-        RunSettings r = s.run;
-        r.seed = s.run.seed + static_cast<std::uint64_t>(k);
-        RunResult run = runIntegrator(*scene, name, budget, r);
-        what = describeBudget(name, run.budget);
-        scores.push_back(scoreAgainst(run.image, curves.reference, what));
-        p.relmsePerSeed.push_back(scores.back().relmse);
-        run.image = lighting::Image();  // the ladder keeps figures, not images
-        runs.push_back(std::move(run));
-        if (s.seeds > 1)
-          std::cerr << "ala-bench: " << what << ", seed " << r.seed << ": " << p.relmsePerSeed.back() << "\n";
-      }
-      p.run = averageRuns(std::move(runs));
-      p.score = averageScores(scores, curves.reference, what);
-      std::cerr << "ala-bench: " << what << ": " << p.run.seconds << " s, relMSE " << p.score.relmse
+      p.integrator = s.integrators[i];
+      p.relmsePerSeed = q.relmse;
+      p.run = averageRuns(std::move(q.runs));
+      p.score = averageScores(q.scores, curves.reference, q.what);
+      std::cerr << "ala-bench: " << q.what << ": " << p.run.seconds << " s, relMSE " << p.score.relmse
                 << (p.score.judgement.judgeable ? "" : " (below 5 x floor: not judged)") << "\n";
       curves.points.push_back(std::move(p));
     }

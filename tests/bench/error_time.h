@@ -58,6 +58,14 @@ struct CurveSettings {
   int seeds = 1;
 };
 Curves measureCurves(const CurveSettings& settings);
+// The order measureCurves runs in: rung by rung (cheapest first), within a rung seed by seed,
+// within a seed each method in turn; `rungs[i]` is method i's ladder length. Every (method, rung,
+// seed) comes exactly once.
+struct RunOrder {
+  std::size_t integrator, rung;
+  int seed;
+};
+std::vector<RunOrder> runOrder(const std::vector<std::size_t>& rungs, int seeds);
 // Several seeds' runs of one budget as one: the first run (its budget and statistics) with
 // the runs' mean wall, prepare and render seconds, mean memory, and the mean of every number
 // in the statistics' "time" object (the phase times that `paper` sums into its cast time). A

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <tuple>
 
 #include "lighting/app/registry.h"
 #include "tests/bench/error_time.h"
@@ -27,6 +29,32 @@ LadderPoint point(const std::string& integrator, double seconds, double relmse, 
 void addCurve(Curves& c, const std::string& name, double coefficient, std::vector<double> times,
               double floor) {
   for (double t : times) c.points.push_back(point(name, t, coefficient / t, floor));
+}
+
+// The methods take turns rung by rung and seed by seed, so a slow stretch of the machine falls
+// on every method's runs of a rung alike; every (method, rung, seed) runs exactly once, and a
+// shorter ladder drops out when it ends.
+TEST(ErrorTime, MethodsTakeTurnsRungByRungAndSeedBySeed) {
+  const std::vector<bench::RunOrder> order = bench::runOrder({3, 2, 3}, 2);
+  ASSERT_EQ(order.size(), (3u + 2u + 3u) * 2u);
+  std::set<std::tuple<std::size_t, std::size_t, int>> seen;
+  for (const auto& o : order) EXPECT_TRUE(seen.insert({o.integrator, o.rung, o.seed}).second);
+  // The first six runs: rung 0, seed 0 then seed 1, each with the three methods in turn.
+  const std::size_t firstMethods[] = {0, 1, 2, 0, 1, 2};
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(order[k].rung, 0u) << k;
+    EXPECT_EQ(order[k].seed, k < 3 ? 0 : 1) << k;
+    EXPECT_EQ(order[k].integrator, firstMethods[k]) << k;
+  }
+  // The rungs never go down, and method 1's two rungs are done before anyone's third.
+  for (std::size_t k = 1; k < order.size(); ++k) EXPECT_LE(order[k - 1].rung, order[k].rung) << k;
+  for (const auto& o : order) {
+    if (o.integrator == 1) {
+      EXPECT_LT(o.rung, 2u);
+    }
+  }
+  EXPECT_EQ(bench::runOrder({4}, 1).size(), 4u);  // one method, one seed: its ladder in order
+  EXPECT_TRUE(bench::runOrder({}, 3).empty());
 }
 
 TEST(ErrorTime, LaddersDoubleFromTheSceneDefaults) {
