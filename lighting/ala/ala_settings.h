@@ -44,8 +44,8 @@ struct AlaSettings {
   // passes and a geometric tail).
   std::string refinement = "solve";
   // The direct light where a render-time gather ray lands (AlaOracleSettings::sampleSourceDirect):
-  // "sample" (one light sample, the shadow oracle deciding its shadow ray) or "sensors" (the
-  // sensors' direct values blended).
+  // "sample" (one light sample, its shadow ray traced or asked as sourceShadowOracle says) or
+  // "sensors" (the sensors' direct values blended).
   std::string sourceDirect = "sample";
   // Does that light sample's shadow ray ask the agents' shadow oracle (true) or is it traced
   // (false, the default)? A gather ray's landing point is a new point each time, and there the
