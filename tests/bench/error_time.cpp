@@ -83,19 +83,19 @@ Curves measureCurves(const CurveSettings& s) {
   curves.reference = loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads);
   auto scene = lighting::loadScene(s.scenePath);
   const int seeds = std::max(1, s.seeds);
+  // A point's runs so far; it becomes a LadderPoint (and its progress line) once its last seed ran.
   struct Pending {
     std::vector<Score> scores;
     std::vector<RunResult> runs;
-    std::vector<double> relmse;
-    std::string what;
+    LadderPoint point;
   };
   std::vector<std::vector<Budget>> ladders;
   std::vector<std::vector<Pending>> pending;
   std::vector<std::size_t> rungs;
   for (const std::string& name : s.integrators) {
     ladders.push_back(ladder(*scene, name, s.quick));
-    pending.emplace_back(ladders.back().size());
     rungs.push_back(ladders.back().size());
+    pending.emplace_back(rungs.back());
   }
   // Rung by rung, seed by seed, the methods in turn (runOrder): a slower stretch of a shared
   // machine falls on all methods' runs of a rung alike instead of on one method's whole ladder.
@@ -106,26 +106,24 @@ Curves measureCurves(const CurveSettings& s) {
     RunSettings r = s.run;
     r.seed = s.run.seed + static_cast<std::uint64_t>(o.seed);
     RunResult run = runIntegrator(*scene, name, ladders[o.integrator][o.rung], r);
-    p.what = describeBudget(name, run.budget);
-    p.scores.push_back(scoreAgainst(run.image, curves.reference, p.what));
-    p.relmse.push_back(p.scores.back().relmse);
+    const std::string what = describeBudget(name, run.budget);
+    p.scores.push_back(scoreAgainst(run.image, curves.reference, what));
     run.image = lighting::Image();  // the ladder keeps figures, not images
     p.runs.push_back(std::move(run));
     if (seeds > 1)
-      std::cerr << "ala-bench: " << p.what << ", seed " << r.seed << ": " << p.relmse.back() << "\n";
+      std::cerr << "ala-bench: " << what << ", seed " << r.seed << ": " << p.scores.back().relmse << "\n";
+    if (static_cast<int>(p.runs.size()) < seeds) continue;
+    LadderPoint& point = p.point;
+    point.integrator = name;
+    for (const Score& score : p.scores) point.relmsePerSeed.push_back(score.relmse);
+    point.run = averageRuns(std::move(p.runs));
+    point.score = averageScores(p.scores, curves.reference, what);
+    std::cerr << "ala-bench: " << what << ": " << point.run.seconds << " s, relMSE " << point.score.relmse
+              << (point.score.judgement.judgeable ? "" : " (below 5 x floor: not judged)") << "\n";
   }
   // The points in the order of the methods and their ladders.
-  for (std::size_t i = 0; i < s.integrators.size(); ++i)
-    for (Pending& q : pending[i]) {
-      LadderPoint p;
-      p.integrator = s.integrators[i];
-      p.relmsePerSeed = q.relmse;
-      p.run = averageRuns(std::move(q.runs));
-      p.score = averageScores(q.scores, curves.reference, q.what);
-      std::cerr << "ala-bench: " << q.what << ": " << p.run.seconds << " s, relMSE " << p.score.relmse
-                << (p.score.judgement.judgeable ? "" : " (below 5 x floor: not judged)") << "\n";
-      curves.points.push_back(std::move(p));
-    }
+  for (std::vector<Pending>& method : pending)
+    for (Pending& p : method) curves.points.push_back(std::move(p.point));
   return curves;
 }
 
