@@ -13,6 +13,15 @@ RenderOptions renderOptions(const Scene& scene, const RenderOverrides& overrides
   o.maxDepth = overrides.maxDepth.value_or(scene.defaults.maxDepth);
   o.threads = overrides.threads;
   o.progress = overrides.progress;
+  if (overrides.crop) {
+    o.crop = overrides.crop;
+    requireCropInFilm(*o.crop, o.width, o.height, "--crop");
+  } else if (scene.defaults.crop && overrides.sceneCrop) {
+    // Read against the scene's film when it loaded; checked again against --width/--height.
+    const std::array<int, 4>& c = *scene.defaults.crop;
+    o.crop = PixelRect{c[0], c[1], c[2], c[3]};
+    requireCropInFilm(*o.crop, o.width, o.height, scene.sourceFile + ": render.crop");
+  }
   return o;
 }
 

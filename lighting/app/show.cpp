@@ -139,6 +139,7 @@ Canvas background(const Scene& scene, const ShowOptions& o, int width, int heigh
   quick.spp = o.spp;
   quick.seed = seed;
   quick.threads = o.threads;
+  quick.sceneCrop = false;  // the points are drawn over the whole film
   const Image image = makeIntegrator("path")->render(scene, renderOptions(scene, quick)).image;
   Canvas canvas{width, height, std::vector<std::array<float, 3>>(static_cast<std::size_t>(width) * height)};
   for (std::size_t i = 0; i < image.pixels.size(); ++i)

@@ -279,10 +279,13 @@ class Study {
       if (scene_) {
         file = memberFile(m);
         auto scene = loadScene(file);
-        if (!o_.reference.empty() && (scene->width != reference_.width || scene->height != reference_.height))
-          throw std::runtime_error("the film is " + std::to_string(scene->width) + "x" +
-                                   std::to_string(scene->height) + ", --reference '" + o_.reference +
-                                   "' is " + std::to_string(reference_.width) + "x" +
+        // The image is the crop's when the member has a render.crop.
+        const PixelRect film = renderOptions(*scene, {}).pixels();
+        if (!o_.reference.empty() && (film.width() != reference_.width || film.height() != reference_.height))
+          throw std::runtime_error(std::string(scene->defaults.crop ? "the crop" : "the film") + " is " +
+                                   std::to_string(film.width()) + "x" + std::to_string(film.height()) +
+                                   ", --reference '" + o_.reference + "' is " +
+                                   std::to_string(reference_.width) + "x" +
                                    std::to_string(reference_.height));
         makeIntegrator(scene->defaults.integrator, *scene);
         if (files_)

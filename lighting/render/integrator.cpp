@@ -69,6 +69,8 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
   stats["integrator"] = name();
   stats["width"] = options.width;
   stats["height"] = options.height;
+  // width and height are the full film's; a crop is its pixels [x0, y0, x1, y1] of that film.
+  if (options.crop) stats["crop"] = {options.crop->x0, options.crop->y0, options.crop->x1, options.crop->y1};
   stats["spp"] = options.spp;
   stats["seed"] = options.seed;
   stats["max_depth"] = options.maxDepth;

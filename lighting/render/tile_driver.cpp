@@ -48,25 +48,29 @@ struct TileDriver::Arena {
 };
 
 void TileDriver::requireFilmFits(const RenderOptions& options) {
-  // The sums (3 doubles per pixel) and the image (3 floats) both live at the end.
-  requireMemory(static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(Rgb)),
-                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
-                    ": the film");
+  if (options.crop) requireCropInFilm(*options.crop, options.width, options.height, "--crop");
+  // The sums (3 doubles per pixel) and the image (3 floats) both live at the end: of the crop's
+  // pixels when there is one.
+  const PixelRect pixels = options.pixels();
+  const double count = static_cast<double>(pixels.width()) * pixels.height();
+  const std::string size = std::to_string(pixels.width()) + "x" + std::to_string(pixels.height());
+  requireMemory(count * (3 * sizeof(double) + sizeof(Rgb)),
+                options.crop ? "--crop " + options.crop->text() + ": the film of " + size + " pixels"
+                             : "--width " + std::to_string(options.width) + " --height " +
+                                   std::to_string(options.height) + ": the film");
   if (options.aovs.any())
-    requireMemory(static_cast<double>(options.width) * options.height *
-                      (AovFilm::kSlots * sizeof(double) + (AovFilm::kSlots + 3) * sizeof(float)),
-                  "--aov: the AOV layers of " + std::to_string(options.width) + "x" +
-                      std::to_string(options.height) + " pixels");
+    requireMemory(count * (AovFilm::kSlots * sizeof(double) + (AovFilm::kSlots + 3) * sizeof(float)),
+                  "--aov: the AOV layers of " + size + " pixels");
 }
 
-TileDriver::TileDriver(const RenderOptions& options) : options_(options) {
+TileDriver::TileDriver(const RenderOptions& options) : options_(options), region_(options.pixels()) {
   requireFilmFits(options);
   // Only rank 0 draws the progress of its own tiles (the others would write over it).
   if (options.comm && !options.comm->isRoot()) options_.progress = false;
   threads_ = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   arena_ = std::make_unique<Arena>(threads_);
-  sums_.assign(static_cast<std::size_t>(options.width) * options.height * 3, 0.0);
-  if (options.aovs.any()) aovs_ = std::make_unique<AovFilm>(options.width, options.height, options.aovs);
+  sums_.assign(static_cast<std::size_t>(region_.width()) * region_.height() * 3, 0.0);
+  if (options.aovs.any()) aovs_ = std::make_unique<AovFilm>(region_.width(), region_.height(), options.aovs);
 }
 
 TileDriver::~TileDriver() = default;
@@ -76,10 +80,8 @@ void TileDriver::executeImpl(const std::function<void()>& f) { arena_->arena.exe
 RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample,
                                  int count) {
   const int width = options_.width, height = options_.height;
-  const int tilesX = (width + kTileSize - 1) / kTileSize;
-  const int tilesY = (height + kTileSize - 1) / kTileSize;
   std::vector<int> tiles;  // this rank's
-  for (int tile = 0; tile < tilesX * tilesY; ++tile)
+  for (int tile = 0; tile < tileCount(); ++tile)
     if (ownsTile(tile)) tiles.push_back(tile);
   const int tileCount = static_cast<int>(tiles.size());
   tbb::enumerable_thread_specific<RayCounts> counts;
@@ -99,8 +101,10 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
             tileBounds(tiles[static_cast<std::size_t>(t)], x0, y0, x1, y1);
             for (int y = y0; y < y1; ++y)
               for (int x = x0; x < x1; ++x) {
+                // Keyed by the full film's pixel index, so that a crop draws the same numbers.
                 std::uint64_t pixel = static_cast<std::uint64_t>(y) * width + x;
-                double* sum = &sums_[3 * pixel];
+                const std::size_t at = slot(x, y);
+                double* sum = &sums_[3 * at];
                 // The pixel's positions: a scrambled (0,2)-sequence, stratified over its samples
                 // (and over every power-of-two prefix of them), its scramble keyed by the pixel.
                 const std::uint64_t scramble =
@@ -116,7 +120,7 @@ RayCounts TileDriver::addSamples(const Scene& scene, const SampleEstimator& esti
                   if (aovs_) {  // this sample's own counts: its decisions, for the layers
                     RayCounts one;
                     L = estimator.Li(scene, ray, sampler, one);
-                    aovs_->addSample(pixel, scene, ray, one);
+                    aovs_->addSample(at, scene, ray, one);
                     local.add(one);
                   } else {
                     L = estimator.Li(scene, ray, sampler, local);
@@ -145,11 +149,11 @@ bool TileDriver::ownsTile(int tile) const {
 }
 
 void TileDriver::tileBounds(int tile, int& x0, int& y0, int& x1, int& y1) const {
-  const int tilesX = (options_.width + kTileSize - 1) / kTileSize;
-  x0 = (tile % tilesX) * kTileSize;
-  y0 = (tile / tilesX) * kTileSize;
-  x1 = std::min(x0 + kTileSize, options_.width);
-  y1 = std::min(y0 + kTileSize, options_.height);
+  const int tilesX = (region_.width() + kTileSize - 1) / kTileSize;
+  x0 = region_.x0 + (tile % tilesX) * kTileSize;
+  y0 = region_.y0 + (tile / tilesX) * kTileSize;
+  x1 = std::min(x0 + kTileSize, region_.x1);
+  y1 = std::min(y0 + kTileSize, region_.y1);
 }
 
 // Each pixel belongs to one rank, which computed its whole sum: rank 0 copies the sums (the
@@ -170,8 +174,7 @@ void TileDriver::gatherTiles(RayCounts& counts, int skipped) {
       tileBounds(tile, x0, y0, x1, y1);
       for (const Plane& plane : planes)
         for (int y = y0; y < y1; ++y)
-          row(plane.data + plane.perPixel * (static_cast<std::size_t>(y) * options_.width + x0),
-              plane.perPixel * static_cast<std::size_t>(x1 - x0));
+          row(plane.data + plane.perPixel * slot(x0, y), plane.perPixel * static_cast<std::size_t>(x1 - x0));
     }
   };
   std::vector<double> mine;
@@ -196,7 +199,7 @@ void TileDriver::gatherTiles(RayCounts& counts, int skipped) {
 }
 
 int TileDriver::tileCount() const {
-  return ((options_.width + kTileSize - 1) / kTileSize) * ((options_.height + kTileSize - 1) / kTileSize);
+  return ((region_.width() + kTileSize - 1) / kTileSize) * ((region_.height() + kTileSize - 1) / kTileSize);
 }
 
 std::vector<AovLayer> TileDriver::aovLayers(int samples, const DecisionGroup& decisions) const {
@@ -204,7 +207,7 @@ std::vector<AovLayer> TileDriver::aovLayers(int samples, const DecisionGroup& de
 }
 
 Image TileDriver::image(int samples) const {
-  Image img(options_.width, options_.height);
+  Image img(region_.width(), region_.height());
   for (std::size_t i = 0; i < img.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) img.pixels[i][c] = static_cast<float>(sums_[3 * i + c] / samples);
   return img;

@@ -11,12 +11,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "framework/distributed/comm.h"
 #include "lighting/core/sampler.h"
 #include "lighting/film/image.h"
 #include "lighting/render/aov.h"
+#include "lighting/render/crop.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -37,6 +39,12 @@ struct RenderOptions {
   // The ranks the render is split over (docs/distributed.md); none: this process alone. Each
   // rank computes the tiles it owns (round robin by tile index) and rank 0 gathers the film.
   const framework::Comm* comm = nullptr;
+  // The pixels rendered (a crop window, crop.h), in the coordinates of the width x height film;
+  // none: the whole film. The camera, each pixel's random streams and the integrators'
+  // preparation stay those of the full film; the image (and its AOV layers) is the crop's size.
+  std::optional<PixelRect> crop;
+  // The crop, or the whole film.
+  PixelRect pixels() const { return crop.value_or(PixelRect{0, 0, width, height}); }
 };
 
 // Per-thread counters, summed after the pixel loop. With AOVs on, the driver also keeps one per
@@ -76,9 +84,11 @@ class TileDriver {
  public:
   static constexpr int kTileSize = 16;
 
-  // Refuses a film that cannot fit in memory (before anything is allocated).
+  // Refuses a film that cannot fit in memory (before anything is allocated). The tiles cover
+  // options.pixels() (the crop, else the whole film) from its corner.
   explicit TileDriver(const RenderOptions& options);
-  // Throws std::runtime_error naming --width/--height (or --aov) when the film cannot fit.
+  // Throws std::runtime_error naming --width/--height (or --aov, or --crop) when the film cannot
+  // fit, or naming --crop when the crop is empty or leaves the film.
   static void requireFilmFits(const RenderOptions& options);
   ~TileDriver();
   TileDriver(const TileDriver&) = delete;
@@ -98,7 +108,8 @@ class TileDriver {
   // (their whole sums so far, and their AOV layers' sums) and every rank's counts: on rank 0 the sums and the
   // counts returned are those of the whole image, on the others those of their own tiles.
   RayCounts addSamples(const Scene& scene, const SampleEstimator& estimator, int firstSample, int count);
-  // The sums divided by `samples` (the image after that many samples per pixel).
+  // The sums divided by `samples` (the image after that many samples per pixel), of the size of
+  // options.pixels().
   Image image(int samples) const;
   // Tiles of the image, and tiles that addSamples skipped because options.stop was set.
   int tileCount() const;
@@ -114,14 +125,21 @@ class TileDriver {
   // Rank 0 receives the other ranks' tiles and adds their counts (of this call) to `counts` and
   // their skipped tiles to tilesSkipped_ (options.comm).
   void gatherTiles(RayCounts& counts, int skipped);
-  // The pixel rectangle [x0, x1) x [y0, y1) of a tile.
+  // The pixel rectangle [x0, x1) x [y0, y1) of a tile, in full-film coordinates.
   void tileBounds(int tile, int& x0, int& y0, int& x1, int& y1) const;
 
+  // Index of full-film pixel (x, y) in the sums (and the AOV film): row-major over region_.
+  std::size_t slot(int x, int y) const {
+    return static_cast<std::size_t>(y - region_.y0) * static_cast<std::size_t>(region_.width()) +
+           static_cast<std::size_t>(x - region_.x0);
+  }
+
   RenderOptions options_;
+  PixelRect region_;  // options_.pixels()
   int threads_ = 1;
   struct Arena;
   std::unique_ptr<Arena> arena_;
-  std::vector<double> sums_;  // 3 per pixel, row-major
+  std::vector<double> sums_;  // 3 per pixel of region_, row-major
   int tilesSkipped_ = 0;
   std::unique_ptr<AovFilm> aovs_;
 };

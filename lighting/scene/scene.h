@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -65,6 +66,9 @@ struct RenderDefaults {
   // Scene-wide defaults of the integrators' count settings (pm and ala photons, ala agents);
   // absent: each integrator's own default.
   std::optional<std::int64_t> photons, agents;
+  // "render.crop": [x0, y0, x1, y1], the pixels of the film to render (a crop window,
+  // lighting/render/crop.h); absent: the whole film.
+  std::optional<std::array<int, 4>> crop;
   // Per-integrator settings objects ("render.pm": {...}), validated when the scene loads (by
   // the schema given to Scene::load) and read again when the integrator is created.
   std::map<std::string, nlohmann::json> integratorSettings;

@@ -347,6 +347,18 @@ void readLight(ParsedScene& ps, const Node& l) {
   ps.scene.shapes.push_back(std::move(shape));
 }
 
+// [x0, y0, x1, y1]: the pixels x0 <= x < x1, y0 <= y < y1 of the width x height film.
+std::array<int, 4> readCrop(const Node& n, int width, int height) {
+  if (!n.isArray() || n.size() != 4) n.fail("expected [x0, y0, x1, y1], four integers (pixels of the film)");
+  std::array<int, 4> c{};
+  for (std::size_t i = 0; i < 4; ++i)
+    c[i] = static_cast<int>(n.at(i).integerInRange(0, i % 2 == 0 ? width : height));
+  if (c[2] <= c[0] || c[3] <= c[1])
+    n.fail("[" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + ", " +
+           std::to_string(c[3]) + "] is empty or reversed (expected x0 < x1 and y0 < y1)");
+  return c;
+}
+
 void readRender(Scene& scene, const Node& r, const RenderSettingsSchema& schema) {
   RenderDefaults& d = scene.defaults;
   if (auto n = r.find("integrator")) d.integrator = n->oneOf(schema.integrators);
@@ -361,6 +373,7 @@ void readRender(Scene& scene, const Node& r, const RenderSettingsSchema& schema)
   if (auto n = r.find("max_depth")) d.maxDepth = static_cast<int>(n->integerInRange(1, 1024));
   if (auto n = r.find("photons")) d.photons = n->integerInRange(1, kMaxPhotons);
   if (auto n = r.find("agents")) d.agents = n->integerInRange(1, kMaxPhotons);
+  if (auto n = r.find("crop")) d.crop = readCrop(*n, scene.width, scene.height);
 }
 
 }  // namespace

@@ -151,4 +151,19 @@ TEST(Mpi, AovLayersAreTheSameOnOneAndTwoRanks) {
   }
 }
 
+// A crop over two ranks: its tiles (a crop not on the tile grid, 2 x 2 tiles) dealt and gathered
+// like the film's, with its AOV layers: the bytes of one process.
+TEST(Mpi, ACropIsTheSameOnOneAndTwoRanks) {
+  auto dir = testutil::tempDir("crop");
+  const std::string one = (dir / "one.exr").string(), two = (dir / "two.exr").string();
+  const std::string crop = " --crop 3,2,29,21 --aov depth";
+  auto r = testutil::runAla(renderArgs("pm", one, 2) + crop);
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = testutil::runCommand(mpitest::mpirun(2) + renderArgs("pm", two, 1) + crop);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string a = testutil::fileBytes(one);
+  ASSERT_GT(a.size(), 100u);
+  EXPECT_TRUE(a == testutil::fileBytes(two)) << "the crop differs over 2 ranks";
+}
+
 }  // namespace

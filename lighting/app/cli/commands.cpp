@@ -34,6 +34,7 @@ Command declareRender(CLI::App& app, const framework::Comm& world) {
   add(c, kThreads, a->threads);
   add(c, kRenderSeed, a->seed);
   add(c, kMaxDepth, a->maxDepth);
+  add(c, kCrop, a->crop);
   add(c, kRenderPhotons, a->photons);
   add(c, kRenderAgents, a->agents);
   add(c, kExrOutput, a->output)->required();

@@ -65,6 +65,7 @@ inline constexpr Range<int> kPathSegments{1, 1024};                  // --max-de
 inline constexpr Range<int> kPointSide{1, 64};                       // ala show --point-size
 inline constexpr Range<int> kReferenceSamples{2, 1 << 22};           // --reference-spp
 inline constexpr Range<int> kSeedsPerRung{1, 64};                    // --seeds
+inline constexpr Range<int> kCropCount{1, 4096};                     // --judge-crops
 inline constexpr Range<double> kSeconds{0.0, 1e6};                   // ala-bench pm --seconds
 inline constexpr Range<std::int64_t> kEmbreeRays{1000, std::int64_t{1} << 40};  // ala-bench rays
 
@@ -88,6 +89,10 @@ inline constexpr RangedOption<std::int64_t> kRenderPhotons{
     "--photons", "Photons to trace (pm; ala's caustic map)", kCount};
 inline constexpr RangedOption<std::int64_t> kRenderAgents{
     "--agents", "Agent rays cast from the lights (ALA integrator)", kCount};
+inline constexpr Option kCrop{"--crop",
+                              "x0,y0,x1,y1: render only the pixels x0 <= x < x1, y0 <= y < y1 of the film, "
+                              "into an image of their size (default: the scene's render.crop, else the "
+                              "whole film)"};
 inline constexpr Option kExrOutput{"-o,--output", "Output image, ending in .exr"};
 inline constexpr Option kStats{"--stats", "Write statistics (times, memory, rays, skipped stages) as JSON"};
 inline constexpr Option kAov{"--aov",
@@ -171,6 +176,13 @@ inline constexpr RangedOption<int> kReferenceSpp{
 inline constexpr RangedOption<int> kSeeds{
     "--seeds", "Seeds per rung (1, 2, ...): each point, its phase times and memory are the mean of theirs",
     kSeedsPerRung};
+inline constexpr RangedOption<int> kJudgeCrops{
+    "--judge-crops",
+    "Judge every run on N crops stratified over the image (the reference is rendered only there; "
+    "docs/benchmarks.md)",
+    kCropCount};
+inline constexpr RangedOption<int> kCropSize{"--crop-size", "Side of each --judge-crops crop in pixels",
+                                             kPixels};
 inline constexpr RangedOption<std::int64_t> kAlaBenchAgents{"--agents", "Agents cast (rays from the lights)",
                                                             kBenchAgents};
 inline constexpr RangedOption<std::int64_t> kAlaBenchPhotons{

@@ -105,9 +105,9 @@ int reportRender(const RenderArgs& a, const RenderFiles& f, const RenderOptions&
   }
   if (!a.quiet)
     std::cerr << "ala: " << r.stats["integrator"].get<std::string>() << ", " << o.width << "x" << o.height
-              << ", " << o.spp << " spp, " << r.stats["threads"]
-              << " threads: " << r.stats["time"]["total_s"].get<double>() << " s\nala: wrote " << a.output
-              << " (linear EXR) and " << f.png << " (sRGB PNG)"
+              << (o.crop ? " cropped to " + o.crop->text() : "") << ", " << o.spp << " spp, "
+              << r.stats["threads"] << " threads: " << r.stats["time"]["total_s"].get<double>()
+              << " s\nala: wrote " << a.output << " (linear EXR) and " << f.png << " (sRGB PNG)"
               << (a.statsPath.empty() ? "" : " and " + a.statsPath) << "\n";
   if (!a.quiet && !aovPngs.empty())
     std::cerr << "ala: wrote " << aovPngs.size() << " AOV layers into " << a.output << " and their PNGs ("
@@ -132,6 +132,7 @@ int runRender(const RenderArgs& a, const framework::Comm& world) {
   if (a.integrator && a.integrator->empty())
     throw std::runtime_error("--integrator: expected one of " + knownIntegrators() + ", got ''");
   const std::optional<std::uint64_t> seed = a.seed ? std::optional(parseSeed(*a.seed)) : std::nullopt;
+  const std::optional<PixelRect> crop = a.crop ? std::optional(parseCrop(*a.crop, "--crop")) : std::nullopt;
   RenderFiles files = checkRenderFiles(a);
 
   auto scene = loadScene(a.scene);
@@ -141,7 +142,8 @@ int runRender(const RenderArgs& a, const framework::Comm& world) {
                                            .maxDepth = a.maxDepth,
                                            .seed = seed,
                                            .threads = a.threads,
-                                           .progress = !a.quiet});
+                                           .progress = !a.quiet,
+                                           .crop = crop});
   o.aovs = files.aovs;
   o.comm = &world;  // under mpirun: the ranks share the work, rank 0 writes (docs/distributed.md)
   const std::string name = a.integrator.value_or(scene->defaults.integrator);

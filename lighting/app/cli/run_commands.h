@@ -20,6 +20,7 @@ struct RenderArgs {
   std::optional<int> spp, width, height, maxDepth;
   std::optional<std::int64_t> photons, agents;
   std::optional<std::string> seed;  // parsed by parseSeed: CLI11 saturates out-of-range integers
+  std::optional<std::string> crop;  // parsed by parseCrop (lighting/render/crop.h)
   int threads = 0;
   bool quiet = false;
 };
