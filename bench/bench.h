@@ -35,6 +35,9 @@ void addCommonOptions(CLI::App* cmd, CommonArgs& args);
 void addReferenceSppOption(CLI::App* cmd, int& referenceSpp);
 // --seeds S of error-time and paper (CurveSettings::seeds), in [1, 64].
 void addSeedsOption(CLI::App* cmd, int& seeds);
+// --judge-crops N and --crop-size S of error-time and paper (CurveSettings::judgeCrops,
+// cropSize); --crop-size needs --judge-crops.
+void addCropOptions(CLI::App* cmd, int& judgeCrops, int& cropSize);
 // The run settings of those options (size and threads; the rest RunSettings' defaults).
 RunSettings runSettings(const CommonArgs& args);
 }  // namespace bench

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "bench/crops.h"
 #include "lighting/app/registry.h"
 
 namespace bench {
@@ -80,7 +81,12 @@ std::vector<RunOrder> runOrder(const std::vector<std::size_t>& rungs, int seeds)
 Curves measureCurves(const CurveSettings& s) {
   Curves curves;
   curves.integrators = s.integrators;
-  curves.reference = loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads);
+  // Judged on crops: the reference is rendered there only, each run's error read there.
+  const std::vector<JudgeCrop> crops =
+      s.judgeCrops > 0 ? stratifiedCrops(s.run.width, s.run.height, s.judgeCrops, s.cropSize, s.run.seed)
+                       : std::vector<JudgeCrop>{};
+  curves.reference =
+      loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads, crops);
   auto scene = lighting::loadScene(s.scenePath);
   const int seeds = std::max(1, s.seeds);
   // A point's runs so far; it becomes a LadderPoint (and its progress line) once its last seed ran.
@@ -177,6 +183,13 @@ Score averageScores(const std::vector<Score>& scores, const Reference& reference
     mean.nonfinitePixels += s.nonfinitePixels;
   }
   const double n = static_cast<double>(scores.size());
+  // Judged on crops: each crop's mean over the seeds (the seeds share the crops), and the
+  // standard error of those means.
+  mean.cropRelmse.assign(scores.front().cropRelmse.size(), 0.0);
+  for (const Score& s : scores)
+    for (std::size_t k = 0; k < mean.cropRelmse.size() && k < s.cropRelmse.size(); ++k)
+      mean.cropRelmse[k] += s.cropRelmse[k] / n;
+  mean.relmseStderr = stratifiedStderr(mean.cropRelmse);
   mean.relmse /= n;
   mean.relmseRaw /= n;
   mean.rmse /= n;

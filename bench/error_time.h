@@ -56,6 +56,11 @@ struct CurveSettings {
   // times. The record noise of the irradiance caches is low-frequency and changes with the
   // seed, so one seed's error at the top rungs can be 20% off the mean (docs/results.md).
   int seeds = 1;
+  // --judge-crops N --crop-size S (crops.h): the reference rendered only for N crops of S x S
+  // pixels, stratified over the image and drawn from run.seed; each run, rendered whole, judged
+  // on their pixels. 0: the whole image.
+  int judgeCrops = 0;
+  int cropSize = 32;
 };
 Curves measureCurves(const CurveSettings& settings);
 // The order measureCurves runs in: rung by rung (cheapest first), within a rung seed by seed,

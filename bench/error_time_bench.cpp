@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "bench/bench.h"
+#include "bench/crops.h"
 #include "bench/error_time.h"
 #include "bench/plot.h"
 
@@ -25,6 +26,7 @@ struct ErrorTimeArgs {
   std::vector<std::string> integrators = {"path", "pm", "ala"};
   int referenceSpp = 16384;
   int seeds = 1;
+  int judgeCrops = 0, cropSize = kDefaultCropSize;
   std::string out = "bench-out";
 };
 
@@ -100,6 +102,8 @@ void runErrorTime(const ErrorTimeArgs& args, const CLI::App* cmd) {
   settings.referenceSpp = args.referenceSpp;
   settings.quick = args.quick;
   settings.seeds = args.seeds;
+  settings.judgeCrops = args.judgeCrops;
+  settings.cropSize = args.cropSize;
   Curves curves = measureCurves(settings);
 
   namespace fs = std::filesystem;
@@ -135,6 +139,7 @@ void registerErrorTime(CLI::App& app) {
       ->check(CLI::IsMember({"path", "pm", "ala"}));
   addReferenceSppOption(cmd, args->referenceSpp);
   addSeedsOption(cmd, args->seeds);
+  addCropOptions(cmd, args->judgeCrops, args->cropSize);
   cmd->add_option("--out", args->out, "Folder for the CSV, JSON and PNG files (created if missing)");
   cmd->callback([args, cmd] { runErrorTime(*args, cmd); });
 }

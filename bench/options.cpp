@@ -18,6 +18,11 @@ void addReferenceSppOption(CLI::App* cmd, int& referenceSpp) {
 
 void addSeedsOption(CLI::App* cmd, int& seeds) { cli::add(cmd, cli::kSeeds, seeds); }
 
+void addCropOptions(CLI::App* cmd, int& judgeCrops, int& cropSize) {
+  CLI::Option* crops = cli::add(cmd, cli::kJudgeCrops, judgeCrops, "none: the whole image");
+  cli::add(cmd, cli::kCropSize, cropSize, std::to_string(cropSize))->needs(crops);
+}
+
 RunSettings runSettings(const CommonArgs& args) {
   RunSettings settings;
   settings.width = args.width;

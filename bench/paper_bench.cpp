@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "bench/bench.h"
+#include "bench/crops.h"
 #include "bench/error_time.h"
 
 namespace bench {
@@ -19,6 +20,7 @@ struct PaperArgs {
   bool quick = false;
   int referenceSpp = 16384;
   int seeds = 1;
+  int judgeCrops = 0, cropSize = kDefaultCropSize;
 };
 
 nlohmann::json ratio(const nlohmann::json& ala, const nlohmann::json& pm, const char* key) {
@@ -35,6 +37,7 @@ void registerPaper(CLI::App& app) {
   cmd->add_flag("--quick", args->quick, "The error-time --quick ladders and 128x128 (unless given)");
   addReferenceSppOption(cmd, args->referenceSpp);
   addSeedsOption(cmd, args->seeds);
+  addCropOptions(cmd, args->judgeCrops, args->cropSize);
   cmd->callback([args, cmd] {
     CommonArgs c = args->common;
     if (args->quick) {
@@ -48,6 +51,8 @@ void registerPaper(CLI::App& app) {
     settings.referenceSpp = args->referenceSpp;
     settings.quick = args->quick;
     settings.seeds = args->seeds;
+    settings.judgeCrops = args->judgeCrops;
+    settings.cropSize = args->cropSize;
     Curves curves = measureCurves(settings);
 
     RatioReading equal = equalErrorTimeRatio(curves.curve("ala"), curves.curve("pm"));

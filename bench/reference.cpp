@@ -2,12 +2,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
+#include "bench/crops.h"
 #include "bench/run.h"
 #include "lighting/app/registry.h"
 #include "lighting/scene/scene.h"
@@ -26,36 +29,89 @@ std::string referenceCacheDir() {
 }
 
 namespace {
-// One half: read from the cache or rendered now (and cached). Returns whether it was cached.
+// The size of a half: the film, or the crops stacked top to bottom (crops.h: gatherCrops).
+void halfSize(int width, int height, const std::vector<JudgeCrop>& crops, int& w, int& h) {
+  w = crops.empty() ? width : crops.front().size;
+  h = crops.empty() ? height : crops.front().size * static_cast<int>(crops.size());
+}
+
+// Crop `k` of `crops` rendered (path, `budget`, `settings`): each of its pieces a crop render, its
+// pixels placed in the stacked image at the crop's own positions (gatherCrops' layout).
+double renderCrop(const lighting::Scene& scene, const JudgeCrop& crop, std::size_t k, const Budget& budget,
+                  RunSettings settings, lighting::Image& stacked) {
+  double seconds = 0;
+  const int side = crop.size;
+  for (const lighting::PixelRect& piece : crop.pieces()) {
+    settings.crop = piece;
+    RunResult r = runIntegrator(scene, "path", budget, settings);
+    seconds += r.seconds;
+    for (int py = piece.y0; py < piece.y1; ++py)
+      for (int px = piece.x0; px < piece.x1; ++px) {
+        const int i = (px - crop.x + crop.cell.width()) % crop.cell.width();
+        const int j = (py - crop.y + crop.cell.height()) % crop.cell.height();
+        stacked.pixels[(k * side + static_cast<std::size_t>(j)) * side + i] =
+            r.image.pixels[static_cast<std::size_t>(py - piece.y0) * piece.width() + (px - piece.x0)];
+      }
+  }
+  return seconds;
+}
+
+// One half: read from the cache or rendered now (and cached), the whole film or, with crops,
+// one crop render per crop, stacked. Returns whether it was cached.
 bool referenceHalf(const lighting::Scene& scene, const fs::path& file, int width, int height, int spp,
-                   unsigned seed, int threads, lighting::Image& image, double& renderSeconds) {
+                   unsigned seed, int threads, const std::vector<JudgeCrop>& crops, lighting::Image& image,
+                   double& renderSeconds) {
+  int w = 0, h = 0;
+  halfSize(width, height, crops, w, h);
   if (fs::exists(file)) {
     image = lighting::readImage(file.string());
-    if (image.width != width || image.height != height)
+    if (image.width != w || image.height != h)
       throw std::runtime_error("cached reference " + file.string() + " is " + std::to_string(image.width) +
-                               "x" + std::to_string(image.height) + ", expected " + std::to_string(width) +
-                               "x" + std::to_string(height) + "; delete it");
+                               "x" + std::to_string(image.height) + ", expected " + std::to_string(w) + "x" +
+                               std::to_string(h) + "; delete it");
     return true;
   }
-  std::cerr << "ala-bench: rendering the path-traced reference half " << file << " (" << spp << " spp)\n";
+  std::cerr << "ala-bench: rendering the path-traced reference half " << file << " (" << spp << " spp"
+            << (crops.empty() ? "" : ", " + std::to_string(crops.size()) + " crops") << ")\n";
   RunSettings s;
   s.width = width;
   s.height = height;
   s.threads = threads;
   s.seed = seed;
-  s.progress = ::isatty(2);
+  s.progress = ::isatty(2) && crops.empty();
   Budget b;
   b.spp = spp;
-  RunResult r = runIntegrator(scene, "path", b, s);
-  renderSeconds += r.seconds;
+  if (crops.empty()) {
+    RunResult r = runIntegrator(scene, "path", b, s);
+    renderSeconds += r.seconds;
+    image = std::move(r.image);
+  } else {
+    image = lighting::Image(w, h);
+    for (std::size_t k = 0; k < crops.size(); ++k)
+      renderSeconds += renderCrop(scene, crops[k], k, b, s, image);
+  }
   fs::create_directories(file.parent_path());
-  lighting::writeImage(file.string(), r.image);  // atomic: temporary file, then rename
-  image = std::move(r.image);
+  lighting::writeImage(file.string(), image);  // atomic: temporary file, then rename
   return false;
+}
+
+// "-crops<N>x<S>-<16 hex digits of FNV-1a 64 over the crops' bounds>": the crops in the cache key.
+std::string cropsKey(const std::vector<JudgeCrop>& crops) {
+  if (crops.empty()) return "";
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const JudgeCrop& c : crops)
+    for (char ch : c.cell.text() + "@" + std::to_string(c.x) + "," + std::to_string(c.y) + ";") {
+      hash ^= static_cast<unsigned char>(ch);
+      hash *= 1099511628211ull;
+    }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return "-crops" + std::to_string(crops.size()) + "x" + std::to_string(crops.front().size) + "-" + hex;
 }
 }  // namespace
 
-Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads) {
+Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads,
+                        const std::vector<JudgeCrop>& crops) {
   if (totalSpp < 2 || totalSpp % 2 != 0)
     throw std::invalid_argument("--reference-spp " + std::to_string(totalSpp) +
                                 ": expected an even count >= 2 (it is split between two halves)");
@@ -63,34 +119,52 @@ Reference loadReference(const std::string& scenePath, int width, int height, int
   auto scene = lighting::loadScene(scenePath);
   // The fingerprint leaves out the "render" object, but its max_depth changes the image.
   const std::string stem = fs::path(scenePath).stem().string() + "-" + lighting::sceneFingerprint(scenePath) +
-                           "-" + std::to_string(width) + "x" + std::to_string(height) + "-" +
-                           std::to_string(half) + "spp-depth" + std::to_string(scene->defaults.maxDepth) +
-                           "-seed";
+                           "-" + std::to_string(width) + "x" + std::to_string(height) + cropsKey(crops) +
+                           "-" + std::to_string(half) + "spp-depth" +
+                           std::to_string(scene->defaults.maxDepth) + "-seed";
   const fs::path dir = referenceCacheDir();
   Reference ref;
   ref.spp = totalSpp;
+  ref.crops = crops;
   ref.pathA = (dir / (stem + std::to_string(kReferenceSeedA) + ".exr")).string();
   ref.pathB = (dir / (stem + std::to_string(kReferenceSeedB) + ".exr")).string();
   lighting::Image a, b;
-  bool cachedA =
-      referenceHalf(*scene, ref.pathA, width, height, half, kReferenceSeedA, threads, a, ref.renderSeconds);
-  bool cachedB =
-      referenceHalf(*scene, ref.pathB, width, height, half, kReferenceSeedB, threads, b, ref.renderSeconds);
+  bool cachedA = referenceHalf(*scene, ref.pathA, width, height, half, kReferenceSeedA, threads, crops, a,
+                               ref.renderSeconds);
+  bool cachedB = referenceHalf(*scene, ref.pathB, width, height, half, kReferenceSeedB, threads, crops, b,
+                               ref.renderSeconds);
   ref.cached = cachedA && cachedB;
   ref.image = meanOfHalves(a, b);
   ref.floor = referenceFloor(a, b);
+  // Each crop's floor, the same estimate on its pixels: the per-crop errors are corrected by them.
+  for (std::size_t k = 0; k < crops.size(); ++k) {
+    const int side = crops[k].size;
+    ref.cropFloors.push_back(referenceFloor(stackedCrop(a, k, side), stackedCrop(b, k, side)));
+  }
   return ref;
 }
 
 nlohmann::json referenceJson(const Reference& r) {
-  return {{"spp", r.spp},
-          {"floor", r.floor},
-          {"judged_above", kFloorMargin * r.floor},
-          {"spp_per_half", r.spp / 2},
-          {"seeds", {kReferenceSeedA, kReferenceSeedB}},
-          {"halves", {r.pathA, r.pathB}},
-          {"cached", r.cached},
-          {"render_seconds", r.renderSeconds}};
+  nlohmann::json j = {{"spp", r.spp},
+                      {"floor", r.floor},
+                      {"judged_above", kFloorMargin * r.floor},
+                      {"spp_per_half", r.spp / 2},
+                      {"seeds", {kReferenceSeedA, kReferenceSeedB}},
+                      {"halves", {r.pathA, r.pathB}},
+                      {"cached", r.cached},
+                      {"render_seconds", r.renderSeconds}};
+  if (!r.crops.empty()) {
+    nlohmann::json crops = nlohmann::json::array();
+    auto rect = [](const lighting::PixelRect& p) { return nlohmann::json::array({p.x0, p.y0, p.x1, p.y1}); };
+    for (const JudgeCrop& c : r.crops) {
+      nlohmann::json pieces = nlohmann::json::array();
+      for (const lighting::PixelRect& p : c.pieces()) pieces.push_back(rect(p));
+      crops.push_back({{"cell", rect(c.cell)}, {"corner", {c.x, c.y}}, {"pieces", pieces}});
+    }
+    j["crops"] = crops;
+    j["crop_size"] = r.crops.front().size;
+  }
+  return j;
 }
 
 double meanBias(const lighting::Image& test, const lighting::Image& reference) {
@@ -105,25 +179,37 @@ double meanBias(const lighting::Image& test, const lighting::Image& reference) {
 }
 
 Score scoreAgainst(const lighting::Image& test, const Reference& reference, const std::string& what) {
-  lighting::ImageError e = lighting::compareImages(test, reference.image);
+  const bool cropped = !reference.crops.empty();
+  const lighting::Image gathered = cropped ? gatherCrops(test, reference.crops) : lighting::Image();
+  const lighting::Image& judged = cropped ? gathered : test;
+  lighting::ImageError e = lighting::compareImages(judged, reference.image);
   Score s;
   CorrectedError c = correctError(e.relmse, reference.floor);
   s.relmse = c.corrected;
   s.relmseRaw = c.raw;
   s.rmse = e.rmse;
-  s.meanBias = meanBias(test, reference.image);
+  s.meanBias = meanBias(judged, reference.image);
   s.nonfinitePixels = e.nonfinitePixels;
   s.judgement = judgeAgainstFloor(c.corrected, reference.floor, reference.spp, what);
+  for (std::size_t k = 0; k < reference.crops.size(); ++k) {
+    const int side = reference.crops[k].size;
+    const double raw =
+        lighting::compareImages(stackedCrop(judged, k, side), stackedCrop(reference.image, k, side)).relmse;
+    s.cropRelmse.push_back(correctError(raw, reference.cropFloors[k]).corrected);
+  }
+  s.relmseStderr = stratifiedStderr(s.cropRelmse);
   return s;
 }
 
 nlohmann::json scoreJson(const Score& s) {
-  return {{"relmse", s.relmse},
-          {"relmse_raw", s.relmseRaw},
-          {"rmse", s.rmse},
-          {"mean_bias", s.meanBias},
-          {"nonfinite_pixels", s.nonfinitePixels},
-          {"below_floor", !s.judgement.judgeable}};
+  nlohmann::json j = {{"relmse", s.relmse},
+                      {"relmse_raw", s.relmseRaw},
+                      {"rmse", s.rmse},
+                      {"mean_bias", s.meanBias},
+                      {"nonfinite_pixels", s.nonfinitePixels},
+                      {"below_floor", !s.judgement.judgeable}};
+  if (!s.cropRelmse.empty()) j["crop_relmse_stderr"] = s.relmseStderr;
+  return j;
 }
 
 }  // namespace bench

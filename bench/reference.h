@@ -4,7 +4,8 @@
 // that it is rendered once per scene content, size, samples and depth; the reference is
 // (A + B) / 2 and its floor relMSE-weighted |A - B|^2 / 4 (reference_floor.h). The cache key
 // is the scene's content fingerprint (its JSON without film/render, plus every mesh it names:
-// lighting/scene/scene_hash.h), so editing the scene or a mesh regenerates the reference.
+// lighting/scene/scene_hash.h), so editing the scene or a mesh regenerates the reference; a
+// reference of crops adds the crops to it.
 //
 // Cache folder: $ALA_REFERENCE_CACHE if set, else reference-cache/ beside the ala-bench binary.
 
@@ -12,7 +13,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "bench/crops.h"
 #include "bench/reference_floor.h"
 #include "lighting/film/image.h"
 
@@ -25,19 +28,29 @@ constexpr unsigned kReferenceSeedA = 7919;
 constexpr unsigned kReferenceSeedB = 104729;
 
 struct Reference {
-  lighting::Image image;  // (A + B) / 2
+  lighting::Image image;  // (A + B) / 2; with crops, the crops' pixels stacked (crops.h)
   double floor = 0;       // its own relMSE share, referenceFloor(A, B)
   int spp = 0;            // both halves together
   std::string pathA, pathB;
   bool cached = false;       // both halves read from the cache
   double renderSeconds = 0;  // time spent rendering halves now (0 when cached)
+  // Judged on crops (crops.h): the crops of the full film, in order, and each one's floor;
+  // empty: the whole image is the reference.
+  std::vector<JudgeCrop> crops;
+  std::vector<double> cropFloors;
 };
 
-// `totalSpp` is split evenly between the halves; it must be even and at least 2.
-Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads);
+// `totalSpp` is split evenly between the halves; it must be even and at least 2. With `crops`,
+// each half is rendered only there (one crop render per crop: the path tracer prepares nothing,
+// so N small renders cost what their pixels cost; a crop that wraps around its cell is two or
+// four renders) and cached as one EXR of the stacked crops, whose name carries the crops; the
+// floor is that of the crops' pixels.
+Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads,
+                        const std::vector<JudgeCrop>& crops = {});
 
 // The "reference" object of every benchmark's JSON: spp, floor, spp_per_half, halves (paths),
-// cached, render_seconds.
+// cached, render_seconds; with crops also crops (each one's cell, corner and the rectangles it
+// covers, [x0, y0, x1, y1] each) and crop_size.
 nlohmann::json referenceJson(const Reference& reference);
 
 // One result scored against a reference: the corrected and raw relMSE, RMSE, non-finite
@@ -48,11 +61,17 @@ struct Score {
   double meanBias = 0;
   std::int64_t nonfinitePixels = 0;
   FloorJudgement judgement;
+  // Judged on crops: each crop's corrected relMSE, and the standard error of relmse as an
+  // estimate of the whole image's (crops.h: stratifiedStderr).
+  std::vector<double> cropRelmse;
+  double relmseStderr = 0;
 };
+// The whole `test` image against the reference, or its crops' pixels when the reference has crops.
 Score scoreAgainst(const lighting::Image& test, const Reference& reference, const std::string& what);
 // Mean luminance of `test` over that of `reference`, minus 1 (non-finite pixels count 0).
 double meanBias(const lighting::Image& test, const lighting::Image& reference);
-// relmse, relmse_raw, rmse, mean_bias, nonfinite_pixels, below_floor.
+// relmse, relmse_raw, rmse, mean_bias, nonfinite_pixels, below_floor; judged on crops also
+// crop_relmse_stderr.
 nlohmann::json scoreJson(const Score& score);
 
 std::string referenceCacheDir();

@@ -20,6 +20,8 @@ RunResult runIntegrator(const lighting::Scene& scene, const std::string& name, c
   overrides.seed = settings.seed;
   overrides.threads = settings.threads;
   overrides.progress = settings.progress;
+  overrides.crop = settings.crop;
+  overrides.sceneCrop = false;
   const lighting::RenderOptions o = lighting::renderOptions(scene, overrides);
   // Counts are integrator settings: the budget's override the scene's where it sets them.
   nlohmann::json counts = nlohmann::json::object();

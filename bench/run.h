@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "lighting/film/image.h"
@@ -32,6 +33,9 @@ struct RunSettings {
   int maxDepth = 0;             // <= 0: the scene's render.max_depth
   bool progress = false;        // progress bar on stderr (only when it is a terminal)
   bool keepIntegrator = false;  // keep the integrator (and what it built) in the result
+  // The pixels rendered (the reference's crops, crops.h); none: the whole film. A scene's own
+  // render.crop is never used: every benchmark image is of the film or of a crop it chose.
+  std::optional<lighting::PixelRect> crop;
 };
 
 struct RunResult {
