@@ -6,8 +6,10 @@
 #include <stdexcept>
 
 #include "lighting/ala/ala_integrator.h"
+#include "lighting/integrators/bdpt/bdpt_integrator.h"
 #include "lighting/integrators/path/path_tracer.h"
 #include "lighting/integrators/pm/photon_mapper.h"
+#include "lighting/integrators/vcm/vcm_integrator.h"
 
 namespace lighting {
 
@@ -42,6 +44,16 @@ const std::vector<Entry>& registry() {
        {"agents", "photons"},
        [](const Node& settings) -> std::unique_ptr<Integrator> {
          return std::make_unique<AlaIntegrator>(AlaSettings::fromJson(settings));
+       }},
+      {"bdpt",
+       {},
+       [](const Node& settings) -> std::unique_ptr<Integrator> {
+         return std::make_unique<BdptIntegrator>(BidirSettings::fromJson(settings, false));
+       }},
+      {"vcm",
+       {},
+       [](const Node& settings) -> std::unique_ptr<Integrator> {
+         return std::make_unique<VcmIntegrator>(BidirSettings::fromJson(settings, true));
        }},
   };
   return entries;

@@ -1,5 +1,5 @@
 #pragma once
-// The integrators the program knows, by name ("path", "pm", "ala"), and the scene loading that
+// The integrators the program knows, by name ("path", "pm", "ala", "bdpt", "vcm"), and the scene loading that
 // checks their settings. This is the top of the layering: it is the one place that knows every
 // integrator, so that none of them, and no lower layer, includes another.
 
@@ -37,7 +37,7 @@ SettingOrigin settingOrigins(const Integrator& integrator, const Scene& scene,
                              const nlohmann::json& overrides = nlohmann::json::object());
 // The count settings an integrator takes: {"photons"} for pm, {"agents", "photons"} for ala.
 std::vector<std::string> integratorCounts(const std::string& name);
-std::string knownIntegrators();  // "path, pm, ala"
+std::string knownIntegrators();  // "path, pm, ala, bdpt, vcm"
 const std::vector<std::string>& integratorNames();
 // Checks a scene's "render.<name>" settings object strictly; throws InputError at its path.
 void validateIntegratorSettings(const std::string& name, const framework::json::Node& settings);

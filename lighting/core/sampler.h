@@ -9,7 +9,14 @@
 namespace lighting {
 
 // Separates the random streams of different uses of the same index.
-enum class RandomDomain : std::uint64_t { Camera = 1, Photon = 2, Irradiance = 3, Agent = 4, Bench = 5 };
+enum class RandomDomain : std::uint64_t {
+  Camera = 1,
+  Photon = 2,
+  Irradiance = 3,
+  Agent = 4,
+  Bench = 5,
+  LightPath = 6,  // the bidirectional integrators' light sub-paths, keyed by (path, iteration)
+};
 
 class Sampler {
  public:

@@ -56,9 +56,11 @@ const std::vector<Layer>& layers() {
       {"lighting/photon/", 13},
       {"lighting/integrators/path/", 14},
       {"lighting/integrators/pm/", 14},
+      {"lighting/integrators/vcm/", 14},   // the bidirectional core (bdpt and vcm)
+      {"lighting/integrators/bdpt/", 15},  // vcm/'s core without merging
       {"lighting/ala/", 14},
-      {"lighting/app/", 15},
-      {"lighting/app/cli/", 16},  // the `ala` program's commands and the named options
+      {"lighting/app/", 16},
+      {"lighting/app/cli/", 17},  // the `ala` program's commands and the named options
       {"bench/", 20},             // ala-bench, a program of the project: above every lighting layer
   };
   return table;

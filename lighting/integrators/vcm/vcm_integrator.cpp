@@ -1,0 +1,170 @@
+#include "lighting/integrators/vcm/vcm_integrator.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "lighting/core/memory_budget.h"
+#include "lighting/core/stopwatch.h"
+#include "lighting/integrators/vcm/camera_paths.h"
+#include "lighting/integrators/vcm/light_paths.h"
+#include "lighting/integrators/vcm/vertex_grid.h"
+
+namespace lighting {
+
+namespace {
+
+// One render's iterations: the light side, the grid (vcm) and the camera side of each, and
+// what they add up to.
+class Iterations {
+ public:
+  Iterations(const Scene& scene, const RenderOptions& options, TileDriver& driver, const Strategy& strategy,
+             bool merging, float baseRadius, float alpha)
+      : scene_(scene), options_(options), driver_(driver), strategy_(strategy), merging_(merging),
+        baseRadius_(baseRadius), alpha_(alpha), plane_(scene.camera, options.width, options.height),
+        paths_(static_cast<std::uint32_t>(options.width) * static_cast<std::uint32_t>(options.height)),
+        lightFilm_(3 * static_cast<std::size_t>(paths_), 0.0) {}
+
+  // Runs iteration `it`; false when a stop ended it (its camera side may then be partial).
+  bool run(int it) {
+    // Knaus and Zwicker 2011, as SmallVCM: r_i = r_0 / (i + 1)^((1 - alpha) / 2).
+    radius_ = merging_ ? baseRadius_ / std::pow(static_cast<float>(it + 1), 0.5f * (1.0f - alpha_)) : 0.0f;
+    const bool connect = strategy_.kind != Strategy::Kind::Merge;
+    const MisFactors factors = MisFactors::of(static_cast<float>(paths_), radius_, connect, merging_);
+    const LightPathSettings light{options_.seed, it, options_.maxDepth, factors, strategy_, true, options_.stop};
+    bool traced = false;
+    auto t0 = std::chrono::steady_clock::now();
+    driver_.execute([&] { traced = lights_.trace(scene_, plane_, light, paths_, lightFilm_); });
+    lightSeconds_ += secondsSince(t0);
+    if (!traced) return false;
+    rays_.add(lights_.counts());
+    if (merging_) {
+      t0 = std::chrono::steady_clock::now();
+      driver_.execute([&] { grid_.build(lights_.vertices(), radius_); });
+      gridSeconds_ += secondsSince(t0);
+    }
+    t0 = std::chrono::steady_clock::now();
+    const CameraPaths camera(
+        {&lights_, merging_ ? &grid_ : nullptr, &plane_, factors, strategy_, options_.maxDepth});
+    rays_.add(driver_.addSamples(scene_, camera, it, 1));
+    cameraSeconds_ += secondsSince(t0);
+    ++done_;
+    return driver_.tilesSkipped() == 0;
+  }
+
+  // The camera side's sums and the light tracer's, over the iterations run.
+  Image image() const {
+    const int n = std::max(done_, 1);
+    Image img = driver_.image(n);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+      for (int c = 0; c < 3; ++c) img.pixels[i][c] += static_cast<float>(lightFilm_[3 * i + c] / n);
+    return img;
+  }
+
+  void report(nlohmann::json& stats) const {
+    stats["iterations"] = done_;
+    stats["light_paths_per_iteration"] = paths_;
+    if (merging_) stats["radius"] = {{"first", baseRadius_}, {"last", radius_}};
+    stats["time"]["light_s"] = lightSeconds_;
+    stats["time"]["grid_s"] = gridSeconds_;
+    stats["time"]["camera_s"] = cameraSeconds_;
+    stats["memory"]["light_vertices_bytes"] = lights_.bytes();
+    stats["memory"]["light_film_bytes"] = lightFilm_.size() * sizeof(double);
+    if (merging_) stats["memory"]["grid_bytes"] = grid_.bytes();
+  }
+
+  int done() const { return done_; }
+  const RayCounts& rays() const { return rays_; }
+  double prepareSeconds() const { return lightSeconds_ + gridSeconds_; }
+  double renderSeconds() const { return cameraSeconds_; }
+
+ private:
+  const Scene& scene_;
+  const RenderOptions& options_;
+  TileDriver& driver_;
+  const Strategy& strategy_;
+  const bool merging_;
+  const float baseRadius_, alpha_;
+  const ImagePlane plane_;
+  const std::uint32_t paths_;
+  std::vector<double> lightFilm_;  // the light tracer's sums, 3 per pixel
+  LightPaths lights_;
+  VertexGrid grid_;
+  RayCounts rays_;
+  float radius_ = 0;
+  int done_ = 0;
+  double lightSeconds_ = 0, gridSeconds_ = 0, cameraSeconds_ = 0;
+};
+
+void writeRays(nlohmann::json& stats, const RayCounts& rays, double seconds) {
+  stats["rays"] = {{"camera", rays.camera},
+                   {"shadow", rays.shadow},
+                   {"indirect", rays.indirect},
+                   {"shadow_skipped", rays.shadowSkipped},
+                   {"total", rays.total()},
+                   {"per_second", seconds > 0 ? rays.total() / seconds : 0.0}};
+  stats["nonfinite_samples"] = rays.nonfiniteSamples;
+}
+
+}  // namespace
+
+BidirIntegrator::BidirIntegrator(BidirSettings settings, bool merging)
+    : settings_(std::move(settings)), strategy_(Strategy::parse(settings_.strategy, merging)), merging_(merging) {}
+
+void BidirIntegrator::preflight(const Scene&, const RenderOptions& options, const SettingOrigin&) const {
+  if (options.comm && options.comm->distributed())
+    throw std::runtime_error("the " + name() + " integrator does not split over ranks (" +
+                             std::to_string(options.comm->size()) + " ranks): run it on one rank");
+  TileDriver::requireFilmFits(options);
+  // The light film, and at least one light vertex per light sub-path.
+  requireMemory(static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(LightVertex)),
+                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
+                    ": the " + name() + " light sub-paths");
+}
+
+RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& options) {
+  const nlohmann::json values = settings();
+  preflight(scene, options, [&](const std::string& key) {
+    return "the " + name() + " setting " + key + (values.contains(key) ? " = " + values[key].dump() : "");
+  });
+  RenderOptions driverOptions = options;
+  driverOptions.progress = false;  // the TileDriver's bar would restart at every iteration
+  TileDriver driver(driverOptions);
+  RenderResult result;
+  nlohmann::json& stats = result.stats;
+  stats = {{"integrator", name()}, {"width", options.width},       {"height", options.height},
+           {"spp", options.spp},   {"seed", options.seed},         {"max_depth", options.maxDepth},
+           {"threads", driver.threads()}, {"settings", values}, {"skipped", nlohmann::json::array()}};
+  if (scene.lights.empty())
+    stats["skipped"].push_back({{"stage", "light sub-paths"}, {"reason", "the scene has no light"}});
+
+  Iterations iterations(scene, options, driver, strategy_, merging_, settings_.radiusFactor * scene.radius(),
+                        settings_.alpha);
+  bool complete = true;
+  for (int it = 0; it < options.spp && complete; ++it) complete = iterations.run(it);
+  result.image = iterations.image();
+  result.aovs = driver.aovLayers(std::max(iterations.done(), 1), decisionGroup());
+  result.rays = iterations.rays();
+
+  const double prepare = iterations.prepareSeconds(), render = iterations.renderSeconds();
+  stats["time"] = {{"total_s", prepare + render}, {"prepare_s", prepare}, {"render_s", render}};
+  writeRays(stats, result.rays, prepare + render);
+  if (!complete) {
+    // Interrupted: the iterations done are kept and said; the last one's camera side may lack
+    // the tiles the stop skipped (they stay at the earlier iterations' mean, times done - 1 / done).
+    result.partial = true;
+    stats["partial"] = true;
+    stats["iterations_total"] = options.spp;
+  }
+  stats["memory"] = {{"film_bytes", result.image.bytes()},
+                     {"bvh_bytes", scene.bvhBytes()},
+                     {"geometry_bytes", scene.geometryBytes()}};
+  iterations.report(stats);
+  std::uint64_t total = 0;
+  for (auto& [key, value] : stats["memory"].items())
+    if (key.size() > 6 && key.compare(key.size() - 6, 6, "_bytes") == 0) total += value.get<std::uint64_t>();
+  stats["memory"]["total_bytes"] = total;
+  return result;
+}
+
+}  // namespace lighting

@@ -1,0 +1,44 @@
+#pragma once
+// The bidirectional integrators (docs/bidirectional.md), one core in the manner of SmallVCM:
+//   bdpt  bidirectional path tracing: every (s, t) technique (camera paths that hit a light,
+//         next-event estimation, connections of a camera vertex to a light sub-path's vertices,
+//         light tracing to the camera), weighted by the power heuristic through the recursive
+//         quantities of Georgiev's "Implementing Vertex Connection and Merging";
+//   vcm   the same plus vertex merging with every light vertex within a radius that shrinks
+//         iteration by iteration (Georgiev et al. 2012, alpha 0.75).
+// Each iteration (one per spp) traces one light sub-path per pixel (light_paths.h), indexes
+// their vertices (vcm, vertex_grid.h), then runs the camera side through the TileDriver
+// (camera_paths.h). The film is the TileDriver's sums plus the light tracer's, both summed in a
+// fixed order: the same seed gives the same bytes whatever the thread count.
+
+#include "lighting/integrators/vcm/bidir_settings.h"
+#include "lighting/integrators/vcm/bidir_vertex.h"
+#include "lighting/render/integrator.h"
+
+namespace lighting {
+
+class BidirIntegrator : public Integrator {
+ public:
+  BidirIntegrator(BidirSettings settings, bool merging);
+  std::string name() const override { return merging_ ? "vcm" : "bdpt"; }
+  nlohmann::json settings() const override { return settings_.toJson(merging_); }
+  // The film and the light vertices must fit; the ranks of an MPI run are refused (each
+  // iteration's light sub-paths serve every pixel: the work does not split by tiles).
+  void preflight(const Scene& scene, const RenderOptions& options, const SettingOrigin& origin) const override;
+  RenderResult render(const Scene& scene, const RenderOptions& options) override;
+
+  bool merging() const { return merging_; }
+
+ private:
+  BidirSettings settings_;
+  Strategy strategy_;
+  bool merging_;
+};
+
+// Vertex connection and merging.
+class VcmIntegrator : public BidirIntegrator {
+ public:
+  explicit VcmIntegrator(BidirSettings settings = {}) : BidirIntegrator(std::move(settings), true) {}
+};
+
+}  // namespace lighting

@@ -1,0 +1,35 @@
+// Analytic furnaces for the bidirectional integrators (the closed forms of
+// tests/lighting/furnace_test.cpp): within 1% of the wall radiance, as the path tracer.
+
+#include "lighting/app/registry.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+class BidirFurnace : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BidirFurnace, PointLightInsideDiffuseSphere) {
+  // a = 0.5, I = pi, R = 1: L = a I / (pi R^2 (1 - a)) = 1.
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-point.json"));
+  auto r = testutil::render(*scene, GetParam(), 32, 32, 16, 3);
+  std::cout << "[ furnace point ] " << GetParam() << ": mean " << testutil::meanChannel(r.image, 0)
+            << " (analytic 1)\n";
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(testutil::meanChannel(r.image, c), 1.0, 0.01) << "channel " << c;
+  EXPECT_EQ(r.stats["nonfinite_samples"], 0);
+}
+
+TEST_P(BidirFurnace, SphereLightInsideDiffuseSphere) {
+  const double a = 0.5, Le = 10.0, rho = 0.2;
+  const double expected = a * Le * rho * rho / (1.0 - a + a * rho * rho);
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-sphere-light.json"));
+  auto r = testutil::render(*scene, GetParam(), 32, 32, 16, 5);
+  std::cout << "[ furnace sphere light ] " << GetParam() << ": mean " << testutil::meanChannel(r.image, 0)
+            << " (analytic " << expected << ")\n";
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(testutil::meanChannel(r.image, c), expected, 0.01 * expected) << "channel " << c;
+  EXPECT_EQ(r.stats["nonfinite_samples"], 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bidirectional, BidirFurnace, ::testing::Values("bdpt", "vcm"));
+
+}  // namespace
