@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lighting/core/interrupt.h"
 #include "lighting/core/memory_budget.h"
 #include "lighting/core/stopwatch.h"
 #include "lighting/integrators/vcm/camera_paths.h"
@@ -142,6 +143,8 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
                         settings_.alpha);
   bool complete = true;
   for (int it = 0; it < options.spp && complete; ++it) complete = iterations.run(it);
+  // Stopped before an iteration was done: no image, as an integrator stopped in its preparation.
+  if (iterations.done() == 0 && options.spp > 0) throwIfStopped(options.stop, "tracing light sub-paths");
   result.image = iterations.image();
   result.aovs = driver.aovLayers(std::max(iterations.done(), 1), decisionGroup());
   result.rays = iterations.rays();
@@ -150,8 +153,8 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
   stats["time"] = {{"total_s", prepare + render}, {"prepare_s", prepare}, {"render_s", render}};
   writeRays(stats, result.rays, prepare + render);
   if (!complete) {
-    // Interrupted: the iterations done are kept and said; the last one's camera side may lack
-    // the tiles the stop skipped (they stay at the earlier iterations' mean, times done - 1 / done).
+    // Interrupted: the iterations done are kept and said. The tiles a stop skipped in the last
+    // iteration lack its camera samples (their camera side is scaled by (done - 1) / done).
     result.partial = true;
     stats["partial"] = true;
     stats["iterations_total"] = options.spp;
