@@ -70,7 +70,7 @@ TEST_P(TwoRooms, DarkRoomStaysDark) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, TwoRooms, ::testing::Values("path", "pm", "ala"));
+INSTANTIATE_TEST_SUITE_P(Leak, TwoRooms, ::testing::Values("path", "pm", "ala", "bdpt", "vcm"));
 
 // ---------------------------------------------------------------------------------------------
 // A thin table top 0.04 above a floor in its shadow: everything under it is 0.
@@ -94,7 +94,7 @@ TEST_P(TableTop, NoLightUnderATableTop) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, TableTop, ::testing::Values("path", "pm", "ala"));
+INSTANTIATE_TEST_SUITE_P(Leak, TableTop, ::testing::Values("path", "pm", "ala", "bdpt", "vcm"));
 
 // ---------------------------------------------------------------------------------------------
 // A closed sphere, the lamp outside, the camera inside: 0.
@@ -118,7 +118,7 @@ TEST_P(ClosedSphere, NoLightInsideAClosedSphereLitFromOutside) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, ClosedSphere, ::testing::Values("path", "pm", "ala"));
+INSTANTIATE_TEST_SUITE_P(Leak, ClosedSphere, ::testing::Values("path", "pm", "ala", "bdpt", "vcm"));
 
 }  // namespace
 
@@ -152,7 +152,7 @@ TEST_P(Doorway, PartitionBaseNoBrighterThanThePathTracer) {
   EXPECT_LE(base.mean, 1.1 * ref + 3 * noise);
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, Doorway, ::testing::Values("pm", "ala"));
+INSTANTIATE_TEST_SUITE_P(Leak, Doorway, ::testing::Values("pm", "ala", "bdpt", "vcm"));
 
 // ---------------------------------------------------------------------------------------------
 // The camera close inside a box corner (camera at [1, 1, 1] in scenes/cornell-box.json): the
