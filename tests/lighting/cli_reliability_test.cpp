@@ -198,7 +198,8 @@ TEST(CliReliability, NumbersOutOfRangeAreRefusedNotWrapped) {
   }
   CommandResult r = run("render " + cornell() + " --spp 1 --width 8 --height 8 -q --integrator '' -o " + exr);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("--integrator: expected one of path, pm, ala, bdpt, vcm, got ''"), std::string::npos)
+  EXPECT_NE(r.output.find("--integrator: expected one of path, pm, ala, bdpt, vcm, got ''"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(exr));
   ASSERT_EQ(run("render " + cornell() + kSmall + " -o " + exr).status, 0);

@@ -20,7 +20,7 @@ std::string renderArgs(const std::string& integrator, const std::string& out, in
   std::string a = "render " + testutil::sourcePath("scenes/cornell-box.json") + " --integrator " +
                   integrator + " --width 32 --height 24 --spp 2 --seed 5 -q --threads " +
                   std::to_string(threads) + " -o " + out;
-  if (integrator != "path") a += " --photons 20000";
+  if (integrator == "pm" || integrator == "ala") a += " --photons 20000";
   if (integrator == "ala") a += " --agents 2500";
   return a;
 }
@@ -116,6 +116,22 @@ TEST(Mpi, AnotherSeedOverTwoRanksGivesAnotherImage) {
   auto r = testutil::runCommand(mpitest::mpirun(2) + args);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(testutil::fileBytes(a) == testutil::fileBytes(b));
+}
+
+// bdpt and vcm do not split over ranks (each iteration's light sub-paths serve every pixel):
+// refused before any work, with the reason, rather than run as several whole renders.
+TEST(Mpi, BidirectionalIntegratorsRefuseSeveralRanks) {
+  auto dir = testutil::tempDir("bidir");
+  for (const char* integrator : {"bdpt", "vcm"}) {
+    const std::string exr = (dir / (std::string(integrator) + ".exr")).string();
+    auto r = testutil::runCommand(mpitest::mpirun(2) + renderArgs(integrator, exr, 1));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(std::string("the ") + integrator +
+                            " integrator does not split over ranks (2 ranks): run it on one rank"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(exr));
+  }
 }
 
 TEST(Mpi, CommandsThatDoNotSplitRefuseSeveralRanks) {

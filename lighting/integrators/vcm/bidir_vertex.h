@@ -56,11 +56,11 @@ struct SubPathState {
 // The per-iteration constants of the MIS weights (tech. rep. (20)-(22)): eta = pi r^2 N with N
 // light sub-paths per iteration; the factors are 0 for the technique kind a run does not use.
 struct MisFactors {
-  float lightPaths = 1;        // N
-  float vmWeight = 0;          // mis(eta) when merging
-  float vcWeight = 0;          // mis(1 / eta) when connecting
-  float vmNormalization = 0;   // 1 / eta: merging's density-estimation kernel
-  float radius = 0;            // merging radius of this iteration
+  float lightPaths = 1;       // N
+  float vmWeight = 0;         // mis(eta) when merging
+  float vcWeight = 0;         // mis(1 / eta) when connecting
+  float vmNormalization = 0;  // 1 / eta: merging's density-estimation kernel
+  float radius = 0;           // merging radius of this iteration
   static MisFactors of(float lightPaths, float radius, bool connect, bool merge);
 };
 

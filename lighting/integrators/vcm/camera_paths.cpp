@@ -34,8 +34,8 @@ Rgb CameraPaths::Li(const Scene& scene, const Ray& cameraRay, Sampler& sampler, 
     arrive(state, length(hit.p - previous), cosIn);
     if (state.length >= it_.maxDepth) break;  // no segment left for a connection
     if (!v.delta()) {
-      L += state.throughput * (direct(scene, v, state, sampler, counts) + connect(scene, v, state, path, counts) +
-                               merge(v, state));
+      L += state.throughput * (direct(scene, v, state, sampler, counts) +
+                               connect(scene, v, state, path, counts) + merge(v, state));
       if (mergeOnly) break;  // the family merges at the first camera vertex alone
     }
     Vec3 wi;
@@ -98,8 +98,8 @@ Rgb CameraPaths::direct(const Scene& scene, const VertexBsdf& v, const SubPathSt
   return scene.occluded(scene.spawnRayTo(v.hit, ls.point)) ? Rgb(0.0f) : value;
 }
 
-Rgb CameraPaths::connect(const Scene& scene, const VertexBsdf& v, const SubPathState& state, std::uint32_t path,
-                         RayCounts& counts) const {
+Rgb CameraPaths::connect(const Scene& scene, const VertexBsdf& v, const SubPathState& state,
+                         std::uint32_t path, RayCounts& counts) const {
   Rgb sum(0.0f);
   if (it_.strategy.kind == Strategy::Kind::Merge) return sum;
   const LightPaths& lights = *it_.lightPaths;

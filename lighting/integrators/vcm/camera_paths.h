@@ -28,7 +28,8 @@ class CameraPaths : public SampleEstimator {
 
  private:
   // s = 0: the camera sub-path hit a light at `hit`, its previous vertex at `previous`.
-  Rgb emission(const Scene& scene, const SurfaceHit& hit, const Vec3& previous, const SubPathState& state) const;
+  Rgb emission(const Scene& scene, const SurfaceHit& hit, const Vec3& previous,
+               const SubPathState& state) const;
   // s = 1: a light sample from the vertex.
   Rgb direct(const Scene& scene, const VertexBsdf& v, const SubPathState& state, Sampler& sampler,
              RayCounts& counts) const;

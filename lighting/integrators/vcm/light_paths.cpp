@@ -101,7 +101,8 @@ class LightTracer {
     const float cosAtCamera = -dot(camera.forward(), dir);
     float sx = 0, sy = 0, distance = 0;
     if (!(cosAtCamera > 0) || !camera.project(v.hit.p, plane_.width, plane_.height, sx, sy, distance)) return;
-    if (!(sx >= 0 && sy >= 0 && sx < static_cast<float>(plane_.width) && sy < static_cast<float>(plane_.height)))
+    if (!(sx >= 0 && sy >= 0 && sx < static_cast<float>(plane_.width) &&
+          sy < static_cast<float>(plane_.height)))
       return;
     const BsdfEval e = evaluate(v, dir);
     if (e.black()) return;
@@ -110,8 +111,8 @@ class LightTracer {
     const float n = s_.factors.lightPaths;
     float weight = 1.0f;
     if (s_.strategy.weighted())
-      weight = 1.0f / (1.0f + mis(cameraPdfA / n) *
-                                  (s_.factors.vmWeight + state.dVCM + state.dVC * mis(e.revPdf)));
+      weight = 1.0f /
+               (1.0f + mis(cameraPdfA / n) * (s_.factors.vmWeight + state.dVCM + state.dVC * mis(e.revPdf)));
     const Rgb value = state.throughput * e.fCos * (weight * imageToSolidAngle / (dist2 * n));
     if (isBlack(value)) return;
     ++block.counts.shadow;

@@ -21,8 +21,14 @@ class Iterations {
  public:
   Iterations(const Scene& scene, const RenderOptions& options, TileDriver& driver, const Strategy& strategy,
              bool merging, float baseRadius, float alpha)
-      : scene_(scene), options_(options), driver_(driver), strategy_(strategy), merging_(merging),
-        baseRadius_(baseRadius), alpha_(alpha), plane_(scene.camera, options.width, options.height),
+      : scene_(scene),
+        options_(options),
+        driver_(driver),
+        strategy_(strategy),
+        merging_(merging),
+        baseRadius_(baseRadius),
+        alpha_(alpha),
+        plane_(scene.camera, options.width, options.height),
         paths_(static_cast<std::uint32_t>(options.width) * static_cast<std::uint32_t>(options.height)),
         lightFilm_(3 * static_cast<std::size_t>(paths_), 0.0) {}
 
@@ -32,7 +38,8 @@ class Iterations {
     radius_ = merging_ ? baseRadius_ / std::pow(static_cast<float>(it + 1), 0.5f * (1.0f - alpha_)) : 0.0f;
     const bool connect = strategy_.kind != Strategy::Kind::Merge;
     const MisFactors factors = MisFactors::of(static_cast<float>(paths_), radius_, connect, merging_);
-    const LightPathSettings light{options_.seed, it, options_.maxDepth, factors, strategy_, true, options_.stop};
+    const LightPathSettings light{options_.seed, it,   options_.maxDepth, factors,
+                                  strategy_,     true, options_.stop};
     bool traced = false;
     auto t0 = std::chrono::steady_clock::now();
     driver_.execute([&] { traced = lights_.trace(scene_, plane_, light, paths_, lightFilm_); });
@@ -98,19 +105,18 @@ class Iterations {
 };
 
 void writeRays(nlohmann::json& stats, const RayCounts& rays, double seconds) {
-  stats["rays"] = {{"camera", rays.camera},
-                   {"shadow", rays.shadow},
-                   {"indirect", rays.indirect},
-                   {"shadow_skipped", rays.shadowSkipped},
-                   {"total", rays.total()},
-                   {"per_second", seconds > 0 ? rays.total() / seconds : 0.0}};
+  stats["rays"] = {{"camera", rays.camera},     {"shadow", rays.shadow},
+                   {"indirect", rays.indirect}, {"shadow_skipped", rays.shadowSkipped},
+                   {"total", rays.total()},     {"per_second", seconds > 0 ? rays.total() / seconds : 0.0}};
   stats["nonfinite_samples"] = rays.nonfiniteSamples;
 }
 
 }  // namespace
 
 BidirIntegrator::BidirIntegrator(BidirSettings settings, bool merging)
-    : settings_(std::move(settings)), strategy_(Strategy::parse(settings_.strategy, merging)), merging_(merging) {}
+    : settings_(std::move(settings)),
+      strategy_(Strategy::parse(settings_.strategy, merging)),
+      merging_(merging) {}
 
 void BidirIntegrator::preflight(const Scene&, const RenderOptions& options, const SettingOrigin&) const {
   if (options.comm && options.comm->distributed())
@@ -118,9 +124,10 @@ void BidirIntegrator::preflight(const Scene&, const RenderOptions& options, cons
                              std::to_string(options.comm->size()) + " ranks): run it on one rank");
   TileDriver::requireFilmFits(options);
   // The light film, and at least one light vertex per light sub-path.
-  requireMemory(static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(LightVertex)),
-                "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) +
-                    ": the " + name() + " light sub-paths");
+  requireMemory(
+      static_cast<double>(options.width) * options.height * (3 * sizeof(double) + sizeof(LightVertex)),
+      "--width " + std::to_string(options.width) + " --height " + std::to_string(options.height) + ": the " +
+          name() + " light sub-paths");
 }
 
 RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& options) {
@@ -133,9 +140,9 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
   TileDriver driver(driverOptions);
   RenderResult result;
   nlohmann::json& stats = result.stats;
-  stats = {{"integrator", name()}, {"width", options.width},       {"height", options.height},
-           {"spp", options.spp},   {"seed", options.seed},         {"max_depth", options.maxDepth},
-           {"threads", driver.threads()}, {"settings", values}, {"skipped", nlohmann::json::array()}};
+  stats = {{"integrator", name()},        {"width", options.width}, {"height", options.height},
+           {"spp", options.spp},          {"seed", options.seed},   {"max_depth", options.maxDepth},
+           {"threads", driver.threads()}, {"settings", values},     {"skipped", nlohmann::json::array()}};
   if (scene.lights.empty())
     stats["skipped"].push_back({{"stage", "light sub-paths"}, {"reason", "the scene has no light"}});
 

@@ -24,7 +24,8 @@ class BidirIntegrator : public Integrator {
   nlohmann::json settings() const override { return settings_.toJson(merging_); }
   // The film and the light vertices must fit; the ranks of an MPI run are refused (each
   // iteration's light sub-paths serve every pixel: the work does not split by tiles).
-  void preflight(const Scene& scene, const RenderOptions& options, const SettingOrigin& origin) const override;
+  void preflight(const Scene& scene, const RenderOptions& options,
+                 const SettingOrigin& origin) const override;
   RenderResult render(const Scene& scene, const RenderOptions& options) override;
 
   bool merging() const { return merging_; }

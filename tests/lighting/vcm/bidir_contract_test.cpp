@@ -114,8 +114,9 @@ TEST(BidirSettings, BadValuesAreRefusedAtTheirPath) {
             "settings: bdpt.radius_factor: unknown key (nothing reads it; check the spelling)");
   EXPECT_EQ(refusal("bdpt", {{"strategy", "merge"}}),
             "settings: bdpt.strategy: expected \"mis\", \"s=K\" (K in 0-99), \"t=K\" (K in 1-99)");
-  EXPECT_EQ(refusal("vcm", {{"strategy", "t=0"}}),
-            "settings: vcm.strategy: expected \"mis\", \"s=K\" (K in 0-99), \"t=K\" (K in 1-99) or \"merge\"");
+  EXPECT_EQ(
+      refusal("vcm", {{"strategy", "t=0"}}),
+      "settings: vcm.strategy: expected \"mis\", \"s=K\" (K in 0-99), \"t=K\" (K in 1-99) or \"merge\"");
   EXPECT_EQ(refusal("vcm", {{"strategy", "s=2"}, {"alpha", 0.5}, {"radius_factor", 0.01}}), "accepted");
   auto settings = lighting::makeIntegrator("vcm", {{"alpha", 0.5}})->settings();
   EXPECT_EQ(settings, nlohmann::json({{"strategy", "mis"}, {"alpha", 0.5}, {"radius_factor", 0.003}}));

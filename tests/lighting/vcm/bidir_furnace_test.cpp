@@ -1,5 +1,6 @@
 // Analytic furnaces for the bidirectional integrators (the closed forms of
-// tests/lighting/furnace_test.cpp): within 1% of the wall radiance, as the path tracer.
+// tests/lighting/furnace_test.cpp): within 1% of the wall radiance, as the path tracer; and
+// the light inside a glass ball against the path tracer.
 
 #include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
@@ -28,6 +29,19 @@ TEST_P(BidirFurnace, SphereLightInsideDiffuseSphere) {
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(testutil::meanChannel(r.image, c), expected, 0.01 * expected) << "channel " << c;
   EXPECT_EQ(r.stats["nonfinite_samples"], 0);
+}
+
+// The light inside a glass ball: every path reaches the wall through delta vertices, so only
+// camera paths that hit the light (s = 0), light tracing (t = 1) and connections from wall
+// vertices carry it; next-event estimation sees nothing. Against the path tracer, to 3% as pm
+// and ala (tests/lighting/furnace_test.cpp).
+TEST_P(BidirFurnace, LightInsideGlassBallAgainstThePathTracer) {
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-glass-shell.json"));
+  const double reference = testutil::meanChannel(testutil::render(*scene, "path", 24, 24, 256, 5).image, 0);
+  auto r = testutil::render(*scene, GetParam(), 24, 24, 128, 1);
+  const double mean = testutil::meanChannel(r.image, 0);
+  std::cout << "[ furnace glass ball ] " << GetParam() << ": mean " << mean << " (path " << reference << ")\n";
+  EXPECT_NEAR(mean, reference, 0.03 * reference);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bidirectional, BidirFurnace, ::testing::Values("bdpt", "vcm"));

@@ -22,8 +22,8 @@ std::unique_ptr<lighting::Scene> diffuseCornellBox() {
   return scene;
 }
 
-lighting::Image render(const lighting::Scene& scene, const std::string& integrator, const nlohmann::json& settings,
-                       int size, int spp, std::uint64_t seed, int maxDepth) {
+lighting::Image render(const lighting::Scene& scene, const std::string& integrator,
+                       const nlohmann::json& settings, int size, int spp, std::uint64_t seed, int maxDepth) {
   return lighting::makeIntegrator(integrator, scene, {}, settings)
       ->render(scene, testutil::renderOptions(size, size, spp, seed, 0, maxDepth))
       .image;
@@ -58,8 +58,8 @@ lighting::Image minus(lighting::Image a, const lighting::Image& b) {
 void expectWithinNoise(const lighting::Image* test, const lighting::Image* reference, const std::string& what,
                        double bias = 0.0) {
   const int w = test[0].width, h = test[0].height;
-  const int regions[5][4] = {{0, 0, w, h}, {0, 0, w / 2, h / 2}, {w / 2, 0, w, h / 2}, {0, h / 2, w / 2, h},
-                             {w / 2, h / 2, w, h}};
+  const int regions[5][4] = {
+      {0, 0, w, h}, {0, 0, w / 2, h / 2}, {w / 2, 0, w, h / 2}, {0, h / 2, w / 2, h}, {w / 2, h / 2, w, h}};
   for (const auto& r : regions) {
     const Measured t = measure(test[0], test[1], r[0], r[1], r[2], r[3]);
     const Measured ref = measure(reference[0], reference[1], r[0], r[1], r[2], r[3]);
