@@ -1,7 +1,7 @@
 // `mpirun -np 2 ala render` gives the bytes one process gives (docs/distributed.md): the photon
 // and agent casting split by index range and joined in rank order, the tiles dealt round robin
 // and gathered on rank 0 (with the AOV layers), the ALA deployment split by agent range and
-// joined, for path, pm and ala, with one and two threads per rank; the stats' pixel-loop counts
+// joined, for path, pm, ala, bdpt and vcm, with one and two threads per rank; the stats' pixel-loop counts
 // summed over the ranks are those of one process. Registered
 // only when the build has MPI and CMake found mpiexec (tests/CMakeLists.txt).
 
@@ -46,6 +46,7 @@ std::vector<std::string> rankPhases(const std::string& integrator) {
   if (integrator == "ala")
     return {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "cache_s", "caustic_s"};
   if (integrator == "pm") return {"cast_s", "maps_s", "cache_s"};
+  if (integrator == "bdpt" || integrator == "vcm") return {"light_s", "grid_s", "camera_s"};
   return {};
 }
 
@@ -60,7 +61,7 @@ void expectSameBytesOverRanks(const std::string& integrator,
   ASSERT_GT(reference.size(), 1000u);
   const nlohmann::json s1 = testutil::readJson((dir / "one.json").string());
   EXPECT_FALSE(s1.contains("ranks"));
-  if (integrator != "path") {
+  if (integrator == "pm" || integrator == "ala") {
     ASSERT_GT(pixelLoopCounts(s1).size(), 0u);
     EXPECT_GT(s1["irradiance_cache"]["lookups_interpolated"].get<std::uint64_t>(), 0u);
   }
@@ -102,6 +103,10 @@ void expectSameBytesOverRanks(const std::string& integrator,
 
 TEST(Mpi, PathExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("path", {{2, 1}, {2, 2}}); }
 TEST(Mpi, PmExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("pm", {{2, 1}, {2, 2}}); }
+// bdpt and vcm: each iteration's light blocks (768 paths: three blocks of 256) shared by every
+// rank, the tiles dealt round robin; over two ranks and over three (a block each).
+TEST(Mpi, BdptExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("bdpt", {{2, 1}, {3, 1}}); }
+TEST(Mpi, VcmExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("vcm", {{2, 2}, {3, 1}}); }
 // Three ranks too: the 2,500 casts one block each, the agents' deployment in blocks of 256
 // agents dealt over three ranks.
 TEST(Mpi, AlaExrIsTheSameOnOneTwoAndThreeRanks) { expectSameBytesOverRanks("ala", {{2, 2}, {3, 1}}); }
@@ -116,22 +121,6 @@ TEST(Mpi, AnotherSeedOverTwoRanksGivesAnotherImage) {
   auto r = testutil::runCommand(mpitest::mpirun(2) + args);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(testutil::fileBytes(a) == testutil::fileBytes(b));
-}
-
-// bdpt and vcm do not split over ranks (each iteration's light sub-paths serve every pixel):
-// refused before any work, with the reason, rather than run as several whole renders.
-TEST(Mpi, BidirectionalIntegratorsRefuseSeveralRanks) {
-  auto dir = testutil::tempDir("bidir");
-  for (const char* integrator : {"bdpt", "vcm"}) {
-    const std::string exr = (dir / (std::string(integrator) + ".exr")).string();
-    auto r = testutil::runCommand(mpitest::mpirun(2) + renderArgs(integrator, exr, 1));
-    EXPECT_EQ(r.status, 1) << r.output;
-    EXPECT_NE(r.output.find(std::string("the ") + integrator +
-                            " integrator does not split over ranks (2 ranks): run it on one rank"),
-              std::string::npos)
-        << r.output;
-    EXPECT_FALSE(std::filesystem::exists(exr));
-  }
 }
 
 TEST(Mpi, CommandsThatDoNotSplitRefuseSeveralRanks) {

@@ -115,6 +115,10 @@ class LightTracer {
                (1.0f + mis(cameraPdfA / n) * (s_.factors.vmWeight + state.dVCM + state.dVC * mis(e.revPdf)));
     const Rgb value = state.throughput * e.fCos * (weight * imageToSolidAngle / (dist2 * n));
     if (isBlack(value)) return;
+    if (!isFinite(value)) {  // counted and reported, never splatted
+      ++block.counts.nonfiniteSamples;
+      return;
+    }
     ++block.counts.shadow;
     if (scene_.occluded(scene_.spawnRayTo(v.hit, camera.position()))) return;
     const int x = std::min(static_cast<int>(sx), plane_.width - 1);
@@ -127,28 +131,65 @@ class LightTracer {
   const LightPathSettings& s_;
 };
 
+// Over several ranks: sends this rank's blocks (b = rank, rank + size, ...) and receives the
+// others', their vertices' materials re-pointed into this process's scene. True when a rank
+// was stopped.
+bool shareBlocks(const framework::Comm& comm, const Scene& scene, std::vector<Block>& blocks, bool stopped) {
+  const auto step = static_cast<std::size_t>(comm.size());
+  framework::ByteWriter out;
+  out.put<std::uint8_t>(stopped ? 1 : 0);
+  for (std::size_t b = static_cast<std::size_t>(comm.rank()); b < blocks.size(); b += step)
+    out.putVector(blocks[b].ends)
+        .putVector(blocks[b].vertices)
+        .putVector(blocks[b].splats)
+        .put(blocks[b].counts);
+  const std::vector<framework::Bytes> all = comm.allgather(out.bytes());
+  bool any = false;
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    framework::ByteReader in(all[r]);
+    any = in.get<std::uint8_t>() != 0 || any;
+    if (static_cast<int>(r) == comm.rank()) continue;
+    for (std::size_t b = r; b < blocks.size(); b += step) {
+      Block& block = blocks[b];
+      block.ends = in.getVector<std::uint32_t>();
+      block.vertices = in.getVector<LightVertex>();
+      block.splats = in.getVector<Splat>();
+      block.counts = in.get<RayCounts>();
+      for (LightVertex& v : block.vertices)
+        v.bsdf.material = &scene.materials[static_cast<std::size_t>(v.bsdf.hit.material)];
+    }
+  }
+  return any;
+}
+
 }  // namespace
 
 bool LightPaths::trace(const Scene& scene, const ImagePlane& plane, const LightPathSettings& settings,
                        std::uint32_t count, std::vector<double>& film) {
   const std::uint32_t blocks = (count + kBlockSize - 1) / kBlockSize;
   std::vector<Block> results(blocks);
+  const framework::Comm* comm = settings.comm && settings.comm->distributed() ? settings.comm : nullptr;
+  std::vector<std::uint32_t> mine;  // this rank's blocks
+  for (std::uint32_t b = 0; b < blocks; ++b)
+    if (!comm || static_cast<int>(b % static_cast<std::uint32_t>(comm->size())) == comm->rank())
+      mine.push_back(b);
   std::atomic<bool> stopped{false};
   const LightTracer tracer(scene, plane, settings);
   tbb::parallel_for(
-      tbb::blocked_range<std::uint32_t>(0, blocks, 1),
-      [&](const tbb::blocked_range<std::uint32_t>& range) {
-        for (std::uint32_t b = range.begin(); b != range.end(); ++b) {
+      tbb::blocked_range<std::size_t>(0, mine.size(), 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t k = range.begin(); k != range.end(); ++k) {
           if (settings.stop && settings.stop->load(std::memory_order_relaxed)) {
             stopped = true;
             continue;
           }
+          const std::uint32_t b = mine[k];
           const std::uint32_t first = b * kBlockSize, last = std::min(count, first + kBlockSize);
           for (std::uint32_t path = first; path < last; ++path) tracer.trace(path, results[b]);
         }
       },
       tbb::simple_partitioner());
-  if (stopped) return false;
+  if (comm ? shareBlocks(*comm, scene, results, stopped.load()) : stopped.load()) return false;
 
   // Joined in block order: the same vertices, in the same order, and the same film sums
   // whatever thread traced which block.

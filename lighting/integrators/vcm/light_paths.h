@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "framework/distributed/comm.h"
 #include "lighting/integrators/vcm/bidir_vertex.h"
 #include "lighting/render/tile_driver.h"
 
@@ -36,15 +37,19 @@ struct LightPathSettings {
   Strategy strategy;
   bool keepVertices = true;  // for connections from camera vertices and for merging
   const std::atomic<bool>* stop = nullptr;
+  // Over several ranks: each traces the blocks dealt to it round robin, and every rank receives
+  // every block (vertices and splats), so all hold one process's iteration.
+  const framework::Comm* comm = nullptr;
 };
 
 class LightPaths {
  public:
-  static constexpr int kBlockSize = 1024;  // paths per block: the unit of work and of order
+  static constexpr int kBlockSize = 256;  // paths per block: the unit of work and of order
 
   // Traces `count` light sub-paths (in the caller's TBB arena) and adds their light-tracing
   // splats to `film` (3 doubles per pixel) in block order. Returns false when `stop` was set
-  // before every block was traced (the iteration is then incomplete and nothing is added).
+  // before every block was traced, on any rank (the iteration is then incomplete and nothing is
+  // added). A collective over settings.comm's ranks.
   bool trace(const Scene& scene, const ImagePlane& plane, const LightPathSettings& settings,
              std::uint32_t count, std::vector<double>& film);
 

@@ -10,6 +10,7 @@
 #include "lighting/integrators/vcm/camera_paths.h"
 #include "lighting/integrators/vcm/light_paths.h"
 #include "lighting/integrators/vcm/vertex_grid.h"
+#include "lighting/render/rank_times.h"
 
 namespace lighting {
 
@@ -38,8 +39,9 @@ class Iterations {
     radius_ = merging_ ? baseRadius_ / std::pow(static_cast<float>(it + 1), 0.5f * (1.0f - alpha_)) : 0.0f;
     const bool connect = strategy_.kind != Strategy::Kind::Merge;
     const MisFactors factors = MisFactors::of(static_cast<float>(paths_), radius_, connect, merging_);
-    const LightPathSettings light{options_.seed, it,   options_.maxDepth, factors,
-                                  strategy_,     true, options_.stop};
+    LightPathSettings light{options_.seed, it, options_.maxDepth, factors, strategy_};
+    light.stop = options_.stop;
+    light.comm = options_.comm;
     bool traced = false;
     auto t0 = std::chrono::steady_clock::now();
     driver_.execute([&] { traced = lights_.trace(scene_, plane_, light, paths_, lightFilm_); });
@@ -57,7 +59,7 @@ class Iterations {
     rays_.add(driver_.addSamples(scene_, camera, it, 1));
     cameraSeconds_ += secondsSince(t0);
     ++done_;
-    return driver_.tilesSkipped() == 0;
+    return everyRank(driver_.tilesSkipped() == 0);
   }
 
   // The camera side's sums and the light tracer's, over the iterations run.
@@ -79,6 +81,21 @@ class Iterations {
     stats["memory"]["light_vertices_bytes"] = lights_.bytes();
     stats["memory"]["light_film_bytes"] = lightFilm_.size() * sizeof(double);
     if (merging_) stats["memory"]["grid_bytes"] = grid_.bytes();
+  }
+
+  // Whether `mine` holds on every rank (a collective over the ranks; mine alone without them),
+  // so that every rank ends its iterations together.
+  bool everyRank(bool mine) const {
+    if (!options_.comm || !options_.comm->distributed()) return mine;
+    const std::byte flag{static_cast<unsigned char>(mine ? 1 : 0)};
+    for (const framework::Bytes& theirs : options_.comm->allgather(std::span<const std::byte>(&flag, 1)))
+      if (theirs.empty() || theirs[0] == std::byte{0}) return false;
+    return true;
+  }
+
+  // The times of this rank's phases, for its entry of the stats' "ranks" list.
+  std::vector<std::pair<std::string, double>> phaseTimes() const {
+    return {{"light_s", lightSeconds_}, {"grid_s", gridSeconds_}, {"camera_s", cameraSeconds_}};
   }
 
   int done() const { return done_; }
@@ -119,9 +136,6 @@ BidirIntegrator::BidirIntegrator(BidirSettings settings, bool merging)
       merging_(merging) {}
 
 void BidirIntegrator::preflight(const Scene&, const RenderOptions& options, const SettingOrigin&) const {
-  if (options.comm && options.comm->distributed())
-    throw std::runtime_error("the " + name() + " integrator does not split over ranks (" +
-                             std::to_string(options.comm->size()) + " ranks): run it on one rank");
   TileDriver::requireFilmFits(options);
   // The light film, and at least one light vertex per light sub-path.
   requireMemory(
@@ -146,12 +160,14 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
   if (scene.lights.empty())
     stats["skipped"].push_back({{"stage", "light sub-paths"}, {"reason", "the scene has no light"}});
 
+  const double commBefore = options.comm ? options.comm->seconds() : 0.0;
   Iterations iterations(scene, options, driver, strategy_, merging_, settings_.radiusFactor * scene.radius(),
                         settings_.alpha);
   bool complete = true;
   for (int it = 0; it < options.spp && complete; ++it) complete = iterations.run(it);
-  // Stopped before an iteration was done: no image, as an integrator stopped in its preparation.
-  if (iterations.done() == 0 && options.spp > 0) throwIfStopped(options.stop, "tracing light sub-paths");
+  // Stopped (on any rank) before an iteration was done: no image, as an integrator stopped in
+  // its preparation.
+  if (iterations.done() == 0 && !complete) throw Interrupted("tracing light sub-paths");
   result.image = iterations.image();
   result.aovs = driver.aovLayers(std::max(iterations.done(), 1), decisionGroup());
   result.rays = iterations.rays();
@@ -159,6 +175,9 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
   const double prepare = iterations.prepareSeconds(), render = iterations.renderSeconds();
   stats["time"] = {{"total_s", prepare + render}, {"prepare_s", prepare}, {"render_s", render}};
   writeRays(stats, result.rays, prepare + render);
+  if (options.comm && options.comm->distributed())
+    stats["ranks"] = rankTimes(*options.comm, driver.threads(), prepare, render,
+                               options.comm->seconds() - commBefore, iterations.phaseTimes());
   if (!complete) {
     // Interrupted: the iterations done are kept and said. The tiles a stop skipped in the last
     // iteration lack its camera samples (their camera side is scaled by (done - 1) / done).

@@ -9,7 +9,8 @@
 // Each iteration (one per spp) traces one light sub-path per pixel (light_paths.h), indexes
 // their vertices (vcm, vertex_grid.h), then runs the camera side through the TileDriver
 // (camera_paths.h). The film is the TileDriver's sums plus the light tracer's, both summed in a
-// fixed order: the same seed gives the same bytes whatever the thread count.
+// fixed order: the same seed gives the same bytes whatever the thread count and rank count (the
+// ranks share each iteration's light blocks and split its tiles, docs/distributed.md).
 
 #include "lighting/integrators/vcm/bidir_settings.h"
 #include "lighting/integrators/vcm/bidir_vertex.h"
@@ -22,8 +23,7 @@ class BidirIntegrator : public Integrator {
   BidirIntegrator(BidirSettings settings, bool merging);
   std::string name() const override { return merging_ ? "vcm" : "bdpt"; }
   nlohmann::json settings() const override { return settings_.toJson(merging_); }
-  // The film and the light vertices must fit; the ranks of an MPI run are refused (each
-  // iteration's light sub-paths serve every pixel: the work does not split by tiles).
+  // The film and the light vertices must fit.
   void preflight(const Scene& scene, const RenderOptions& options,
                  const SettingOrigin& origin) const override;
   RenderResult render(const Scene& scene, const RenderOptions& options) override;

@@ -40,7 +40,8 @@ TEST_P(BidirFurnace, LightInsideGlassBallAgainstThePathTracer) {
   const double reference = testutil::meanChannel(testutil::render(*scene, "path", 24, 24, 256, 5).image, 0);
   auto r = testutil::render(*scene, GetParam(), 24, 24, 128, 1);
   const double mean = testutil::meanChannel(r.image, 0);
-  std::cout << "[ furnace glass ball ] " << GetParam() << ": mean " << mean << " (path " << reference << ")\n";
+  std::cout << "[ furnace glass ball ] " << GetParam() << ": mean " << mean << " (path " << reference
+            << ")\n";
   EXPECT_NEAR(mean, reference, 0.03 * reference);
 }
 
