@@ -1,7 +1,7 @@
 // `mpirun -np 2 ala render` gives the bytes one process gives (docs/distributed.md): the photon
 // and agent casting split by index range and joined in rank order, the tiles dealt round robin
 // and gathered on rank 0 (with the AOV layers), the ALA deployment split by agent range and
-// joined, for path, pm and ala, with one and two threads per rank; the stats' pixel-loop counts
+// joined, for path, pm, ala, bdpt and vcm, with one and two threads per rank; the stats' pixel-loop counts
 // summed over the ranks are those of one process. Registered
 // only when the build has MPI and CMake found mpiexec (tests/CMakeLists.txt).
 
@@ -20,7 +20,7 @@ std::string renderArgs(const std::string& integrator, const std::string& out, in
   std::string a = "render " + testutil::sourcePath("scenes/cornell-box.json") + " --integrator " +
                   integrator + " --width 32 --height 24 --spp 2 --seed 5 -q --threads " +
                   std::to_string(threads) + " -o " + out;
-  if (integrator != "path") a += " --photons 20000";
+  if (integrator == "pm" || integrator == "ala") a += " --photons 20000";
   if (integrator == "ala") a += " --agents 2500";
   return a;
 }
@@ -46,6 +46,7 @@ std::vector<std::string> rankPhases(const std::string& integrator) {
   if (integrator == "ala")
     return {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "cache_s", "caustic_s"};
   if (integrator == "pm") return {"cast_s", "maps_s", "cache_s"};
+  if (integrator == "bdpt" || integrator == "vcm") return {"light_s", "grid_s", "camera_s"};
   return {};
 }
 
@@ -60,7 +61,7 @@ void expectSameBytesOverRanks(const std::string& integrator,
   ASSERT_GT(reference.size(), 1000u);
   const nlohmann::json s1 = testutil::readJson((dir / "one.json").string());
   EXPECT_FALSE(s1.contains("ranks"));
-  if (integrator != "path") {
+  if (integrator == "pm" || integrator == "ala") {
     ASSERT_GT(pixelLoopCounts(s1).size(), 0u);
     EXPECT_GT(s1["irradiance_cache"]["lookups_interpolated"].get<std::uint64_t>(), 0u);
   }
@@ -102,6 +103,10 @@ void expectSameBytesOverRanks(const std::string& integrator,
 
 TEST(Mpi, PathExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("path", {{2, 1}, {2, 2}}); }
 TEST(Mpi, PmExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("pm", {{2, 1}, {2, 2}}); }
+// bdpt and vcm: each iteration's light blocks (768 paths: three blocks of 256) shared by every
+// rank, the tiles dealt round robin; over two ranks and over three (a block each).
+TEST(Mpi, BdptExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("bdpt", {{2, 1}, {3, 1}}); }
+TEST(Mpi, VcmExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("vcm", {{2, 2}, {3, 1}}); }
 // Three ranks too: the 2,500 casts one block each, the agents' deployment in blocks of 256
 // agents dealt over three ranks.
 TEST(Mpi, AlaExrIsTheSameOnOneTwoAndThreeRanks) { expectSameBytesOverRanks("ala", {{2, 2}, {3, 1}}); }
