@@ -18,6 +18,8 @@
 // KdTreeOf<D> fixes the dimension at compile time (KdTree = KdTreeOf<3>, whose loops the
 // compiler unrolls); KdTreeOf<kAnyDimension> takes it at build time.
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -25,6 +27,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -95,6 +98,47 @@ class KdTreeOf {
     Nearest<Tie> search{q, k, bound, out, tie, offsets.data()};
     nearest(0, search);
   }
+  // For every point i of the tree, its k nearest points (i itself among them), as knn(point i,
+  // k, infinity) gives them: visit(i, neighbours) is called once per point, from parallel TBB
+  // tasks (in the caller's arena), leaf by leaf. Each search starts from the points of the
+  // smallest subtree around i's leaf that holds k points (one contiguous run), so the bound is
+  // tight before the descent from the root, which skips that subtree; consecutive searches
+  // share leaves, which stay in cache. The results do not depend on any of that.
+  template <typename Tie, typename Visit>
+  void knnOfEach(std::size_t k, const Tie& tie, Visit&& visit) const {
+    if (nodes_.empty() || k == 0) return;
+    std::vector<std::uint32_t> parent(nodes_.size(), kNone), leaves;
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+      if (nodes_[i].axis == kLeaf) {
+        leaves.push_back(i);
+      } else {
+        parent[i + 1] = i;
+        parent[nodes_[i].right] = i;
+      }
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64), [&](const auto& range) {
+      std::vector<KdNeighbour> out;
+      out.reserve(k);
+      using Offsets =
+          std::conditional_t<Dim == kAnyDimension, std::vector<float>, std::array<float, Dim + 1>>;
+      Offsets offsets{};
+      if constexpr (Dim == kAnyDimension) offsets.resize(dims());
+      for (std::size_t l = range.begin(); l != range.end(); ++l) {
+        std::uint32_t around = leaves[l];
+        while (nodes_[around].end - nodes_[around].begin < k && parent[around] != kNone)
+          around = parent[around];
+        const Node& seed = nodes_[around];
+        for (std::uint32_t i = nodes_[leaves[l]].begin; i < nodes_[leaves[l]].end; ++i) {
+          out.clear();
+          Nearest<Tie> search{point(i),       k,     std::numeric_limits<float>::infinity(), out, tie,
+                              offsets.data(), around};
+          consider(seed.begin, seed.end, search);
+          nearest(0, search);
+          visit(indexAt(i), static_cast<const std::vector<KdNeighbour>&>(out));
+        }
+      }
+    });
+  }
   // Every point with squared distance below `bound`, ordered.
   template <typename Tie>
   void within(const float* q, float bound, std::vector<KdNeighbour>& out, const Tie& tie) const {
@@ -135,7 +179,7 @@ class KdTreeOf {
   struct Node {
     float split;
     std::uint32_t right;       // inner node: the second child (the first is the next node)
-    std::uint32_t begin, end;  // leaf: its run of points
+    std::uint32_t begin, end;  // its run of points (an inner node: its subtree's)
     std::uint16_t axis;        // the split axis, or kLeaf
   };
   template <typename Tie>
@@ -145,8 +189,10 @@ class KdTreeOf {
     float bound;  // the k-th distance once k are held, else the caller's bound
     std::vector<KdNeighbour>& out;
     const Tie& tie;
-    float* offsets;  // dims() of them
+    float* offsets;                  // dims() of them
+    std::uint32_t searched = kNone;  // a subtree whose points were considered already
   };
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
   // Point i's coordinates, then its index as the bits of one more float.
   std::size_t stride() const { return dims() + 1; }
@@ -227,6 +273,28 @@ class KdTreeOf {
     return at;
   }
 
+  // Offers the points [begin, end) (leaf order) to the search: each enters the ordered list when it is among
+  // the k best so far (by distance, then tie key).
+  template <typename Tie>
+  void consider(std::uint32_t begin, std::uint32_t end, Nearest<Tie>& s) const {
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const float d = distance(s.q, point(i));
+      if (d > s.bound) continue;
+      const KdNeighbour c{indexAt(i), d};
+      if (s.out.size() == s.k) {
+        if (!before(c, s.out.back(), s.tie)) continue;
+        s.out.pop_back();
+      } else if (!(d < s.bound)) {
+        continue;  // not yet full: the caller's bound is strict
+      }
+      s.out.insert(
+          std::upper_bound(s.out.begin(), s.out.end(), c,
+                           [&](const KdNeighbour& a, const KdNeighbour& b) { return before(a, b, s.tie); }),
+          c);
+      if (s.out.size() == s.k) s.bound = s.out.back().distance2;
+    }
+  }
+
   // Points left of a split have coordinate <= split and right ones >= split (the median's ties
   // fall on either side); a point beyond the plane is at least diff^2 away on its axis (rounding
   // is monotonic). In 3-D that plane test alone decides the far side: it costs less per node
@@ -239,24 +307,10 @@ class KdTreeOf {
   // that sum is within the bound. The visits change, not the results.
   template <typename Tie>
   void nearest(std::uint32_t node, Nearest<Tie>& s) const {
+    if (node == s.searched) return;
     const Node& n = nodes_[node];
     if (n.axis == kLeaf) {
-      for (std::uint32_t i = n.begin; i < n.end; ++i) {
-        const float d = distance(s.q, point(i));
-        if (d > s.bound) continue;
-        const KdNeighbour c{indexAt(i), d};
-        if (s.out.size() == s.k) {
-          if (!before(c, s.out.back(), s.tie)) continue;
-          s.out.pop_back();
-        } else if (!(d < s.bound)) {
-          continue;  // not yet full: the caller's bound is strict
-        }
-        s.out.insert(
-            std::upper_bound(s.out.begin(), s.out.end(), c,
-                             [&](const KdNeighbour& a, const KdNeighbour& b) { return before(a, b, s.tie); }),
-            c);
-        if (s.out.size() == s.k) s.bound = s.out.back().distance2;
-      }
+      consider(n.begin, n.end, s);
       return;
     }
     const float diff = s.q[n.axis] - n.split;

@@ -2,6 +2,7 @@
 #include "framework/core/random.h"
 #include "framework/graph/flann_trees.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -234,6 +235,11 @@ std::vector<SpatialIndex::Neighbour> SpatialIndex::withinRadius(const float* q, 
 void SpatialIndex::rowOf(std::size_t i, std::size_t want, std::size_t rowLength,
                          std::vector<Neighbour>& found, std::vector<Neighbour>& row) const {
   kNearest(this->row(i), want, found);
+  rowFrom(i, found, rowLength, row);
+}
+
+void SpatialIndex::rowFrom(std::size_t i, const std::vector<Neighbour>& found, std::size_t rowLength,
+                           std::vector<Neighbour>& row) {
   row.clear();
   bool selfSeen = false;
   for (const Neighbour& nb : found) {
@@ -261,21 +267,35 @@ std::vector<std::uint32_t> SpatialIndex::kNearestOfEach(std::size_t k, std::size
   if (distances2) distances2->assign(n * rowLength, 0.0f);
   if (rowLength == 0) return table;
   const std::size_t want = rowLength + 1;  // the point itself comes back too
-  // 3-D queries in Morton (Z-curve) order: consecutive queries visit the same leaves, which stay
-  // in cache. Each result goes to its own row, so the order changes speed, not results.
-  std::vector<std::uint32_t> queryOrder;
-  if (dims_ == 3) queryOrder = mortonOrder(points_);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
-    std::vector<Neighbour> found, row;
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      const std::size_t i = queryOrder.empty() ? q : queryOrder[q];
-      rowOf(i, want, rowLength, found, row);
-      for (std::size_t j = 0; j < rowLength; ++j) {
-        table[i * rowLength + j] = row[j].index;
-        if (distances2) (*distances2)[i * rowLength + j] = row[j].distance2;
-      }
+  auto store = [&](std::size_t i, const std::vector<Neighbour>& row) {
+    for (std::size_t j = 0; j < rowLength; ++j) {
+      table[i * rowLength + j] = row[j].index;
+      if (distances2) (*distances2)[i * rowLength + j] = row[j].distance2;
     }
-  });
+  };
+  // The exact trees search every point's neighbours leaf by leaf (KdTreeOf::knnOfEach); each
+  // result goes to its own row, so the order changes speed, not results.
+  auto fromTree = [&](const auto& tree) {
+    tbb::enumerable_thread_specific<std::vector<Neighbour>> rows;
+    tree.knnOfEach(want, byId(), [&](std::uint32_t i, const std::vector<Neighbour>& found) {
+      std::vector<Neighbour>& row = rows.local();
+      rowFrom(i, found, rowLength, row);
+      store(i, row);
+    });
+  };
+  if (kind_ == SpatialIndexKind::Exact && dims_ == 3) {
+    fromTree(impl_->tree);
+  } else if (kind_ == SpatialIndexKind::Exact) {
+    fromTree(impl_->treeN);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+      std::vector<Neighbour> found, row;
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        rowOf(i, want, rowLength, found, row);
+        store(i, row);
+      }
+    });
+  }
   return table;
 }
 

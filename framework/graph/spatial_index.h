@@ -124,6 +124,9 @@ class SpatialIndex {
   // The row of point i among its `want` nearest (with itself), without i: rowLength entries.
   void rowOf(std::size_t i, std::size_t want, std::size_t rowLength, std::vector<Neighbour>& found,
              std::vector<Neighbour>& row) const;
+  // The same row from `found`, the nearest of point i (with itself when the search found it).
+  static void rowFrom(std::size_t i, const std::vector<Neighbour>& found, std::size_t rowLength,
+                      std::vector<Neighbour>& row);
 
   std::size_t dims_ = 3;
   SpatialIndexKind kind_ = SpatialIndexKind::Exact;
