@@ -1,7 +1,8 @@
 // Crop windows (lighting/render/crop.h): a crop renders the pixels of the full film with their
 // own random streams, so the path tracer's crop is the same bytes as those pixels of the full
 // render, with any thread count and a crop that does not line up with the 16x16 tiles; pm and
-// ala prepare for the full film, so their crops are those pixels too. Bad crops are refused
+// ala prepare for the full film, and bdpt and vcm trace their light sub-paths over it, so their
+// crops are those pixels too. Bad crops are refused
 // with a message that names --crop (or render.crop) and the value.
 #include <gtest/gtest.h>
 
@@ -97,6 +98,17 @@ TEST(Crop, PhotonMapperAndAlaCropsAreTheFullRendersPixels) {
     if (name == "ala") counts["agents"] = 2500;
     const auto full = renderCrop(*scene, name, std::nullopt, 2, counts);
     const auto crop = renderCrop(*scene, name, kCrop, 1, counts);
+    EXPECT_TRUE(sameBits(crop.image, cut(full.image, kCrop))) << name;
+  }
+}
+
+// bdpt and vcm trace one light sub-path per pixel of the full film, whose light-tracing splats
+// land anywhere on it; a crop keeps the camera side's pixels and the splats that fall on them.
+TEST(Crop, BidirectionalCropsAreTheFullRendersPixels) {
+  auto scene = cornell();
+  for (const std::string name : {"bdpt", "vcm"}) {
+    const auto full = renderCrop(*scene, name, std::nullopt, 2);
+    const auto crop = renderCrop(*scene, name, kCrop, 1);
     EXPECT_TRUE(sameBits(crop.image, cut(full.image, kCrop))) << name;
   }
 }

@@ -62,12 +62,19 @@ class Iterations {
     return everyRank(driver_.tilesSkipped() == 0);
   }
 
-  // The camera side's sums and the light tracer's, over the iterations run.
+  // The camera side's sums and the light tracer's, over the iterations run. The light tracer
+  // splats over the full film; a crop window (RenderOptions::crop) keeps its own pixels.
   Image image() const {
     const int n = std::max(done_, 1);
     Image img = driver_.image(n);
-    for (std::size_t i = 0; i < img.pixels.size(); ++i)
-      for (int c = 0; c < 3; ++c) img.pixels[i][c] += static_cast<float>(lightFilm_[3 * i + c] / n);
+    const PixelRect r = options_.pixels();
+    for (int y = 0; y < r.height(); ++y)
+      for (int x = 0; x < r.width(); ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(r.width()) + x;
+        const std::size_t film =
+            static_cast<std::size_t>(r.y0 + y) * static_cast<std::size_t>(options_.width) + (r.x0 + x);
+        for (int c = 0; c < 3; ++c) img.pixels[i][c] += static_cast<float>(lightFilm_[3 * film + c] / n);
+      }
     return img;
   }
 
