@@ -22,11 +22,71 @@ std::vector<GraphEdge> buildKnnEdges(const SpatialIndex& index, std::span<const 
   return knnEdgesFromTable(table, row, d2, ids, directed);
 }
 
+namespace {
+
+// The undirected edges of a kNN table whose ids ascend with the index: each pair {i, j} goes to
+// the bucket of its smaller index (a counting sort by source), each bucket is sorted by target
+// and a mutual pair, found from both ends with the same distance, kept once. The same list as
+// sorting every edge by (from, to) and dropping the duplicates, in linear time and in parallel.
+std::vector<GraphEdge> undirectedByBuckets(std::span<const std::uint32_t> table, std::size_t row,
+                                           std::span<const float> d2, std::span<const AgentId> ids) {
+  const std::size_t n = ids.size();
+  auto lowOf = [&](std::size_t t) {
+    return std::min<std::uint32_t>(static_cast<std::uint32_t>(t / row), table[t]);
+  };
+  auto highOf = [&](std::size_t t) {
+    return std::max<std::uint32_t>(static_cast<std::uint32_t>(t / row), table[t]);
+  };
+  std::vector<std::atomic<std::uint32_t>> fill(n + 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, table.size(), 1 << 14), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t)
+      fill[lowOf(t)].fetch_add(1, std::memory_order_relaxed);
+  });
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + fill[i].load(std::memory_order_relaxed);
+  for (std::size_t i = 0; i < n; ++i) fill[i].store(start[i], std::memory_order_relaxed);
+  // Each slot: the table entry t; a bucket's order is fixed by the sort below, not by the scatter.
+  std::vector<std::uint32_t> slot(table.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, table.size(), 1 << 14), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t)
+      slot[fill[lowOf(t)].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(t);
+  });
+  std::vector<std::uint32_t> kept(n + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      auto first = slot.begin() + start[i], last = slot.begin() + start[i + 1];
+      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
+        return highOf(a) != highOf(b) ? highOf(a) < highOf(b) : a < b;
+      });
+      kept[i + 1] = static_cast<std::uint32_t>(
+          std::unique(first, last, [&](std::uint32_t a, std::uint32_t b) { return highOf(a) == highOf(b); }) -
+          first);
+    }
+  });
+  std::vector<std::size_t> out(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) out[i + 1] = out[i] + kept[i + 1];
+  std::vector<GraphEdge> edges(out[n]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i)
+      for (std::size_t e = 0; e < kept[i + 1]; ++e) {
+        const std::uint32_t t = slot[start[i] + e];
+        edges[out[i] + e] = {ids[i], ids[highOf(t)], std::sqrt(d2[t])};
+      }
+  });
+  return edges;
+}
+
+}  // namespace
+
 std::vector<GraphEdge> knnEdgesFromTable(std::span<const std::uint32_t> table, std::size_t row,
                                          std::span<const float> d2, std::span<const AgentId> ids,
                                          bool directed) {
   if (table.size() != ids.size() * row || d2.size() != table.size())
     throw std::invalid_argument("knnEdgesFromTable: table, distances and ids differ in size");
+  const bool ascending =
+      std::adjacent_find(ids.begin(), ids.end(), [](AgentId a, AgentId b) { return !(a < b); }) == ids.end();
+  if (!directed && ascending && row > 0 && table.size() < std::numeric_limits<std::uint32_t>::max())
+    return undirectedByBuckets(table, row, d2, ids);
   std::vector<GraphEdge> edges(table.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ids.size(), 4096), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)
