@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "framework/core/random.h"
@@ -94,6 +95,48 @@ TEST(KnnNetwork, EqualsBruteForceOnRandomPoints) {
   auto undirected = buildKnnEdges(index, ids, k, false);
   ASSERT_EQ(undirected.size(), mutual.size());
   for (const auto& e : undirected) EXPECT_TRUE(mutual.count({e.from, e.to}));
+  // In (from, to) order, each pair once, weighted by its length.
+  std::map<AgentId, std::size_t> indexOf;
+  for (std::size_t i = 0; i < ids.size(); ++i) indexOf[ids[i]] = i;
+  for (std::size_t e = 0; e < undirected.size(); ++e) {
+    if (e > 0) {
+      EXPECT_TRUE(undirected[e - 1].from < undirected[e].from ||
+                  (undirected[e - 1].from == undirected[e].from && undirected[e - 1].to < undirected[e].to));
+    }
+    const Vec3 d = p[indexOf[undirected[e].from]] - p[indexOf[undirected[e].to]];
+    EXPECT_NEAR(undirected[e].weight, std::sqrt(dot(d, d)), 1e-6f);
+  }
+}
+
+// Ids that do not ascend with the index give the same undirected network as ascending ones.
+TEST(KnnNetwork, UndirectedEdgesDoNotDependOnTheIdsOrder) {
+  auto p = randomPoints(1500, 9);
+  std::vector<AgentId> up = sequentialIds(p.size()), down(up.rbegin(), up.rend());
+  SpatialIndex a, b;
+  a.build(p, up);
+  b.build(p, down);
+  auto byIds = [](std::vector<GraphEdge> edges, const std::vector<AgentId>& from,
+                  const std::vector<AgentId>& to) {
+    std::map<AgentId, AgentId> rename;
+    for (std::size_t i = 0; i < from.size(); ++i) rename[from[i]] = to[i];
+    for (GraphEdge& e : edges) {
+      e.from = rename[e.from];
+      e.to = rename[e.to];
+      if (e.to < e.from) std::swap(e.from, e.to);
+    }
+    std::sort(edges.begin(), edges.end(), [](const GraphEdge& x, const GraphEdge& y) {
+      return x.from != y.from ? x.from < y.from : x.to < y.to;
+    });
+    return edges;
+  };
+  const auto ascending = buildKnnEdges(a, up, 6, false);
+  const auto descending = byIds(buildKnnEdges(b, down, 6, false), down, up);
+  ASSERT_EQ(ascending.size(), descending.size());
+  for (std::size_t e = 0; e < ascending.size(); ++e) {
+    EXPECT_EQ(ascending[e].from, descending[e].from);
+    EXPECT_EQ(ascending[e].to, descending[e].to);
+    EXPECT_EQ(ascending[e].weight, descending[e].weight);
+  }
 }
 
 TEST(KnnNetwork, DuplicatePointsStillGiveKOthers) {
