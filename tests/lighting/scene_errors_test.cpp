@@ -1,5 +1,7 @@
 // Every class of scene error is reported with the file and the JSON path of the culprit.
 
+#include <filesystem>
+
 #include "framework/core/strict_json.h"
 #include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
@@ -46,6 +48,17 @@ void expectError(const json& scene, const std::string& name, const std::string& 
 }
 
 TEST(SceneErrors, ValidSceneLoads) { EXPECT_EQ(loadError(validScene(), "valid"), ""); }
+
+// Every scene shipped in scenes/ loads, with its meshes.
+TEST(SceneErrors, EveryShippedSceneLoads) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(testutil::sourcePath("scenes"))) {
+    if (e.path().extension() != ".json") continue;
+    ++scenes;
+    EXPECT_NO_THROW(lighting::loadScene(e.path().string())) << e.path();
+  }
+  EXPECT_GE(scenes, 5);
+}
 
 TEST(SceneErrors, MissingKeyNamesItsParent) {
   json s = validScene();
