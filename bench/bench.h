@@ -33,6 +33,9 @@ struct CommonArgs {
 void addCommonOptions(CLI::App* cmd, CommonArgs& args);
 // --reference-spp, the same flag, range and text in every benchmark that judges images.
 void addReferenceSppOption(CLI::App* cmd, int& referenceSpp);
+// --reference-integrator path|bdpt|vcm of error-time and paper (CurveSettings::referenceIntegrator):
+// what renders the reference. Returns the option, so that a caller can tell whether it was given.
+CLI::Option* addReferenceIntegratorOption(CLI::App* cmd, std::string& integrator);
 // --seeds S of error-time and paper (CurveSettings::seeds), in [1, 64].
 void addSeedsOption(CLI::App* cmd, int& seeds);
 // --judge-crops N and --crop-size S of error-time and paper (CurveSettings::judgeCrops,

@@ -36,8 +36,11 @@ std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& inte
       b.agents = scaled(sceneCount(scene, "ala", "agents"), k + countOffset);
       // The caustic map's photons (scenes with mirrors or glass) scale as pm's photons do.
       b.photons = scaled(sceneCount(scene, "ala", "photons"), k + countOffset);
+    } else if (integrator == "bdpt" || integrator == "vcm") {
+      b.spp = std::max(1, scene.defaults.spp / (quick ? 16 : 8)) << k;
     } else {
-      throw std::invalid_argument("no ladder for integrator '" + integrator + "' (known: path, pm, ala)");
+      throw std::invalid_argument("no ladder for integrator '" + integrator +
+                                  "' (known: path, pm, ala, bdpt, vcm)");
     }
     budgets.push_back(b);
   }
@@ -86,7 +89,8 @@ Curves measureCurves(const CurveSettings& s) {
       s.judgeCrops > 0 ? stratifiedCrops(s.run.width, s.run.height, s.judgeCrops, s.cropSize, s.run.seed)
                        : std::vector<JudgeCrop>{};
   curves.reference =
-      loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads, crops);
+      loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads, crops,
+                    s.referenceIntegrator);
   auto scene = lighting::loadScene(s.scenePath);
   const int seeds = std::max(1, s.seeds);
   // A point's runs so far; it becomes a LadderPoint (and its progress line) once its last seed ran.
@@ -211,7 +215,8 @@ nlohmann::json pointJson(const LadderPoint& p) {
 
 const std::vector<RatioPair>& ratioPairs() {
   static const std::vector<RatioPair> pairs = {
-      {"ala_over_pm", "ala", "pm"}, {"ala_over_path", "ala", "path"}, {"pm_over_path", "pm", "path"}};
+      {"ala_over_pm", "ala", "pm"},   {"ala_over_path", "ala", "path"}, {"pm_over_path", "pm", "path"},
+      {"ala_over_vcm", "ala", "vcm"}, {"pm_over_vcm", "pm", "vcm"}};
   return pairs;
 }
 
@@ -254,17 +259,21 @@ nlohmann::json ratios(const Curves& c, std::vector<std::string>& refusals, Read 
 // Everything a method does before its pixel loop, from its statistics: pm traces photons,
 // builds its maps (kd-trees, radiance photons) and its irradiance cache; ALA casts agents,
 // builds its networks, deploys and refines sensors, traces its caustic photons and fills its
-// irradiance cache (the "cache" mode). The path tracer prepares nothing.
+// irradiance cache (the "cache" mode); bdpt and vcm trace their light sub-paths and (vcm) build
+// their grids, every iteration. The path tracer prepares nothing.
 double castSeconds(const LadderPoint& p) {
   if (!p.run.stats.is_object() || !p.run.stats.contains("time")) return 0;
   const auto& t = p.run.stats["time"];
   const char* pmKeys[] = {"cast_s", "maps_s", "cache_s"};
   const char* alaKeys[] = {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "caustic_s", "cache_s"};
+  const char* bidirKeys[] = {"light_s", "grid_s"};
   double sum = 0;
   if (p.integrator == "pm")
     for (const char* k : pmKeys) sum += t.value(k, 0.0);
   else if (p.integrator == "ala")
     for (const char* k : alaKeys) sum += t.value(k, 0.0);
+  else if (p.integrator == "bdpt" || p.integrator == "vcm")
+    for (const char* k : bidirKeys) sum += t.value(k, 0.0);
   return sum;
 }
 

@@ -21,6 +21,8 @@ namespace bench {
 //   pm:   photons = render.photons * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k;
 //   ala:  agents = render.agents * 2^(k - 3) (quick: 2^(k - 4)), spp = 2^k
 //         (ALA's caustic photons stay at render.photons);
+//   bdpt, vcm: spp (iterations) = max(1, render.spp / 8) * 2^k (quick: render.spp / 16): an
+//         iteration of theirs costs about two of the path tracer's samples;
 // k = 0..6, a nominal 64x in time (quick: k = 0..5, 32x); the measured span is printed
 // (`time_span`).
 std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& integrator, bool quick);
@@ -48,9 +50,10 @@ struct Curves {
 
 struct CurveSettings {
   std::string scenePath;
-  std::vector<std::string> integrators;  // each of path, pm, ala at most once
+  std::vector<std::string> integrators;  // each of path, pm, ala, bdpt, vcm at most once
   RunSettings run;
   int referenceSpp = 0;
+  std::string referenceIntegrator = "path";  // what renders the reference: path, bdpt or vcm
   bool quick = false;
   // Seeds per rung (run.seed, run.seed + 1, ...): each point is the mean of their errors and
   // times. The record noise of the irradiance caches is low-frequency and changes with the
@@ -90,7 +93,8 @@ struct RatioPair {
   const char* x;
   const char* y;
 };
-const std::vector<RatioPair>& ratioPairs();  // ala_over_pm, ala_over_path, pm_over_path
+// ala_over_pm, ala_over_path, pm_over_path, ala_over_vcm, pm_over_vcm
+const std::vector<RatioPair>& ratioPairs();
 
 // {"ala_over_pm": ratio or null, ..., "read_at": {"ala_over_pm": {level and both readings, or
 // "reason"}}}. `refusals` collects, for each null ratio of two integrators that were run whose

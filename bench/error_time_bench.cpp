@@ -1,6 +1,6 @@
-// ala-bench error-time SCENE: error against run time for path, pm and ala, each at a ladder of
-// budgets (error_time.h), against a two-half reference whose floor is subtracted from every
-// error. Writes a CSV, a JSON file and a log-log PNG plot into --out, and prints the JSON.
+// ala-bench error-time SCENE: error against run time for path, pm and ala (and bdpt, vcm), each
+// at a ladder of budgets (error_time.h), against a two-half reference (rendered by
+// --reference-integrator) whose floor is subtracted from every error. Writes a CSV, a JSON file and a log-log PNG plot into --out, and prints the JSON.
 //
 // Points below 5 x the reference floor are kept in the output, marked below_floor, and left
 // out of the curves; the run exits with status 3 (refused) only if that leaves a ratio between
@@ -25,6 +25,7 @@ struct ErrorTimeArgs {
   bool quick = false;
   std::vector<std::string> integrators = {"path", "pm", "ala"};
   int referenceSpp = 16384;
+  std::string referenceIntegrator = "path";
   int seeds = 1;
   int judgeCrops = 0, cropSize = kDefaultCropSize;
   std::string out = "bench-out";
@@ -100,6 +101,7 @@ void runErrorTime(const ErrorTimeArgs& args, const CLI::App* cmd) {
   settings.integrators = args.integrators;
   settings.run = runSettings(c);
   settings.referenceSpp = args.referenceSpp;
+  settings.referenceIntegrator = args.referenceIntegrator;
   settings.quick = args.quick;
   settings.seeds = args.seeds;
   settings.judgeCrops = args.judgeCrops;
@@ -130,14 +132,17 @@ void registerErrorTime(CLI::App& app) {
   auto args = std::make_shared<ErrorTimeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "error-time",
-      "Error against time for path, pm and ala at ladders of budgets; CSV, JSON and a log-log plot");
+      "Error against time for path, pm, ala (and bdpt, vcm) at ladders of budgets; CSV, JSON and a log-log "
+      "plot");
   addCommonOptions(cmd, args->common);
   cmd->add_flag("--quick", args->quick,
                 "Smaller ladders and a 128x128 image (unless --width/--height say otherwise)");
-  cmd->add_option("--integrators", args->integrators, "Integrators to run, comma-separated (path,pm,ala)")
+  cmd->add_option("--integrators", args->integrators,
+                  "Integrators to run, comma-separated, of path, pm, ala, bdpt, vcm (path,pm,ala)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"path", "pm", "ala"}));
+      ->check(CLI::IsMember({"path", "pm", "ala", "bdpt", "vcm"}));
   addReferenceSppOption(cmd, args->referenceSpp);
+  addReferenceIntegratorOption(cmd, args->referenceIntegrator);
   addSeedsOption(cmd, args->seeds);
   addCropOptions(cmd, args->judgeCrops, args->cropSize);
   cmd->add_option("--out", args->out, "Folder for the CSV, JSON and PNG files (created if missing)");

@@ -1,6 +1,7 @@
 // The options every rendering benchmark shares (bench.h).
 #include "lighting/app/cli/options.h"
 #include "bench/bench.h"
+#include "bench/reference.h"
 
 namespace bench {
 namespace cli = lighting::cli;  // the named options of both programs
@@ -14,6 +15,15 @@ void addCommonOptions(CLI::App* cmd, CommonArgs& args) {
 
 void addReferenceSppOption(CLI::App* cmd, int& referenceSpp) {
   cli::add(cmd, cli::kReferenceSpp, referenceSpp);
+}
+
+CLI::Option* addReferenceIntegratorOption(CLI::App* cmd, std::string& integrator) {
+  return cmd
+      ->add_option("--reference-integrator", integrator,
+                   "Integrator that renders the reference: path, or bdpt or vcm where the path tracer cannot "
+                   "converge (docs/benchmarks.md)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(referenceIntegrators()));
 }
 
 void addSeedsOption(CLI::App* cmd, int& seeds) { cli::add(cmd, cli::kSeeds, seeds); }

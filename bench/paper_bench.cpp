@@ -19,6 +19,7 @@ struct PaperArgs {
   CommonArgs common;
   bool quick = false;
   int referenceSpp = 16384;
+  std::string referenceIntegrator = "path";
   int seeds = 1;
   int judgeCrops = 0, cropSize = kDefaultCropSize;
 };
@@ -36,6 +37,7 @@ void registerPaper(CLI::App& app) {
   addCommonOptions(cmd, args->common);
   cmd->add_flag("--quick", args->quick, "The error-time --quick ladders and 128x128 (unless given)");
   addReferenceSppOption(cmd, args->referenceSpp);
+  addReferenceIntegratorOption(cmd, args->referenceIntegrator);
   addSeedsOption(cmd, args->seeds);
   addCropOptions(cmd, args->judgeCrops, args->cropSize);
   cmd->callback([args, cmd] {
@@ -49,6 +51,7 @@ void registerPaper(CLI::App& app) {
     settings.integrators = {"pm", "ala"};
     settings.run = runSettings(c);
     settings.referenceSpp = args->referenceSpp;
+    settings.referenceIntegrator = args->referenceIntegrator;
     settings.quick = args->quick;
     settings.seeds = args->seeds;
     settings.judgeCrops = args->judgeCrops;

@@ -35,15 +35,26 @@ void halfSize(int width, int height, const std::vector<JudgeCrop>& crops, int& w
   h = crops.empty() ? height : crops.front().size * static_cast<int>(crops.size());
 }
 
-// Crop `k` of `crops` rendered (path, `budget`, `settings`): each of its pieces a crop render, its
-// pixels placed in the stacked image at the crop's own positions (gatherCrops' layout).
-double renderCrop(const lighting::Scene& scene, const JudgeCrop& crop, std::size_t k, const Budget& budget,
-                  RunSettings settings, lighting::Image& stacked) {
+// What renders the two halves of one reference: the film, its crops (none: the whole film), the
+// integrator and the threads.
+struct HalfJob {
+  const lighting::Scene& scene;
+  int width, height, spp, threads;
+  const std::vector<JudgeCrop>& crops;
+  const std::string& integrator;
+};
+
+// Crop `k` of `job.crops` rendered by the path tracer (`budget`, `settings`): each of its pieces a
+// crop render, its pixels placed in the stacked image at the crop's own positions (gatherCrops'
+// layout).
+double renderCrop(const HalfJob& job, std::size_t k, const Budget& budget, RunSettings settings,
+                  lighting::Image& stacked) {
   double seconds = 0;
+  const JudgeCrop& crop = job.crops[k];
   const int side = crop.size;
   for (const lighting::PixelRect& piece : crop.pieces()) {
     settings.crop = piece;
-    RunResult r = runIntegrator(scene, "path", budget, settings);
+    RunResult r = runIntegrator(job.scene, "path", budget, settings);
     seconds += r.seconds;
     for (int py = piece.y0; py < piece.y1; ++py)
       for (int px = piece.x0; px < piece.x1; ++px) {
@@ -56,13 +67,35 @@ double renderCrop(const lighting::Scene& scene, const JudgeCrop& crop, std::size
   return seconds;
 }
 
-// One half: read from the cache or rendered now (and cached), the whole film or, with crops,
-// one crop render per crop, stacked. Returns whether it was cached.
-bool referenceHalf(const lighting::Scene& scene, const fs::path& file, int width, int height, int spp,
-                   unsigned seed, int threads, const std::vector<JudgeCrop>& crops, lighting::Image& image,
+// One half rendered now with `seed`: the whole film, or its crops stacked. The path tracer
+// renders only the crops' pixels; bdpt and vcm render the whole film and the crops are cut from
+// it (their light sub-paths cover the whole film whatever the camera side renders).
+lighting::Image renderHalf(const HalfJob& job, unsigned seed, double& renderSeconds) {
+  RunSettings s;
+  s.width = job.width;
+  s.height = job.height;
+  s.threads = job.threads;
+  s.seed = seed;
+  s.progress = ::isatty(2) && job.crops.empty();
+  Budget b;
+  b.spp = job.spp;
+  if (!job.crops.empty() && job.integrator == "path") {
+    int w = 0, h = 0;
+    halfSize(job.width, job.height, job.crops, w, h);
+    lighting::Image image(w, h);
+    for (std::size_t k = 0; k < job.crops.size(); ++k) renderSeconds += renderCrop(job, k, b, s, image);
+    return image;
+  }
+  RunResult r = runIntegrator(job.scene, job.integrator, b, s);
+  renderSeconds += r.seconds;
+  return job.crops.empty() ? std::move(r.image) : gatherCrops(r.image, job.crops);
+}
+
+// One half: read from the cache or rendered now (and cached). Returns whether it was cached.
+bool referenceHalf(const HalfJob& job, const fs::path& file, unsigned seed, lighting::Image& image,
                    double& renderSeconds) {
   int w = 0, h = 0;
-  halfSize(width, height, crops, w, h);
+  halfSize(job.width, job.height, job.crops, w, h);
   if (fs::exists(file)) {
     image = lighting::readImage(file.string());
     if (image.width != w || image.height != h)
@@ -71,68 +104,77 @@ bool referenceHalf(const lighting::Scene& scene, const fs::path& file, int width
                                std::to_string(h) + "; delete it");
     return true;
   }
-  std::cerr << "ala-bench: rendering the path-traced reference half " << file << " (" << spp << " spp"
-            << (crops.empty() ? "" : ", " + std::to_string(crops.size()) + " crops") << ")\n";
-  RunSettings s;
-  s.width = width;
-  s.height = height;
-  s.threads = threads;
-  s.seed = seed;
-  s.progress = ::isatty(2) && crops.empty();
-  Budget b;
-  b.spp = spp;
-  if (crops.empty()) {
-    RunResult r = runIntegrator(scene, "path", b, s);
-    renderSeconds += r.seconds;
-    image = std::move(r.image);
-  } else {
-    image = lighting::Image(w, h);
-    for (std::size_t k = 0; k < crops.size(); ++k)
-      renderSeconds += renderCrop(scene, crops[k], k, b, s, image);
-  }
+  std::cerr << "ala-bench: rendering the " << job.integrator << " reference half " << file << " (" << job.spp
+            << " spp" << (job.crops.empty() ? "" : ", " + std::to_string(job.crops.size()) + " crops") << ")\n";
+  image = renderHalf(job, seed, renderSeconds);
   fs::create_directories(file.parent_path());
   lighting::writeImage(file.string(), image);  // atomic: temporary file, then rename
   return false;
 }
 
-// "-crops<N>x<S>-<16 hex digits of FNV-1a 64 over the crops' bounds>": the crops in the cache key.
-std::string cropsKey(const std::vector<JudgeCrop>& crops) {
-  if (crops.empty()) return "";
+// 16 hex digits of FNV-1a 64 over `text`.
+std::string digest(const std::string& text) {
   std::uint64_t hash = 14695981039346656037ull;
-  for (const JudgeCrop& c : crops)
-    for (char ch : c.cell.text() + "@" + std::to_string(c.x) + "," + std::to_string(c.y) + ";") {
-      hash ^= static_cast<unsigned char>(ch);
-      hash *= 1099511628211ull;
-    }
+  for (char ch : text) {
+    hash ^= static_cast<unsigned char>(ch);
+    hash *= 1099511628211ull;
+  }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  return "-crops" + std::to_string(crops.size()) + "x" + std::to_string(crops.front().size) + "-" + hex;
+  return hex;
+}
+
+// "-crops<N>x<S>-<digest of the crops' bounds>": the crops in the cache key.
+std::string cropsKey(const std::vector<JudgeCrop>& crops) {
+  if (crops.empty()) return "";
+  std::string bounds;
+  for (const JudgeCrop& c : crops)
+    bounds += c.cell.text() + "@" + std::to_string(c.x) + "," + std::to_string(c.y) + ";";
+  return "-crops" + std::to_string(crops.size()) + "x" + std::to_string(crops.front().size) + "-" + digest(bounds);
+}
+
+// "-<integrator>-<digest of its settings>" for bdpt and vcm (their render.bdpt / render.vcm
+// settings change the image and are not in the scene's fingerprint); nothing for the path
+// tracer, whose references keep the names they had before other integrators could render one.
+std::string integratorKey(const std::string& integrator, const nlohmann::json& settings) {
+  return integrator == "path" ? "" : "-" + integrator + "-" + digest(settings.dump());
 }
 }  // namespace
 
+const std::vector<std::string>& referenceIntegrators() {
+  static const std::vector<std::string> names = {"path", "bdpt", "vcm"};
+  return names;
+}
+
 Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads,
-                        const std::vector<JudgeCrop>& crops) {
+                        const std::vector<JudgeCrop>& crops, const std::string& integrator) {
   if (totalSpp < 2 || totalSpp % 2 != 0)
     throw std::invalid_argument("--reference-spp " + std::to_string(totalSpp) +
                                 ": expected an even count >= 2 (it is split between two halves)");
+  const std::vector<std::string>& known = referenceIntegrators();
+  if (std::find(known.begin(), known.end(), integrator) == known.end())
+    throw std::invalid_argument("--reference-integrator '" + integrator + "': expected path, bdpt or vcm");
   const int half = totalSpp / 2;
   auto scene = lighting::loadScene(scenePath);
-  // The fingerprint leaves out the "render" object, but its max_depth changes the image.
+  Reference ref;
+  ref.integrator = integrator;
+  ref.settings = lighting::makeIntegrator(integrator, *scene)->settings();
+  // The fingerprint leaves out the "render" object, but its max_depth changes the image, and so
+  // do a bidirectional integrator's settings.
   const std::string stem = fs::path(scenePath).stem().string() + "-" + lighting::sceneFingerprint(scenePath) +
                            "-" + std::to_string(width) + "x" + std::to_string(height) + cropsKey(crops) +
                            "-" + std::to_string(half) + "spp-depth" +
-                           std::to_string(scene->defaults.maxDepth) + "-seed";
+                           std::to_string(scene->defaults.maxDepth) + integratorKey(integrator, ref.settings) +
+                           "-seed";
   const fs::path dir = referenceCacheDir();
-  Reference ref;
   ref.spp = totalSpp;
   ref.crops = crops;
   ref.pathA = (dir / (stem + std::to_string(kReferenceSeedA) + ".exr")).string();
   ref.pathB = (dir / (stem + std::to_string(kReferenceSeedB) + ".exr")).string();
   lighting::Image a, b;
-  bool cachedA = referenceHalf(*scene, ref.pathA, width, height, half, kReferenceSeedA, threads, crops, a,
-                               ref.renderSeconds);
-  bool cachedB = referenceHalf(*scene, ref.pathB, width, height, half, kReferenceSeedB, threads, crops, b,
-                               ref.renderSeconds);
+  const HalfJob job{*scene, width, height, half, threads, crops, integrator};
+  bool cachedA = referenceHalf(job, ref.pathA, kReferenceSeedA, a, ref.renderSeconds);
+  bool cachedB = referenceHalf(job, ref.pathB, kReferenceSeedB, b, ref.renderSeconds);
   ref.cached = cachedA && cachedB;
   ref.image = meanOfHalves(a, b);
   ref.floor = referenceFloor(a, b);
@@ -145,7 +187,9 @@ Reference loadReference(const std::string& scenePath, int width, int height, int
 }
 
 nlohmann::json referenceJson(const Reference& r) {
-  nlohmann::json j = {{"spp", r.spp},
+  nlohmann::json j = {{"integrator", r.integrator},
+                      {"settings", r.settings},
+                      {"spp", r.spp},
                       {"floor", r.floor},
                       {"judged_above", kFloorMargin * r.floor},
                       {"spp_per_half", r.spp / 2},

@@ -1,11 +1,13 @@
 #pragma once
-// Converged path-traced references that know their own error (DESIGN.md, Measuring). Each is
-// rendered as two halves A and B with independent seeds, each half cached as an EXR file so
-// that it is rendered once per scene content, size, samples and depth; the reference is
-// (A + B) / 2 and its floor relMSE-weighted |A - B|^2 / 4 (reference_floor.h). The cache key
-// is the scene's content fingerprint (its JSON without film/render, plus every mesh it names:
-// lighting/scene/scene_hash.h), so editing the scene or a mesh regenerates the reference; a
-// reference of crops adds the crops to it.
+// Converged references that know their own error (DESIGN.md, Measuring), rendered by the path
+// tracer or, where it cannot converge (a small light seen through glass or a mirror), by
+// bidirectional path tracing or VCM. Each is rendered as two halves A and B with independent
+// seeds, each half cached as an EXR file so that it is rendered once per scene content, size,
+// samples, depth and integrator; the reference is (A + B) / 2 and its floor relMSE-weighted
+// |A - B|^2 / 4 (reference_floor.h). The cache key is the scene's content fingerprint (its JSON
+// without film/render, plus every mesh it names: lighting/scene/scene_hash.h), so editing the
+// scene or a mesh regenerates the reference; a reference of crops adds the crops to it, and a
+// bidirectional one its integrator and that integrator's settings (render.bdpt, render.vcm).
 //
 // Cache folder: $ALA_REFERENCE_CACHE if set, else reference-cache/ beside the ala-bench binary.
 
@@ -27,7 +29,12 @@ namespace bench {
 constexpr unsigned kReferenceSeedA = 7919;
 constexpr unsigned kReferenceSeedB = 104729;
 
+// The integrators a reference may be rendered by: path, bdpt, vcm.
+const std::vector<std::string>& referenceIntegrators();
+
 struct Reference {
+  std::string integrator = "path";  // one of referenceIntegrators()
+  nlohmann::json settings;          // that integrator's settings as it rendered the halves
   lighting::Image image;  // (A + B) / 2; with crops, the crops' pixels stacked (crops.h)
   double floor = 0;       // its own relMSE share, referenceFloor(A, B)
   int spp = 0;            // both halves together
@@ -40,17 +47,20 @@ struct Reference {
   std::vector<double> cropFloors;
 };
 
-// `totalSpp` is split evenly between the halves; it must be even and at least 2. With `crops`,
-// each half is rendered only there (one crop render per crop: the path tracer prepares nothing,
-// so N small renders cost what their pixels cost; a crop that wraps around its cell is two or
-// four renders) and cached as one EXR of the stacked crops, whose name carries the crops; the
-// floor is that of the crops' pixels.
+// `totalSpp` is split evenly between the halves; it must be even and at least 2. `integrator`
+// renders them (referenceIntegrators(); another name is an std::invalid_argument naming
+// --reference-integrator). With `crops`, each half is cached as one EXR of the stacked crops,
+// whose name carries the crops, and the floor is that of the crops' pixels. The path tracer
+// renders only the crops (one crop render per crop: it prepares nothing, so N small renders cost
+// what their pixels cost; a crop that wraps around its cell is two or four renders); bdpt and vcm
+// render the whole film and the crops are cut from it, because their light sub-paths splat over
+// the whole film whatever pixels the camera side renders.
 Reference loadReference(const std::string& scenePath, int width, int height, int totalSpp, int threads,
-                        const std::vector<JudgeCrop>& crops = {});
+                        const std::vector<JudgeCrop>& crops = {}, const std::string& integrator = "path");
 
-// The "reference" object of every benchmark's JSON: spp, floor, spp_per_half, halves (paths),
-// cached, render_seconds; with crops also crops (each one's cell, corner and the rectangles it
-// covers, [x0, y0, x1, y1] each) and crop_size.
+// The "reference" object of every benchmark's JSON: integrator, settings (that integrator's),
+// spp, floor, spp_per_half, halves (paths), cached, render_seconds; with crops also crops (each
+// one's cell, corner and the rectangles it covers, [x0, y0, x1, y1] each) and crop_size.
 nlohmann::json referenceJson(const Reference& reference);
 
 // One result scored against a reference: the corrected and raw relMSE, RMSE, non-finite
