@@ -79,7 +79,7 @@ TEST(ErrorTime, LaddersDoubleFromTheSceneDefaults) {
     EXPECT_EQ(pm[k].photons, 2 * pm[k - 1].photons);
     EXPECT_EQ(ala[k].spp, 2 * ala[k - 1].spp);
   }
-  EXPECT_THROW(bench::ladder(*scene, "bdpt", false), std::invalid_argument);
+  EXPECT_THROW(bench::ladder(*scene, "bidir", false), std::invalid_argument);
 }
 
 TEST(ErrorTime, PointsBelowTheFloorAreLeftOutOfTheRatios) {
