@@ -88,9 +88,8 @@ Curves measureCurves(const CurveSettings& s) {
   const std::vector<JudgeCrop> crops =
       s.judgeCrops > 0 ? stratifiedCrops(s.run.width, s.run.height, s.judgeCrops, s.cropSize, s.run.seed)
                        : std::vector<JudgeCrop>{};
-  curves.reference =
-      loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads, crops,
-                    s.referenceIntegrator);
+  curves.reference = loadReference(s.scenePath, s.run.width, s.run.height, s.referenceSpp, s.run.threads,
+                                   crops, s.referenceIntegrator);
   auto scene = lighting::loadScene(s.scenePath);
   const int seeds = std::max(1, s.seeds);
   // A point's runs so far; it becomes a LadderPoint (and its progress line) once its last seed ran.
@@ -214,9 +213,11 @@ nlohmann::json pointJson(const LadderPoint& p) {
 }
 
 const std::vector<RatioPair>& ratioPairs() {
-  static const std::vector<RatioPair> pairs = {
-      {"ala_over_pm", "ala", "pm"},   {"ala_over_path", "ala", "path"}, {"pm_over_path", "pm", "path"},
-      {"ala_over_vcm", "ala", "vcm"}, {"pm_over_vcm", "pm", "vcm"}};
+  static const std::vector<RatioPair> pairs = {{"ala_over_pm", "ala", "pm"},
+                                               {"ala_over_path", "ala", "path"},
+                                               {"pm_over_path", "pm", "path"},
+                                               {"ala_over_vcm", "ala", "vcm"},
+                                               {"pm_over_vcm", "pm", "vcm"}};
   return pairs;
 }
 

@@ -1,6 +1,7 @@
 // ala-bench error-time SCENE: error against run time for path, pm and ala (and bdpt, vcm), each
 // at a ladder of budgets (error_time.h), against a two-half reference (rendered by
-// --reference-integrator) whose floor is subtracted from every error. Writes a CSV, a JSON file and a log-log PNG plot into --out, and prints the JSON.
+// --reference-integrator) whose floor is subtracted from every error. Writes a CSV, a JSON file
+// and a log-log PNG plot into --out, and prints the JSON.
 //
 // Points below 5 x the reference floor are kept in the output, marked below_floor, and left
 // out of the curves; the run exits with status 3 (refused) only if that leaves a ratio between

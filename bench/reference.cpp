@@ -105,7 +105,8 @@ bool referenceHalf(const HalfJob& job, const fs::path& file, unsigned seed, ligh
     return true;
   }
   std::cerr << "ala-bench: rendering the " << job.integrator << " reference half " << file << " (" << job.spp
-            << " spp" << (job.crops.empty() ? "" : ", " + std::to_string(job.crops.size()) + " crops") << ")\n";
+            << " spp" << (job.crops.empty() ? "" : ", " + std::to_string(job.crops.size()) + " crops")
+            << ")\n";
   image = renderHalf(job, seed, renderSeconds);
   fs::create_directories(file.parent_path());
   lighting::writeImage(file.string(), image);  // atomic: temporary file, then rename
@@ -130,7 +131,8 @@ std::string cropsKey(const std::vector<JudgeCrop>& crops) {
   std::string bounds;
   for (const JudgeCrop& c : crops)
     bounds += c.cell.text() + "@" + std::to_string(c.x) + "," + std::to_string(c.y) + ";";
-  return "-crops" + std::to_string(crops.size()) + "x" + std::to_string(crops.front().size) + "-" + digest(bounds);
+  return "-crops" + std::to_string(crops.size()) + "x" + std::to_string(crops.front().size) + "-" +
+         digest(bounds);
 }
 
 // "-<integrator>-<digest of its settings>" for bdpt and vcm (their render.bdpt / render.vcm
@@ -164,8 +166,8 @@ Reference loadReference(const std::string& scenePath, int width, int height, int
   const std::string stem = fs::path(scenePath).stem().string() + "-" + lighting::sceneFingerprint(scenePath) +
                            "-" + std::to_string(width) + "x" + std::to_string(height) + cropsKey(crops) +
                            "-" + std::to_string(half) + "spp-depth" +
-                           std::to_string(scene->defaults.maxDepth) + integratorKey(integrator, ref.settings) +
-                           "-seed";
+                           std::to_string(scene->defaults.maxDepth) +
+                           integratorKey(integrator, ref.settings) + "-seed";
   const fs::path dir = referenceCacheDir();
   ref.spp = totalSpp;
   ref.crops = crops;

@@ -35,9 +35,9 @@ const std::vector<std::string>& referenceIntegrators();
 struct Reference {
   std::string integrator = "path";  // one of referenceIntegrators()
   nlohmann::json settings;          // that integrator's settings as it rendered the halves
-  lighting::Image image;  // (A + B) / 2; with crops, the crops' pixels stacked (crops.h)
-  double floor = 0;       // its own relMSE share, referenceFloor(A, B)
-  int spp = 0;            // both halves together
+  lighting::Image image;            // (A + B) / 2; with crops, the crops' pixels stacked (crops.h)
+  double floor = 0;                 // its own relMSE share, referenceFloor(A, B)
+  int spp = 0;                      // both halves together
   std::string pathA, pathB;
   bool cached = false;       // both halves read from the cache
   double renderSeconds = 0;  // time spent rendering halves now (0 when cached)

@@ -35,10 +35,11 @@ class ReferenceIntegrator : public ::testing::Test {
   nlohmann::json errorTime(const std::vector<std::string>& extra) {
     CLI::App app;
     bench::registerErrorTime(app);
-    std::vector<std::string> args = {"ala-bench",   "error-time", std::string(ALA_SOURCE_DIR) + "/scenes/caustics.json",
-                                     "--quick",     "--width",    "16",
-                                     "--height",    "16",         "--reference-spp",
-                                     "4",           "--out",      (root_ / "out").string()};
+    std::vector<std::string> args = {
+        "ala-bench", "error-time", std::string(ALA_SOURCE_DIR) + "/scenes/caustics.json",
+        "--quick",   "--width",    "16",
+        "--height",  "16",         "--reference-spp",
+        "4",         "--out",      (root_ / "out").string()};
     args.insert(args.end(), extra.begin(), extra.end());
     parse(app, args);
     std::ifstream in(root_ / "out" / "error-time-caustics-quick.json");

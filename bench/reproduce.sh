@@ -1,27 +1,31 @@
 #!/usr/bin/env bash
 # Reproduces the results table of README.md and docs/results.md: `ala-bench error-time` on every
 # scene of the benchmark set (128x128, 2 threads, every rung the mean of 3 seeds, against a
-# two-half path-traced reference that the bench renders on its first run and caches), then the
-# table rewritten between the `reproduce:begin` and `reproduce:end` markers of both files.
+# two-half reference that the bench renders on its first run and caches: path-traced, VCM for the
+# caustics scene), then the table rewritten between the `reproduce:begin` and `reproduce:end`
+# markers of both files.
 #
-#   bench/reproduce.sh [--build DIR] [--out DIR] [--seeds S] [--no-write]
+#   bench/reproduce.sh [--build DIR] [--out DIR] [--seeds S] [--reference-integrator I] [--no-write]
 #
 # --build: the build folder holding ala-bench (default build); --out: where each scene's JSON,
-# CSV and plot go (default bench-out/reproduce); --seeds: seeds per rung (default 3); --no-write:
-# print the table only. The references are cached in $ALA_REFERENCE_CACHE, else
-# DIR/reference-cache (docs/benchmarks.md). Run it on an idle machine: the ratios are
-# timings. Exit status 0, or 1 if a benchmark failed (a refusal, exit 3, is a row "not judged").
+# CSV and plot go (default bench-out/reproduce); --seeds: seeds per rung (default 3);
+# --reference-integrator: path, bdpt or vcm for every scene's reference instead of each scene's
+# own (below); --no-write: print the table only. The references are cached in
+# $ALA_REFERENCE_CACHE, else DIR/reference-cache (docs/benchmarks.md). Run it on an idle machine:
+# the ratios are timings. Exit status 0, or 1 if a benchmark failed (a refusal, exit 3, is a row
+# "not judged").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-build=build out=bench-out/reproduce seeds=3 write=1
+build=build out=bench-out/reproduce seeds=3 write=1 refint=
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
+    --reference-integrator) refint=$2; shift 2 ;;
     --no-write) write=0; shift ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
 done
@@ -30,24 +34,26 @@ bench=$build/ala-bench
 command -v python3 >/dev/null || { echo "reproduce: needs python3 (bash .ci/setup.sh installs it)" >&2; exit 1; }
 mkdir -p "$out"
 
-# The benchmark set and each scene's reference samples: the fewest that judge every rung of
-# pm and ala (the diffuse room's error is large; the Cornell box's top rungs need 32,768). The
-# caustics scene is not judged by any path-traced reference within hours (docs/results.md,
-# "Open limits"); its row renders a 4,096-spp reference, enough for the bench to say so.
+# The benchmark set, each scene's reference samples and the integrator that renders its
+# reference: the fewest samples that judge every rung of pm and ala (the diffuse room's error is
+# large; the Cornell box's top rungs need 32,768). The path tracer cannot converge on the
+# caustics scene (a small bulb seen through glass and a mirror: docs/benchmarks.md), so VCM
+# renders its reference; --reference-integrator overrides the column for every scene.
 rows=(
-  "scenes/cornell-box.json 32768"
-  "scenes/diffuse-room.json 2048"
-  "scenes/two-rooms.json 16384"
-  "scenes/caustics.json 4096"
+  "scenes/cornell-box.json 32768 path"
+  "scenes/diffuse-room.json 2048 path"
+  "scenes/two-rooms.json 16384 path"
+  "scenes/caustics.json 8192 vcm"
 )
 
 start=$SECONDS
 results=()
 for row in "${rows[@]}"; do
-  read -r scene spp <<<"$row"
+  read -r scene spp integrator <<<"$row"
   name=$(basename "$scene" .json)
   json=$out/$name.json
-  args=(error-time "$scene" --quick --threads 2 --reference-spp "$spp" --seeds "$seeds")
+  args=(error-time "$scene" --quick --threads 2 --reference-spp "$spp" --reference-integrator "${refint:-$integrator}"
+        --seeds "$seeds")
   echo "reproduce: ala-bench ${args[*]} --out $out" >&2
   t0=$SECONDS
   status=0
@@ -88,7 +94,7 @@ for row in rows:
         cells = [fmt(t["ala_over_pm"]), fmt(t["ala_over_path"], 3), fmt(m["ala_over_pm"], 3),
                  "—" if level is None else f"{level:.5f}"]
     lines.append(f"| {scene} | " + " | ".join(cells) +
-                 f" | {ref['spp']} spp ({ref['floor']:.1e}) | `ala-bench {command}` |")
+                 f" | {ref['spp']} spp {ref.get('integrator', 'path')} ({ref['floor']:.1e}) | `ala-bench {command}` |")
 lines.append("")
 lines.append(f"Measured by `bench/reproduce.sh` at commit {commit} on {date}, 2 threads, "
              f"128x128, every rung the mean of {json.load(open(rows[0].split('|')[0]))['seeds']} seeds; "
