@@ -137,7 +137,7 @@ std::string cropsKey(const std::vector<JudgeCrop>& crops) {
 
 // "-<integrator>-<digest of its settings>" for bdpt and vcm (their render.bdpt / render.vcm
 // settings change the image and are not in the scene's fingerprint); nothing for the path
-// tracer, whose references keep the names they had before other integrators could render one.
+// tracer, so that the path-traced references already cached keep their names and are reused.
 std::string integratorKey(const std::string& integrator, const nlohmann::json& settings) {
   return integrator == "path" ? "" : "-" + integrator + "-" + digest(settings.dump());
 }
