@@ -128,8 +128,11 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   throwIfStopped(options.stop, "refining the irradiance sensors");
   irradiance_->useShadowOracle(shadow_ && settings_.sourceShadowOracle ? &shadow_->uncounted() : nullptr);
   refineSeconds_ = secondsSince(tr);
-  summariseSwarm();
-  if (!settings_.keepSwarm) swarm_->release();  // the oracles hold what rendering reads
+  summariseSwarm();  // with the oracles' tables as the transport left them: the preparation's peak
+  // The pixel loop reads the sensors' values it blends, the voters and the agent kd-tree the
+  // shadow oracle holds: the rest is freed (docs/ala.md, "What the pixel loop keeps").
+  irradiance_->keepOnlyWhatIsRead(settings_.irradianceMode == IrradianceMode::Sensors);
+  if (!settings_.keepSwarm) swarm_->release();
   pipeline_.clear();
   if (indirect_ && settings_.irradianceMode == IrradianceMode::Cache)
     pipeline_.build(scene, *irradiance_, settings_.gather, options, maxDepth_, true);
@@ -207,6 +210,44 @@ void AlaIntegrator::summariseSwarm() {
                    {"light_path_edges", paths.edgeCount()}};
   swarmBuiltBytes_ = pop.variableBytes() + sensors.bytes() + proximity.bytes() + paths.bytes() +
                      sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes();
+  // What the preparation holds at once before the swarm is freed, by part.
+  const std::uint64_t oracles = irradiance_->bytes() + (shadow_ ? shadow_->bytes() + shadow_->networkBytes() : 0);
+  preparationMemory_ = {{"agents_bytes", pop.variableBytes()},
+                        {"sensors_bytes", sensors.bytes()},
+                        {"network_bytes", proximity.bytes() + paths.bytes()},
+                        {"mailboxes_bytes", sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes()},
+                        {"cast_agents_bytes", swarm_->castAgentsBytes()},
+                        {"agent_index_bytes", swarm_->agentIndex()->bytes()},
+                        {"oracles_bytes", oracles},
+                        {"caustic_map_bytes", caustics_ ? caustic_->caustic().bytes() : 0}};
+  std::uint64_t peak = 0;
+  for (const auto& [part, bytes] : preparationMemory_.items()) peak += bytes.get<std::uint64_t>();
+  preparationMemory_["peak_bytes"] = peak;
+}
+
+// What the pixel loop keeps, by part (summed by total_bytes through ala_agents_bytes,
+// ala_sensors_bytes, ala_network_bytes and, with keep_swarm, ala_swarm_bytes).
+void AlaIntegrator::reportMemory(nlohmann::json& stats) const {
+  nlohmann::json& m = stats["memory"];
+  const std::uint64_t index = shadow_ ? shadow_->indexBytes() : 0, voters = shadow_ ? shadow_->bytes() : 0;
+  const std::uint64_t network = shadow_ ? shadow_->networkBytes() : 0;
+  m["ala_agents_bytes"] = index + voters;
+  m["ala_sensors_bytes"] = irradiance_->bytes();
+  m["ala_network_bytes"] = network;
+  m["ala_kept"] = {{"agent_index_bytes", index},
+                   {"voters_bytes", voters},
+                   {"network_bytes", network},
+                   {"sensors_bytes", irradiance_->sensorBytes()},
+                   {"sensor_index_bytes", irradiance_->sensorIndexBytes()},
+                   {"guide_bytes", irradiance_->guideBytes()}};
+  // Kept whole (keep_swarm): the simulation, the cast agents' list and, when no shadow oracle
+  // shares it, the agent kd-tree.
+  if (!swarm_->released())
+    m["ala_swarm_bytes"] = swarmBuiltBytes_ + swarm_->castAgentsBytes() +
+                           (shadow_ ? 0 : swarm_->agentIndex()->bytes());
+  m["ala_swarm_built"] = swarmBuiltBytes_;
+  m["ala_preparation"] = preparationMemory_;
+  if (caustics_) m["caustic_map_bytes"] = caustic_->caustic().bytes();
 }
 
 void AlaIntegrator::report(nlohmann::json& stats) const {
@@ -245,16 +286,8 @@ void AlaIntegrator::report(nlohmann::json& stats) const {
                                                 {"steps", t.steps},
                                                 {"change", t.change},
                                                 {"tail_share", t.tailShare}};
-  // Counted by the containers themselves (capacities): what the pixel loop reads, the oracles'
-  // own tables (the agents' kd-tree, the voters and their network; the irradiance sensors and
-  // their index), and the framework's simulation only when it is kept (keep_swarm). What the
-  // simulation held before it was freed is `ala_swarm_built` (not in total_bytes).
-  stats["memory"]["ala_agents_bytes"] = swarm_->agentIndex()->bytes() + (shadow_ ? shadow_->bytes() : 0);
-  stats["memory"]["ala_sensors_bytes"] = irradiance_->bytes();
-  stats["memory"]["ala_network_bytes"] = shadow_ ? shadow_->networkBytes() : 0;
-  if (!swarm_->released()) stats["memory"]["ala_swarm_bytes"] = swarmBuiltBytes_;
-  stats["memory"]["ala_swarm_built"] = swarmBuiltBytes_;
-  if (caustics_) stats["memory"]["caustic_map_bytes"] = caustic_->caustic().bytes();
+  // Counted by the containers themselves (capacities), never by hand.
+  reportMemory(stats);
   stats["time"]["cast_s"] = swarm_->castSeconds();
   stats["time"]["network_s"] = swarm_->networkSeconds();
   stats["time"]["deploy_s"] = swarm_->deploySeconds();

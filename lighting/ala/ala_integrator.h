@@ -73,7 +73,9 @@ class AlaIntegrator : public TileIntegrator {
   // The swarm's figures and its framework containers' bytes, read before it is released.
   nlohmann::json swarmFigures_;
   std::uint64_t swarmBuiltBytes_ = 0;
+  nlohmann::json preparationMemory_;  // stats.memory.ala_preparation
   void summariseSwarm();
+  void reportMemory(nlohmann::json& stats) const;
 };
 
 }  // namespace lighting

@@ -43,6 +43,17 @@ AlaIrradianceOracle::AlaIrradianceOracle(const Scene& scene, const AlaSwarm& swa
   }
 }
 
+SensorValue AlaIrradianceOracle::landingValue() const {
+  return settings_.sourceDirect == SourceDirect::Sample ? SensorValue::IndirectCaustic : SensorValue::Total;
+}
+
+void AlaIrradianceOracle::keepOnlyWhatIsRead(bool cameraBlend) {
+  if (cameraBlend)
+    field_.keepOnly({landingValue(), SensorValue::Indirect});
+  else
+    field_.keepOnly({landingValue()});
+}
+
 // Where sensors serve: their indirect (and caustic) blend plus the direct light of one light
 // sample there (its shadow ray asked to the shadow oracle), or with SourceDirect::Sensors their
 // total blend. Elsewhere one light sample plus a cosine ray onwards (final_gather.h's
@@ -52,8 +63,7 @@ Rgb AlaIrradianceOracle::landingIrradiance(const Vec3& at, const Vec3& atNormal,
                                            std::uint64_t* rays) const {
   const bool sample = settings_.sourceDirect == SourceDirect::Sample;
   return unservedIrradiance(scene_, at, atNormal, sampler, rays, [&](const Vec3& p, const Vec3& n, Rgb& E) {
-    const SensorField::Blend b = field_.blend(p, n, settings_.sourceLookup,
-                                              sample ? SensorValue::IndirectCaustic : SensorValue::Total);
+    const SensorField::Blend b = field_.blend(p, n, settings_.sourceLookup, landingValue());
     if (b.used == 0) return false;
     E = sample ? b.value + sampleDirectIrradiance(scene_, p, n, 1, sampler, rays, shadowOracle_) : b.value;
     return true;
@@ -114,6 +124,5 @@ OracleAnswers AlaIrradianceOracle::answers() const { return OracleAnswers::total
 
 void AlaIrradianceOracle::setAnswers(const OracleAnswers& total) { OracleAnswers::assign(answers_, total); }
 
-std::size_t AlaIrradianceOracle::bytes() const { return field_.bytes() + guide_.bytes(); }
 
 }  // namespace lighting

@@ -71,9 +71,17 @@ class AlaIrradianceOracle : public GatherSource {
   // (SourceDirect::Sample); null: every one is traced.
   void useShadowOracle(const ShadowOracle* oracle) { shadowOracle_ = oracle; }
 
+  // Once prepared: frees the sensors' values the pixel loop does not read (SensorField::keepOnly).
+  // It reads the landing blend (irradiance()) and, when `cameraBlend` (the "sensors" mode),
+  // cameraIndirect()'s blend of the indirect irradiance.
+  void keepOnlyWhatIsRead(bool cameraBlend);
+
   OracleAnswers answers() const;
   void setAnswers(const OracleAnswers& total);  // replaces the counts (the sums over ranks)
-  std::size_t bytes() const;
+  std::size_t bytes() const { return sensorBytes() + sensorIndexBytes() + guideBytes(); }
+  std::size_t sensorBytes() const { return field_.tableBytes(); }       // normals, values, free discs
+  std::size_t sensorIndexBytes() const { return field_.indexBytes(); }  // the kd-tree over their positions
+  std::size_t guideBytes() const { return guide_.bytes(); }             // the gather's reflected agents
   std::size_t sensors() const { return field_.size(); }
   float medianDistance() const { return field_.medianDistance(); }
   const TransportStats& transport() const { return transport_; }
@@ -81,6 +89,7 @@ class AlaIrradianceOracle : public GatherSource {
 
  private:
   Rgb gatherSensors(const Vec3& p, const Vec3& n, int rays, Sampler& rng, std::uint64_t* rayCount) const;
+  SensorValue landingValue() const;  // the value the landing blend reads (SourceDirect)
   Rgb landingIrradiance(const Vec3& p, const Vec3& n, Sampler& sampler, std::uint64_t* rays) const;
 
   const Scene& scene_;

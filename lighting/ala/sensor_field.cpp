@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace lighting {
 
@@ -80,7 +81,25 @@ void SensorField::probe(const framework::Comm& comm) {
   for (float r : reach_) maxReach_ = std::max(maxReach_, r);
 }
 
+void SensorField::keepOnly(std::initializer_list<SensorValue> read) {
+  if (kept_) throw std::logic_error("SensorField::keepOnly: the values were already compacted");
+  for (SensorValue v : read) {
+    std::vector<Rgb>& table = values_[static_cast<std::size_t>(v)];
+    table.resize(size());
+    for (std::uint32_t s = 0; s < table.size(); ++s) table[s] = value(s, v);
+  }
+  kept_ = true;
+  std::vector<Rgb>().swap(direct_);
+  std::vector<Rgb>().swap(indirect_);
+  std::vector<Rgb>().swap(caustic_);
+}
+
 Rgb SensorField::value(std::uint32_t s, SensorValue v) const {
+  if (kept_) {
+    const std::vector<Rgb>& table = values_[static_cast<std::size_t>(v)];
+    if (table.empty()) throw std::logic_error("SensorField::value: a sensor value not kept was read");
+    return table[s];
+  }
   switch (v) {
     case SensorValue::Indirect:
       return indirect_[s];
@@ -142,9 +161,11 @@ SensorField::Blend SensorField::blend(const Vec3& p, const Vec3& n, int k, Senso
   return b;
 }
 
-std::size_t SensorField::bytes() const {
-  return normals_.capacity() * sizeof(Vec3) + (direct_.capacity() + indirect_.capacity()) * sizeof(Rgb) +
-         free_.capacity() * sizeof(FreeDisc) + reach_.capacity() * sizeof(float) + index_.bytes();
+std::size_t SensorField::tableBytes() const {
+  std::size_t values = direct_.capacity() + indirect_.capacity() + caustic_.capacity();
+  for (const std::vector<Rgb>& table : values_) values += table.capacity();
+  return normals_.capacity() * sizeof(Vec3) + values * sizeof(Rgb) + free_.capacity() * sizeof(FreeDisc) +
+         reach_.capacity() * sizeof(float);
 }
 
 }  // namespace lighting

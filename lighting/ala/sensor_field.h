@@ -14,6 +14,7 @@
 // free disc (probed once, before the transport).
 
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "framework/distributed/comm.h"
@@ -45,6 +46,11 @@ class SensorField {
   void addCaustics(const PhotonMaps& caustics);
   // Every sensor's free disc (same_surface.h); over several ranks, each probes its share.
   void probe(const framework::Comm& comm);
+  // Once the transport is done: keeps of the sensors' values only those the pixel loop reads
+  // (`read`), each summed once into a table of its own (the sums value() forms, so every blend
+  // is bit for bit the same), and frees the direct, indirect and caustic tables. After it,
+  // value() answers only the values kept, and direct() and indirect() are empty.
+  void keepOnly(std::initializer_list<SensorValue> read);
 
   std::size_t size() const { return index_.size(); }
   const Vec3& position(std::size_t s) const { return index_.records()[s].position; }
@@ -70,8 +76,11 @@ class SensorField {
   };
   Blend blend(const Vec3& p, const Vec3& n, int k, SensorValue v) const;
 
-  // The tables' bytes (positions and index, normals, direct and indirect values, free discs).
-  std::size_t bytes() const;
+  // The tables' bytes: normals, values (direct, indirect and caustic, or those kept), free discs
+  // and reaches (tableBytes), and the kd-tree over the positions (indexBytes).
+  std::size_t bytes() const { return tableBytes() + indexBytes(); }
+  std::size_t tableBytes() const;
+  std::size_t indexBytes() const { return index_.bytes(); }
 
  private:
   // Does sensor `s` (at squared distance d2) serve the point p on the surface query q?
@@ -91,6 +100,10 @@ class SensorField {
   // Each sensor's caustic irradiance (empty without a caustic map); also counted in direct_.
   std::vector<Rgb> caustic_;
   std::vector<Rgb> direct_, indirect_;
+  // After keepOnly: each value read, by SensorValue (empty: not kept).
+  static constexpr std::size_t kSensorValues = 3;
+  bool kept_ = false;
+  std::vector<Rgb> values_[kSensorValues];
   std::vector<FreeDisc> free_;
   std::vector<float> reach_;  // each sensor's free-disc radius: how far it may serve
   float probeRadius_ = 0, maxReach_ = 0;

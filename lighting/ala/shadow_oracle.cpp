@@ -44,7 +44,7 @@ void AlaShadowOracle::readVoters(const framework::AgentPopulation& pop) {
     v.position = position[i];
     v.normal = normal[i];
     v.light = light[i];
-    v.crossings = crossings[i];
+    v.crossed = crossings[i] > 0;
     v.reflected = bounces[i] > 0;
     double sum = 0;
     int ordinal = 0, unblocked = 0, blocked = 0;
@@ -145,8 +145,8 @@ Visibility AlaShadowOracle::vote(const SurfaceHit& hit, int light) const {
     if (v.yes) ++yes;
     // A reflected agent (casting.h) has no crossings towards the light: its penumbra sensors
     // are its only evidence.
-    if (!((v.reflected || v.crossings == 0) && v.evidence == PenumbraEvidence::Unblocked)) allLit = false;
-    if (!((v.reflected || v.crossings > 0) && v.evidence == PenumbraEvidence::Blocked)) allShadowed = false;
+    if (!((v.reflected || !v.crossed) && v.evidence == PenumbraEvidence::Unblocked)) allLit = false;
+    if (!((v.reflected || v.crossed) && v.evidence == PenumbraEvidence::Blocked)) allShadowed = false;
   };
   // Once there is evidence of an obstacle, or one voter that is not lit and one that is not
   // shadowed, every answer below is Unknown: the remaining voters cannot change it.
@@ -172,5 +172,7 @@ std::size_t AlaShadowOracle::bytes() const {
 std::size_t AlaShadowOracle::networkBytes() const {
   return (offsets_.capacity() + neighbours_.capacity()) * sizeof(std::uint32_t);
 }
+
+std::size_t AlaShadowOracle::indexBytes() const { return agents_ ? agents_->bytes() : 0; }
 
 }  // namespace lighting

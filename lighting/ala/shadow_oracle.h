@@ -50,15 +50,19 @@ class AlaShadowOracle : public ShadowOracle {
   void setAnswers(const OracleAnswers& total);  // replaces the counts (the sums over ranks)
   std::size_t bytes() const;                    // the voters and their slots
   std::size_t networkBytes() const;             // their proximity network
+  std::size_t indexBytes() const;               // the kd-tree over every agent (its closest agent)
 
  private:
+  // What a vote reads of one agent, 32 bytes: of its crossings only whether there were any.
   struct Voter {
     Vec3 position, normal;
-    std::int32_t light, crossings;
+    std::int32_t light;
     bool yes;  // the paper's answer: sum of penumbra sensors - median > 0
     PenumbraEvidence evidence;
     bool reflected;  // cast by a reflection (casting.h): its penumbra sensors are its evidence
+    bool crossed;    // it crossed surfaces between its light and itself (crossings > 0)
   };
+  static_assert(sizeof(Voter) == 32, "a voter is read per vote: keep it to half a cache line");
   struct Uncounted final : ShadowOracle {
     explicit Uncounted(const AlaShadowOracle& o) : oracle(o) {}
     Visibility visibility(const SurfaceHit& hit, int light) const override {

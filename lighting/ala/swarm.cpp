@@ -28,7 +28,11 @@ const framework::Simulation& AlaSwarm::simulation() const {
   return *sim_;
 }
 
-void AlaSwarm::release() { sim_.reset(); }
+void AlaSwarm::release() {
+  sim_.reset();
+  std::vector<CastAgent>().swap(cast_.agents);
+  agentIndex_.reset();
+}
 
 std::vector<Vec3> AlaSwarm::agentPositions() const {
   const framework::AgentPopulation& pop = agents();
@@ -120,6 +124,7 @@ void AlaSwarm::castPhase(const Scene& scene, const AlaSwarmOptions& o) {
   co.stop = o.stop;
   cast_ = o.comm ? castAgentsOver(*o.comm, scene, co) : castAgents(scene, co);
   const std::size_t n = cast_.agents.size();
+  castAgentsBytes_ = cast_.agents.capacity() * sizeof(CastAgent);
 
   sim_->addAgents("Agent", n);
   framework::AgentPopulation& pop = sim_->population("Agent");

@@ -91,13 +91,18 @@ class AlaSwarm {
     std::vector<float> values;
   };
   SensorReadings irradianceReadings() const;
-  // Frees the simulation (agents, sensor store, graphs, mailboxes) once the oracles hold what
-  // rendering reads; the cast's figures, the phase times and the agent kd-tree stay.
+  // Frees the simulation (agents, sensor store, graphs, mailboxes), the cast agents' list and
+  // the swarm's share of the agent kd-tree once the oracles hold what rendering reads (the
+  // shadow oracle holds its own share of the kd-tree); the cast's counts, the phase times and
+  // castAgentsBytes() stay.
   void release();
   bool released() const { return !sim_; }
+  // The cast: its counts always, its agents until release().
   const CastResult& cast() const { return cast_; }
+  // The bytes of the cast agents' list, as it was before release().
+  std::size_t castAgentsBytes() const { return castAgentsBytes_; }
   // The kd-tree over every cast agent (the environment's `agent_index`), shared with the
-  // shadow oracle.
+  // shadow oracle; null after release().
   std::shared_ptr<const framework::SpatialIndex> agentIndex() const { return agentIndex_; }
 
   double castSeconds() const { return phases_.seconds("cast"); }
@@ -114,6 +119,7 @@ class AlaSwarm {
   std::string modelName_;
   std::vector<std::string> skippedKinds_;
   CastResult cast_;
+  std::size_t castAgentsBytes_ = 0;
   framework::PhaseSequence phases_;
 };
 

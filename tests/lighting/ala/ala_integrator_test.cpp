@@ -169,3 +169,77 @@ TEST(AlaIntegrator, SkipsTheCausticMapWithoutSpecularSurfaces) {
 }
 
 }  // namespace
+
+// What the pixel loop keeps: freeing the swarm (and the sensors' values no blend reads) changes
+// no pixel, in either irradiance mode, and takes the agents' list and the simulation away.
+TEST(AlaIntegrator, FreeingTheSwarmKeepsTheImageToTheByte) {
+  for (lighting::IrradianceMode mode : {lighting::IrradianceMode::Cache, lighting::IrradianceMode::Sensors}) {
+    lighting::AlaSettings s = agents(5000);
+    s.irradianceMode = mode;
+    lighting::AlaIntegrator freed(s), kept(s);
+    kept.keepSwarm(true);
+    lighting::RenderResult a = freed.render(cornell(), options(32, 2, 2));
+    lighting::RenderResult b = kept.render(cornell(), options(32, 2, 2));
+    expectSameBytes(a.image, b.image);
+    EXPECT_TRUE(freed.swarm().released());
+    EXPECT_TRUE(freed.swarm().cast().agents.empty());
+    EXPECT_EQ(freed.swarm().agentIndex(), nullptr);
+    EXPECT_FALSE(kept.swarm().released());
+    EXPECT_EQ(kept.swarm().cast().agents.size(), b.stats["ala"]["agents"].get<std::size_t>());
+    EXPECT_EQ(a.stats["ala"]["swarm_kept"], false);
+    EXPECT_EQ(b.stats["ala"]["swarm_kept"], true);
+    // The oracles keep the same tables either way; only the kept swarm adds its own entry.
+    EXPECT_EQ(a.stats["memory"]["ala_kept"], b.stats["memory"]["ala_kept"]);
+    EXPECT_FALSE(a.stats["memory"].contains("ala_swarm_bytes"));
+    EXPECT_GT(b.stats["memory"]["ala_swarm_bytes"].get<std::uint64_t>(),
+              b.stats["memory"]["ala_swarm_built"].get<std::uint64_t>());
+  }
+}
+
+std::uint64_t sumOf(const nlohmann::json& parts, const std::string& except = "") {
+  std::uint64_t sum = 0;
+  for (const auto& [key, value] : parts.items())
+    if (key != except) sum += value.get<std::uint64_t>();
+  return sum;
+}
+
+// The memory entries add up: the top-level `_bytes` entries to total_bytes, the parts of what
+// the pixel loop keeps to ALA's three entries, the preparation's parts to its peak.
+TEST(AlaIntegrator, MemoryEntriesAddUpToTheirTotals) {
+  for (bool keep : {false, true}) {
+    lighting::AlaIntegrator ala(agents(5000));
+    ala.keepSwarm(keep);
+    const nlohmann::json m = ala.render(cornell(), options(32, 1, 2)).stats["memory"];
+    std::uint64_t total = 0;
+    for (const auto& [key, value] : m.items())
+      if (key != "total_bytes" && key.ends_with("_bytes")) total += value.get<std::uint64_t>();
+    EXPECT_EQ(m["total_bytes"].get<std::uint64_t>(), total);
+    const nlohmann::json& kept = m["ala_kept"];
+    for (const char* part : {"agent_index_bytes", "voters_bytes", "network_bytes", "sensors_bytes",
+                             "sensor_index_bytes", "guide_bytes"})
+      EXPECT_GT(kept[part].get<std::uint64_t>(), 0u) << part;
+    EXPECT_EQ(sumOf(kept), m["ala_agents_bytes"].get<std::uint64_t>() + m["ala_sensors_bytes"].get<std::uint64_t>() +
+                               m["ala_network_bytes"].get<std::uint64_t>());
+    const nlohmann::json& prep = m["ala_preparation"];
+    EXPECT_EQ(prep["peak_bytes"].get<std::uint64_t>(), sumOf(prep, "peak_bytes"));
+    for (const char* part : {"agents_bytes", "sensors_bytes", "network_bytes", "cast_agents_bytes",
+                             "agent_index_bytes", "oracles_bytes", "caustic_map_bytes"})
+      EXPECT_GT(prep[part].get<std::uint64_t>(), 0u) << part;
+    // The sensors' direct, indirect and caustic values give way to the one value the landing
+    // blend reads: the oracles keep less than they held once prepared.
+    EXPECT_LT(sumOf(kept, "agent_index_bytes"), prep["oracles_bytes"].get<std::uint64_t>());
+    EXPECT_GT(prep["peak_bytes"].get<std::uint64_t>(), 2 * sumOf(kept));
+  }
+}
+
+// Without the shadow oracle nothing reads the agents at render time: their kd-tree is freed.
+TEST(AlaIntegrator, WithoutTheShadowOracleNoAgentIsKept) {
+  lighting::AlaSettings s = agents(5000);
+  s.shadowOracle = false;
+  lighting::AlaIntegrator ala(s);
+  const nlohmann::json m = ala.render(cornell(), options(32, 1, 2)).stats["memory"];
+  EXPECT_EQ(m["ala_agents_bytes"], 0);
+  EXPECT_EQ(m["ala_network_bytes"], 0);
+  EXPECT_EQ(m["ala_kept"]["agent_index_bytes"], 0);
+  EXPECT_GT(m["ala_preparation"]["agent_index_bytes"].get<std::uint64_t>(), 0u);
+}
