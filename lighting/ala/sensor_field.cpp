@@ -33,6 +33,11 @@ SensorField::SensorField(const Scene& scene, const AlaSwarm& swarm, const AlaOra
       indirect_.push_back(sensors.get(indirect, s));
     }
   }
+  // Grown one sensor at a time: trimmed to their size, as they are kept for the pixel loop.
+  points.shrink_to_fit();
+  normals_.shrink_to_fit();
+  direct_.shrink_to_fit();
+  indirect_.shrink_to_fit();
   index_.build(std::move(points));
   // Table 1: the median for irradiance is "the mean distance between objects": the mean edge
   // length of the proximity network.
