@@ -99,12 +99,14 @@ void SensorField::keepOnly(std::initializer_list<SensorValue> read) {
   std::vector<Rgb>().swap(caustic_);
 }
 
+const std::vector<Rgb>& SensorField::kept(SensorValue v) const {
+  const std::vector<Rgb>& table = values_[static_cast<std::size_t>(v)];
+  if (table.empty() && size() > 0) throw std::logic_error("SensorField: a sensor value not kept was read");
+  return table;
+}
+
 Rgb SensorField::value(std::uint32_t s, SensorValue v) const {
-  if (kept_) {
-    const std::vector<Rgb>& table = values_[static_cast<std::size_t>(v)];
-    if (table.empty()) throw std::logic_error("SensorField::value: a sensor value not kept was read");
-    return table[s];
-  }
+  if (kept_) return kept(v)[s];
   switch (v) {
     case SensorValue::Indirect:
       return indirect_[s];
@@ -161,7 +163,12 @@ SensorField::Blend SensorField::blend(const Vec3& p, const Vec3& n, int k, Senso
   Blend b;
   thread_local std::vector<Served> served;
   serving(p, n, k, served, &b.meanDistance);
-  for (const Served& s : served) b.value += value(s.sensor, v) * s.weight;
+  if (kept_) {
+    const std::vector<Rgb>& table = kept(v);  // one table for the whole blend
+    for (const Served& s : served) b.value += table[s.sensor] * s.weight;
+  } else {
+    for (const Served& s : served) b.value += value(s.sensor, v) * s.weight;
+  }
   b.used = static_cast<int>(served.size());
   return b;
 }

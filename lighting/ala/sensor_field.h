@@ -86,6 +86,7 @@ class SensorField {
   // Does sensor `s` (at squared distance d2) serve the point p on the surface query q?
   bool serves(const SurfaceQuery& q, const Vec3& p, std::uint32_t s, float d2) const;
   float searchRadius2() const;
+  const std::vector<Rgb>& kept(SensorValue v) const;  // after keepOnly: throws if v was not kept
 
   const Scene& scene_;
   float normalCos_;
