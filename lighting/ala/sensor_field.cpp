@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace lighting {
 
@@ -32,6 +33,11 @@ SensorField::SensorField(const Scene& scene, const AlaSwarm& swarm, const AlaOra
       indirect_.push_back(sensors.get(indirect, s));
     }
   }
+  // Grown one sensor at a time: trimmed to their size, as they are kept for the pixel loop.
+  points.shrink_to_fit();
+  normals_.shrink_to_fit();
+  direct_.shrink_to_fit();
+  indirect_.shrink_to_fit();
   index_.build(std::move(points));
   // Table 1: the median for irradiance is "the mean distance between objects": the mean edge
   // length of the proximity network.
@@ -80,7 +86,27 @@ void SensorField::probe(const framework::Comm& comm) {
   for (float r : reach_) maxReach_ = std::max(maxReach_, r);
 }
 
+void SensorField::keepOnly(std::initializer_list<SensorValue> read) {
+  if (kept_) throw std::logic_error("SensorField::keepOnly: the values were already compacted");
+  for (SensorValue v : read) {
+    std::vector<Rgb>& table = values_[static_cast<std::size_t>(v)];
+    table.resize(size());
+    for (std::uint32_t s = 0; s < table.size(); ++s) table[s] = value(s, v);
+  }
+  kept_ = true;
+  std::vector<Rgb>().swap(direct_);
+  std::vector<Rgb>().swap(indirect_);
+  std::vector<Rgb>().swap(caustic_);
+}
+
+const std::vector<Rgb>& SensorField::kept(SensorValue v) const {
+  const std::vector<Rgb>& table = values_[static_cast<std::size_t>(v)];
+  if (table.empty() && size() > 0) throw std::logic_error("SensorField: a sensor value not kept was read");
+  return table;
+}
+
 Rgb SensorField::value(std::uint32_t s, SensorValue v) const {
+  if (kept_) return kept(v)[s];
   switch (v) {
     case SensorValue::Indirect:
       return indirect_[s];
@@ -137,14 +163,21 @@ SensorField::Blend SensorField::blend(const Vec3& p, const Vec3& n, int k, Senso
   Blend b;
   thread_local std::vector<Served> served;
   serving(p, n, k, served, &b.meanDistance);
-  for (const Served& s : served) b.value += value(s.sensor, v) * s.weight;
+  if (kept_) {
+    const std::vector<Rgb>& table = kept(v);  // one table for the whole blend
+    for (const Served& s : served) b.value += table[s.sensor] * s.weight;
+  } else {
+    for (const Served& s : served) b.value += value(s.sensor, v) * s.weight;
+  }
   b.used = static_cast<int>(served.size());
   return b;
 }
 
-std::size_t SensorField::bytes() const {
-  return normals_.capacity() * sizeof(Vec3) + (direct_.capacity() + indirect_.capacity()) * sizeof(Rgb) +
-         free_.capacity() * sizeof(FreeDisc) + reach_.capacity() * sizeof(float) + index_.bytes();
+std::size_t SensorField::tableBytes() const {
+  std::size_t values = direct_.capacity() + indirect_.capacity() + caustic_.capacity();
+  for (const std::vector<Rgb>& table : values_) values += table.capacity();
+  return normals_.capacity() * sizeof(Vec3) + values * sizeof(Rgb) + free_.capacity() * sizeof(FreeDisc) +
+         reach_.capacity() * sizeof(float);
 }
 
 }  // namespace lighting
