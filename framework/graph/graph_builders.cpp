@@ -31,46 +31,49 @@ namespace {
 std::vector<GraphEdge> undirectedByBuckets(std::span<const std::uint32_t> table, std::size_t row,
                                            std::span<const float> d2, std::span<const AgentId> ids) {
   const std::size_t n = ids.size();
-  auto lowOf = [&](std::size_t t) {
-    return std::min<std::uint32_t>(static_cast<std::uint32_t>(t / row), table[t]);
+  // Over the rows: entry t = i * row + j joins i and table[t].
+  auto eachEntry = [&](auto&& body) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i)
+        for (std::size_t t = i * row; t != (i + 1) * row; ++t) {
+          const auto a = static_cast<std::uint32_t>(i), b = table[t];
+          body(t, std::min(a, b), std::max(a, b));
+        }
+    });
   };
-  auto highOf = [&](std::size_t t) {
-    return std::max<std::uint32_t>(static_cast<std::uint32_t>(t / row), table[t]);
-  };
-  std::vector<std::atomic<std::uint32_t>> fill(n + 1);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, table.size(), 1 << 14), [&](const auto& range) {
-    for (std::size_t t = range.begin(); t != range.end(); ++t)
-      fill[lowOf(t)].fetch_add(1, std::memory_order_relaxed);
+  std::vector<std::atomic<std::uint32_t>> fill(n);
+  eachEntry([&](std::size_t, std::uint32_t low, std::uint32_t) {
+    fill[low].fetch_add(1, std::memory_order_relaxed);
   });
   std::vector<std::uint32_t> start(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + fill[i].load(std::memory_order_relaxed);
-  for (std::size_t i = 0; i < n; ++i) fill[i].store(start[i], std::memory_order_relaxed);
-  // Each slot: the table entry t; a bucket's order is fixed by the sort below, not by the scatter.
-  std::vector<std::uint32_t> slot(table.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, table.size(), 1 << 14), [&](const auto& range) {
-    for (std::size_t t = range.begin(); t != range.end(); ++t)
-      slot[fill[lowOf(t)].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(t);
+  for (std::size_t i = 0; i < n; ++i) {
+    start[i + 1] = start[i] + fill[i].load(std::memory_order_relaxed);
+    fill[i].store(start[i], std::memory_order_relaxed);
+  }
+  // Each slot: (the other end, the entry); a bucket's order is fixed by the sort below, not by
+  // the scatter.
+  std::vector<std::uint64_t> slot(table.size());
+  eachEntry([&](std::size_t t, std::uint32_t low, std::uint32_t high) {
+    slot[fill[low].fetch_add(1, std::memory_order_relaxed)] = (std::uint64_t{high} << 32) | t;
   });
-  std::vector<std::uint32_t> kept(n + 1, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+  std::vector<std::uint32_t> kept(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       auto first = slot.begin() + start[i], last = slot.begin() + start[i + 1];
-      std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) {
-        return highOf(a) != highOf(b) ? highOf(a) < highOf(b) : a < b;
-      });
-      kept[i + 1] = static_cast<std::uint32_t>(
-          std::unique(first, last, [&](std::uint32_t a, std::uint32_t b) { return highOf(a) == highOf(b); }) -
+      std::sort(first, last);
+      kept[i] = static_cast<std::uint32_t>(
+          std::unique(first, last, [](std::uint64_t a, std::uint64_t b) { return (a >> 32) == (b >> 32); }) -
           first);
     }
   });
   std::vector<std::size_t> out(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) out[i + 1] = out[i] + kept[i + 1];
+  for (std::size_t i = 0; i < n; ++i) out[i + 1] = out[i] + kept[i];
   std::vector<GraphEdge> edges(out[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)
-      for (std::size_t e = 0; e < kept[i + 1]; ++e) {
-        const std::uint32_t t = slot[start[i] + e];
-        edges[out[i] + e] = {ids[i], ids[highOf(t)], std::sqrt(d2[t])};
+      for (std::size_t e = 0; e < kept[i]; ++e) {
+        const std::uint64_t s = slot[start[i] + e];
+        edges[out[i] + e] = {ids[i], ids[s >> 32], std::sqrt(d2[s & 0xFFFFFFFFu])};
       }
   });
   return edges;
