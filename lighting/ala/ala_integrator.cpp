@@ -211,15 +211,17 @@ void AlaIntegrator::summariseSwarm() {
   swarmBuiltBytes_ = pop.variableBytes() + sensors.bytes() + proximity.bytes() + paths.bytes() +
                      sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes();
   // What the preparation holds at once before the swarm is freed, by part.
-  const std::uint64_t oracles = irradiance_->bytes() + (shadow_ ? shadow_->bytes() + shadow_->networkBytes() : 0);
-  preparationMemory_ = {{"agents_bytes", pop.variableBytes()},
-                        {"sensors_bytes", sensors.bytes()},
-                        {"network_bytes", proximity.bytes() + paths.bytes()},
-                        {"mailboxes_bytes", sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes()},
-                        {"cast_agents_bytes", swarm_->castAgentsBytes()},
-                        {"agent_index_bytes", swarm_->agentIndex()->bytes()},
-                        {"oracles_bytes", oracles},
-                        {"caustic_map_bytes", caustics_ ? caustic_->caustic().bytes() : 0}};
+  const std::uint64_t oracles =
+      irradiance_->bytes() + (shadow_ ? shadow_->bytes() + shadow_->networkBytes() : 0);
+  preparationMemory_ = {
+      {"agents_bytes", pop.variableBytes()},
+      {"sensors_bytes", sensors.bytes()},
+      {"network_bytes", proximity.bytes() + paths.bytes()},
+      {"mailboxes_bytes", sim.mailbox("proximity").bytes() + sim.mailbox("light_path").bytes()},
+      {"cast_agents_bytes", swarm_->castAgentsBytes()},
+      {"agent_index_bytes", swarm_->agentIndex()->bytes()},
+      {"oracles_bytes", oracles},
+      {"caustic_map_bytes", caustics_ ? caustic_->caustic().bytes() : 0}};
   std::uint64_t peak = 0;
   for (const auto& [part, bytes] : preparationMemory_.items()) peak += bytes.get<std::uint64_t>();
   preparationMemory_["peak_bytes"] = peak;
@@ -243,8 +245,8 @@ void AlaIntegrator::reportMemory(nlohmann::json& stats) const {
   // Kept whole (keep_swarm): the simulation, the cast agents' list and, when no shadow oracle
   // shares it, the agent kd-tree.
   if (!swarm_->released())
-    m["ala_swarm_bytes"] = swarmBuiltBytes_ + swarm_->castAgentsBytes() +
-                           (shadow_ ? 0 : swarm_->agentIndex()->bytes());
+    m["ala_swarm_bytes"] =
+        swarmBuiltBytes_ + swarm_->castAgentsBytes() + (shadow_ ? 0 : swarm_->agentIndex()->bytes());
   m["ala_swarm_built"] = swarmBuiltBytes_;
   m["ala_preparation"] = preparationMemory_;
   if (caustics_) m["caustic_map_bytes"] = caustic_->caustic().bytes();

@@ -124,5 +124,4 @@ OracleAnswers AlaIrradianceOracle::answers() const { return OracleAnswers::total
 
 void AlaIrradianceOracle::setAnswers(const OracleAnswers& total) { OracleAnswers::assign(answers_, total); }
 
-
 }  // namespace lighting

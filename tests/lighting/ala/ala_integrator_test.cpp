@@ -218,7 +218,8 @@ TEST(AlaIntegrator, MemoryEntriesAddUpToTheirTotals) {
     for (const char* part : {"agent_index_bytes", "voters_bytes", "network_bytes", "sensors_bytes",
                              "sensor_index_bytes", "guide_bytes"})
       EXPECT_GT(kept[part].get<std::uint64_t>(), 0u) << part;
-    EXPECT_EQ(sumOf(kept), m["ala_agents_bytes"].get<std::uint64_t>() + m["ala_sensors_bytes"].get<std::uint64_t>() +
+    EXPECT_EQ(sumOf(kept), m["ala_agents_bytes"].get<std::uint64_t>() +
+                               m["ala_sensors_bytes"].get<std::uint64_t>() +
                                m["ala_network_bytes"].get<std::uint64_t>());
     const nlohmann::json& prep = m["ala_preparation"];
     EXPECT_EQ(prep["peak_bytes"].get<std::uint64_t>(), sumOf(prep, "peak_bytes"));
