@@ -1,4 +1,5 @@
 #include "framework/graph/graph_builders.h"
+#include "framework/core/huge_pages.h"
 
 #include <algorithm>
 #include <atomic>
@@ -52,7 +53,7 @@ std::vector<GraphEdge> undirectedByBuckets(std::span<const std::uint32_t> table,
   }
   // Each slot: (the other end, the entry); a bucket's order is fixed by the sort below, not by
   // the scatter.
-  std::vector<std::uint64_t> slot(table.size());
+  std::vector<std::uint64_t> slot = hugePageVector<std::uint64_t>(table.size());
   eachEntry([&](std::size_t t, std::uint32_t low, std::uint32_t high) {
     slot[fill[low].fetch_add(1, std::memory_order_relaxed)] = (std::uint64_t{high} << 32) | t;
   });
@@ -68,7 +69,7 @@ std::vector<GraphEdge> undirectedByBuckets(std::span<const std::uint32_t> table,
   });
   std::vector<std::size_t> out(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) out[i + 1] = out[i] + kept[i];
-  std::vector<GraphEdge> edges(out[n]);
+  std::vector<GraphEdge> edges = hugePageVector<GraphEdge>(out[n]);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)
       for (std::size_t e = 0; e < kept[i]; ++e) {
@@ -90,7 +91,7 @@ std::vector<GraphEdge> knnEdgesFromTable(std::span<const std::uint32_t> table, s
       std::adjacent_find(ids.begin(), ids.end(), [](AgentId a, AgentId b) { return !(a < b); }) == ids.end();
   if (!directed && ascending && row > 0 && table.size() < std::numeric_limits<std::uint32_t>::max())
     return undirectedByBuckets(table, row, d2, ids);
-  std::vector<GraphEdge> edges(table.size());
+  std::vector<GraphEdge> edges = hugePageVector<GraphEdge>(table.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ids.size(), 4096), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)
       for (std::size_t j = 0; j < row; ++j) {

@@ -1,4 +1,5 @@
 #include "framework/graph/message_graph.h"
+#include "framework/core/huge_pages.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -129,8 +130,8 @@ void MessageGraph::bindVertices(std::span<const AgentId> senderIds, std::span<co
   const std::uint32_t base = between ? static_cast<std::uint32_t>(senderIds.size()) : 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<EdgeWeight> weights;
-  pairs.reserve(edges_.size() * (directed() ? 1 : 2));
-  weights.reserve(pairs.capacity());
+  reserveHugePages(pairs, edges_.size() * (directed() ? 1 : 2));
+  reserveHugePages(weights, pairs.capacity());
   std::size_t kept = 0;
   for (const GraphEdge& e : edges_) {
     std::int64_t u = senderOf(e.from), v = receiverOf(e.to);

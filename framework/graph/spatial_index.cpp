@@ -1,4 +1,5 @@
 #include "framework/graph/spatial_index.h"
+#include "framework/core/huge_pages.h"
 #include "framework/core/random.h"
 #include "framework/graph/flann_trees.h"
 
@@ -263,8 +264,12 @@ std::vector<std::uint32_t> SpatialIndex::kNearestOfEach(std::size_t k, std::size
                                                         std::vector<float>* distances2) const {
   std::size_t n = size();
   rowLength = n == 0 ? 0 : std::min(k, n - 1);
-  std::vector<std::uint32_t> table(n * rowLength);
-  if (distances2) distances2->assign(n * rowLength, 0.0f);
+  std::vector<std::uint32_t> table = hugePageVector<std::uint32_t>(n * rowLength);
+  if (distances2) {
+    distances2->clear();
+    reserveHugePages(*distances2, n * rowLength);
+    distances2->assign(n * rowLength, 0.0f);
+  }
   if (rowLength == 0) return table;
   const std::size_t want = rowLength + 1;  // the point itself comes back too
   auto store = [&](std::size_t i, const std::vector<Neighbour>& row) {
