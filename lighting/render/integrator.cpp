@@ -87,15 +87,23 @@ RenderResult TileIntegrator::render(const Scene& scene, const RenderOptions& opt
     stats["tiles_done"] = driver.tileCount() - driver.tilesSkipped();
     stats["tiles_total"] = driver.tileCount();
   }
-  stats["memory"] = {{"film_bytes", result.image.bytes()},
-                     {"bvh_bytes", scene.bvhBytes()},
-                     {"geometry_bytes", scene.geometryBytes()}};
+  stats["memory"] = baseMemoryStats(scene, result.image);
   report(stats);
+  addTotalBytes(stats);
+  return result;
+}
+
+nlohmann::json baseMemoryStats(const Scene& scene, const Image& image) {
+  return {{"film_bytes", image.bytes()},
+          {"bvh_bytes", scene.bvhBytes()},
+          {"geometry_bytes", scene.geometryBytes()}};
+}
+
+void addTotalBytes(nlohmann::json& stats) {
   std::uint64_t total = 0;
   for (auto& [key, value] : stats["memory"].items())
     if (key.size() > 6 && key.compare(key.size() - 6, 6, "_bytes") == 0) total += value.get<std::uint64_t>();
   stats["memory"]["total_bytes"] = total;
-  return result;
 }
 
 }  // namespace lighting

@@ -91,4 +91,10 @@ class TileIntegrator : public Integrator, protected SampleEstimator {
   }
 };
 
+// The stats' "memory" object every integrator starts from (the film, Embree's BVH, the geometry),
+// and, once the integrator has added its own entries, their sum as total_bytes: every top-level
+// entry whose key ends in _bytes (stats.md).
+nlohmann::json baseMemoryStats(const Scene& scene, const Image& image);
+void addTotalBytes(nlohmann::json& stats);
+
 }  // namespace lighting

@@ -192,14 +192,9 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
     stats["partial"] = true;
     stats["iterations_total"] = options.spp;
   }
-  stats["memory"] = {{"film_bytes", result.image.bytes()},
-                     {"bvh_bytes", scene.bvhBytes()},
-                     {"geometry_bytes", scene.geometryBytes()}};
+  stats["memory"] = baseMemoryStats(scene, result.image);
   iterations.report(stats);
-  std::uint64_t total = 0;
-  for (auto& [key, value] : stats["memory"].items())
-    if (key.size() > 6 && key.compare(key.size() - 6, 6, "_bytes") == 0) total += value.get<std::uint64_t>();
-  stats["memory"]["total_bytes"] = total;
+  addTotalBytes(stats);
   return result;
 }
 
