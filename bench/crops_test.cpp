@@ -12,6 +12,7 @@
 
 #include "bench/crops.h"
 #include "bench/reference.h"
+#include "bench/reference_test_util.h"
 #include "bench/run.h"
 #include "lighting/app/registry.h"
 
@@ -93,19 +94,7 @@ TEST(Crops, AReferenceOfCropsIsTheFullReferencesPixels) {
   ASSERT_TRUE(wraps) << "choose a seed whose crops wrap";
   const bench::Reference r = bench::loadReference(path, 48, 32, 4, 2, crops);
   auto scene = lighting::loadScene(path);
-  bench::RunSettings s;
-  s.width = 48;
-  s.height = 32;
-  s.seed = bench::kReferenceSeedA;
-  const lighting::Image a = bench::runIntegrator(*scene, "path", bench::Budget{2, 0, 0}, s).image;
-  s.seed = bench::kReferenceSeedB;
-  const lighting::Image b = bench::runIntegrator(*scene, "path", bench::Budget{2, 0, 0}, s).image;
-  const lighting::Image expected =
-      bench::meanOfHalves(bench::gatherCrops(a, crops), bench::gatherCrops(b, crops));
-  ASSERT_EQ(r.image.pixels.size(), expected.pixels.size());
-  EXPECT_EQ(std::memcmp(r.image.pixels.data(), expected.pixels.data(),
-                        expected.pixels.size() * sizeof(lighting::Rgb)),
-            0);
+  bench::expectCropsOfTheHalves(r, *scene, "path", 48, 32, crops);
   EXPECT_FALSE(r.cached);
   EXPECT_NE(r.pathA.find("-crops6x8-"), std::string::npos) << r.pathA;
   EXPECT_EQ(r.cropFloors.size(), 6u);

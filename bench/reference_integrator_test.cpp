@@ -11,6 +11,7 @@
 #include "bench/bench.h"
 #include "bench/error_time.h"
 #include "bench/reference.h"
+#include "bench/reference_test_util.h"
 #include "lighting/app/registry.h"
 
 namespace {
@@ -131,18 +132,7 @@ TEST_F(ReferenceIntegrator, AVcmReferenceOfCropsIsCutFromTheWholeFilm) {
   const std::vector<bench::JudgeCrop> crops = bench::stratifiedCrops(32, 32, 4, 8, 3);
   const bench::Reference r = bench::loadReference(path, 32, 32, 4, 2, crops, "vcm");
   auto scene = lighting::loadScene(path);
-  bench::RunSettings s;
-  s.width = s.height = 32;
-  s.seed = bench::kReferenceSeedA;
-  const lighting::Image a = bench::runIntegrator(*scene, "vcm", bench::Budget{2, 0, 0}, s).image;
-  s.seed = bench::kReferenceSeedB;
-  const lighting::Image b = bench::runIntegrator(*scene, "vcm", bench::Budget{2, 0, 0}, s).image;
-  const lighting::Image expected =
-      bench::meanOfHalves(bench::gatherCrops(a, crops), bench::gatherCrops(b, crops));
-  ASSERT_EQ(r.image.pixels.size(), expected.pixels.size());
-  EXPECT_EQ(std::memcmp(r.image.pixels.data(), expected.pixels.data(),
-                        expected.pixels.size() * sizeof(lighting::Rgb)),
-            0);
+  bench::expectCropsOfTheHalves(r, *scene, "vcm", 32, 32, crops);
   EXPECT_NE(r.pathA.find("-crops4x8-"), std::string::npos) << r.pathA;
   EXPECT_NE(r.pathA.find("-vcm-"), std::string::npos) << r.pathA;
   EXPECT_EQ(r.cropFloors.size(), 4u);
