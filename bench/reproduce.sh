@@ -5,27 +5,30 @@
 # caustics scene), then the table rewritten between the `reproduce:begin` and `reproduce:end`
 # markers of both files.
 #
-#   bench/reproduce.sh [--build DIR] [--out DIR] [--seeds S] [--reference-integrator I] [--no-write]
+#   bench/reproduce.sh [--build DIR] [--out DIR] [--seeds S] [--reference-integrator I]
+#                      [--integrators LIST] [--no-write]
 #
 # --build: the build folder holding ala-bench (default build); --out: where each scene's JSON,
 # CSV and plot go (default bench-out/reproduce); --seeds: seeds per rung (default 3);
 # --reference-integrator: path, bdpt or vcm for every scene's reference instead of each scene's
-# own (below); --no-write: print the table only. The references are cached in
+# own (below); --integrators: the methods compared (default path,pm,ala,vcm); --no-write: print
+# the table only. The references are cached in
 # $ALA_REFERENCE_CACHE, else DIR/reference-cache (docs/benchmarks.md). Run it on an idle machine:
 # the ratios are timings. Exit status 0, or 1 if a benchmark failed (a refusal, exit 3, is a row
 # "not judged").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-build=build out=bench-out/reproduce seeds=3 write=1 refint=
+build=build out=bench-out/reproduce seeds=3 write=1 refint= integrators=path,pm,ala,vcm
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
     --reference-integrator) refint=$2; shift 2 ;;
+    --integrators) integrators=$2; shift 2 ;;
     --no-write) write=0; shift ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
 done
@@ -52,8 +55,8 @@ for row in "${rows[@]}"; do
   read -r scene spp integrator <<<"$row"
   name=$(basename "$scene" .json)
   json=$out/$name.json
-  args=(error-time "$scene" --quick --threads 2 --reference-spp "$spp" --reference-integrator "${refint:-$integrator}"
-        --seeds "$seeds")
+  args=(error-time "$scene" --quick --threads 2 --integrators "$integrators" --reference-spp "$spp"
+        --reference-integrator "${refint:-$integrator}" --seeds "$seeds")
   echo "reproduce: ala-bench ${args[*]} --out $out" >&2
   t0=$SECONDS
   status=0
@@ -77,8 +80,9 @@ commit, date, total, rows = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv
 def fmt(x, digits=2):
     return "—" if x is None else f"{x:.{digits}f}"
 
-lines = ["| scene | ALA / pm, time at equal error | ALA / path, time at equal error | ALA / pm, memory at equal error | read at corrected relMSE | reference (floor) | command |",
-         "|---|---|---|---|---|---|---|"]
+lines = ["| scene | ALA / pm, time at equal error | ALA / path, time at equal error | ALA / VCM, time at equal error | pm / VCM, time at equal error | ALA / pm, memory at equal error | read at corrected relMSE | reference (floor) | command |",
+         "|---|---|---|---|---|---|---|---|---|"]
+notes = []
 for row in rows:
     path, status, command = row.split("|", 2)
     d = json.load(open(path))
@@ -89,13 +93,20 @@ for row in rows:
     scene = d["scene"].split("/")[-1].removesuffix(".json")
     if t["ala_over_pm"] is None and t["ala_over_path"] is None:
         cells = ["not judged: its errors are below 5 x this reference's floor (docs/results.md, Open limits)",
-                 "—", "—", "—"]
+                 "—", "—", "—", "—", "—"]
     else:
-        cells = [fmt(t["ala_over_pm"]), fmt(t["ala_over_path"], 3), fmt(m["ala_over_pm"], 3),
+        cells = [fmt(t["ala_over_pm"]), fmt(t["ala_over_path"], 3), fmt(t.get("ala_over_vcm")),
+                 fmt(t.get("pm_over_vcm")), fmt(m["ala_over_pm"], 3),
                  "—" if level is None else f"{level:.5f}"]
     lines.append(f"| {scene} | " + " | ".join(cells) +
                  f" | {ref['spp']} spp {ref.get('integrator', 'path')} ({ref['floor']:.1e}) | `ala-bench {command}` |")
+    for key in ("ala_over_pm", "ala_over_path", "ala_over_vcm", "pm_over_vcm"):
+        reason = t["read_at"].get(key, {}).get("reason")
+        if t.get(key) is None and reason and not reason.startswith("not run"):
+            notes.append(f"{scene}, {key.replace('_over_', ' / ').replace('ala', 'ALA').replace('vcm', 'VCM')}: {reason}.")
 lines.append("")
+if notes:
+    lines += ["Where a ratio is missing (—):", ""] + [f"- {n}" for n in notes] + [""]
 lines.append(f"Measured by `bench/reproduce.sh` at commit {commit} on {date}, 2 threads, "
              f"128x128, every rung the mean of {json.load(open(rows[0].split('|')[0]))['seeds']} seeds; "
              f"the whole run took {total // 60} min {total % 60} s.")
