@@ -91,6 +91,11 @@ class SensorStore {
     return {k, tables_[k].layout.template offsetOf<T>(name), true};
   }
   std::uint16_t kindIndex(const std::string& kind) const;  // throws std::out_of_range
+  // A kind's record table (sizeOfKind(kind) records of layout(kind).recordSize() bytes) and each
+  // sensor's slot in its kind's table: for readers of every sensor of a kind at once (the Python
+  // module's NumPy views of a field). Writing a record writes its sensor's fields.
+  std::span<std::byte> records(std::uint16_t kind) { return tables_.at(kind).records; }
+  std::span<const std::uint32_t> slots() const { return slots_; }
 
   // O(1): one load of the slot, one of the field. The kind is checked, because a field of
   // another kind would read another record's bytes.

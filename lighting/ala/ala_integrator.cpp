@@ -59,20 +59,7 @@ std::vector<RunInput> AlaIntegrator::inputFiles() const {
   return {{settings_.modelFile.empty() ? "ALA_MODEL_FILE" : "the ALA model file (model_file)", name}};
 }
 
-void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
-  maxDepth_ = options.maxDepth;
-  skipped_.clear();
-  skipped_.emplace_back("direct_map",
-                        "ALA: direct light by light sampling, shadow rays decided by the agents");
-  skipped_.emplace_back("global_map", "ALA: indirect light from the agents' irradiance sensors");
-  skipped_.emplace_back("shadow_photons", "ALA: the agents' penumbra sensors replace them");
-  if (settings_.irradianceMode == IrradianceMode::Sensors)
-    skipped_.emplace_back("irradiance_cache", "ALA: the agents' irradiance oracle replaces it");
-  indirect_ = maxDepth_ >= kIndirectMinDepth;
-  if (!indirect_) skipped_.emplace_back("indirect", skip_reason::kShallowDepth);
-
-  // What cannot fit was refused by preflight() (TileIntegrator::render calls it first).
-  swarm_ = std::make_unique<AlaSwarm>();
+AlaSwarmOptions AlaIntegrator::swarmOptions(const RenderOptions& options) const {
   AlaSwarmOptions so;
   so.agents = settings_.agents;
   so.seed = options.seed;
@@ -86,7 +73,29 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     so.deployOnly = {"irradiance"};                                   // the irradiance oracle's
     if (settings_.shadowOracle) so.deployOnly.push_back("penumbra");  // the shadow oracle's
   }
-  swarm_->build(scene, so);
+  return so;
+}
+
+void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
+  maxDepth_ = options.maxDepth;
+  skipped_.clear();
+  skipped_.emplace_back("direct_map",
+                        "ALA: direct light by light sampling, shadow rays decided by the agents");
+  skipped_.emplace_back("global_map", "ALA: indirect light from the agents' irradiance sensors");
+  skipped_.emplace_back("shadow_photons", "ALA: the agents' penumbra sensors replace them");
+  if (settings_.irradianceMode == IrradianceMode::Sensors)
+    skipped_.emplace_back("irradiance_cache", "ALA: the agents' irradiance oracle replaces it");
+  indirect_ = maxDepth_ >= kIndirectMinDepth;
+  if (!indirect_) skipped_.emplace_back("indirect", skip_reason::kShallowDepth);
+
+  // What cannot fit was refused by preflight() (TileIntegrator::render calls it first).
+  if (given_) {  // a swarm begun by the caller: its remaining phases
+    swarm_ = std::move(given_);
+    while (swarm_->stepPhase()) throwIfStopped(options.stop, "stepping the swarm");
+  } else {
+    swarm_ = std::make_unique<AlaSwarm>();
+    swarm_->build(scene, swarmOptions(options));
+  }
   throwIfStopped(options.stop, "deploying the sensors");
   for (const std::string& kind : swarm_->skippedKinds())
     skipped_.emplace_back(kind + "_sensors",

@@ -31,6 +31,7 @@ class AlaIntegrator : public TileIntegrator {
   explicit AlaIntegrator(AlaSettings settings = {}) : settings_(std::move(settings)) {}
   std::string name() const override { return "ala"; }
   nlohmann::json settings() const override { return settings_.toJson(); }
+  const AlaSettings& alaSettings() const { return settings_; }
   // Before any work: the agents' and the caustic photons' memory, and the model file (read as
   // the swarm will read it, with ALA's limits: model_file.h).
   void preflight(const Scene& scene, const RenderOptions& options,
@@ -43,6 +44,12 @@ class AlaIntegrator : public TileIntegrator {
   // After rendering, the swarm's simulation is there only with the `keep_swarm` setting, which
   // a tool that reads the agents afterwards (ala-bench's LUDD figures) turns on here.
   void keepSwarm(bool keep) { settings_.keepSwarm = keep; }
+  // The options of the swarm prepare() casts for a render with `options` (agents, seed,
+  // threads, model file and the kinds the oracles read, from the settings).
+  AlaSwarmOptions swarmOptions(const RenderOptions& options) const;
+  // The next render uses this swarm (begun, any of its phases run: prepare() runs the others)
+  // instead of casting its own; it renders the image of a swarm cast with swarmOptions().
+  void useSwarm(std::unique_ptr<AlaSwarm> swarm) { given_ = std::move(swarm); }
   const AlaSwarm& swarm() const { return *swarm_; }
   const AlaShadowOracle* shadowOracle() const { return shadow_.get(); }
   const AlaIrradianceOracle* irradianceOracle() const { return irradiance_.get(); }
@@ -62,7 +69,7 @@ class AlaIntegrator : public TileIntegrator {
   int maxDepth_ = 32;
   bool caustics_ = false, indirect_ = true;
   std::vector<std::pair<std::string, std::string>> skipped_;
-  std::unique_ptr<AlaSwarm> swarm_;
+  std::unique_ptr<AlaSwarm> swarm_, given_;
   std::unique_ptr<AlaShadowOracle> shadow_;
   std::unique_ptr<AlaIrradianceOracle> irradiance_;
   GatherPipeline pipeline_;  // "cache" mode: the final gathers and the cache over irradiance_

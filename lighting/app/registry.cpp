@@ -160,4 +160,26 @@ std::unique_ptr<Scene> loadScene(const std::string& path) {
   return Scene::load(path, renderSettingsSchema());
 }
 
+std::unique_ptr<Scene> loadSceneFromText(const std::string& text, const std::string& name,
+                                         const std::string& baseDir) {
+  return Scene::fromText(text, name, baseDir, renderSettingsSchema());
+}
+
+nlohmann::json countOverrides(const std::string& name, std::optional<std::int64_t> photons,
+                              std::optional<std::int64_t> agents) {
+  const std::vector<std::string> counts = integratorCounts(name);
+  auto takes = [&](const char* key) { return std::find(counts.begin(), counts.end(), key) != counts.end(); };
+  nlohmann::json overrides = nlohmann::json::object();
+  if (photons) {
+    if (!takes("photons"))
+      throw std::runtime_error("--photons: the " + name + " integrator traces no photons");
+    overrides["photons"] = *photons;
+  }
+  if (agents) {
+    if (!takes("agents")) throw std::runtime_error("--agents: the " + name + " integrator casts no agents");
+    overrides["agents"] = *agents;
+  }
+  return overrides;
+}
+
 }  // namespace lighting

@@ -3,7 +3,9 @@
 // checks their settings. This is the top of the layering: it is the one place that knows every
 // integrator, so that none of them, and no lower layer, includes another.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,5 +48,14 @@ void validateIntegratorSettings(const std::string& name, const framework::json::
 const RenderSettingsSchema& renderSettingsSchema();
 // Scene::load with that schema: what the program, the benchmarks and the tests load scenes with.
 std::unique_ptr<Scene> loadScene(const std::string& path);
+// Scene::fromText with that schema (a scene given as JSON text, named `name` in errors).
+std::unique_ptr<Scene> loadSceneFromText(const std::string& text, const std::string& name,
+                                         const std::string& baseDir);
+
+// The overrides of an integrator's count settings (--photons, --agents: absent when not given)
+// as the settings object makeIntegrator takes; throws std::runtime_error "--photons: the path
+// integrator traces no photons" (or "--agents: ... casts no agents") for a count it does not take.
+nlohmann::json countOverrides(const std::string& name, std::optional<std::int64_t> photons,
+                              std::optional<std::int64_t> agents);
 
 }  // namespace lighting

@@ -133,6 +133,14 @@ bool stepTo(framework::Simulation& sim, const RunModelOptions& o) {
 
 }  // namespace
 
+framework::BehaviourRegistry runRegistry(
+    const std::function<void(framework::BehaviourRegistry&)>& moreBehaviours) {
+  framework::BehaviourRegistry registry;
+  registerAlaBehaviours(registry);
+  if (moreBehaviours) moreBehaviours(registry);
+  return registry;
+}
+
 int runModel(const RunModelOptions& o,
              const std::function<void(framework::BehaviourRegistry&)>& moreBehaviours) {
   if (o.every < 1) throw std::runtime_error("--every: must be at least 1");
@@ -140,9 +148,7 @@ int runModel(const RunModelOptions& o,
   if (!o.collect.empty() && o.output.empty()) throw std::runtime_error("--collect needs -o FILE.csv");
   if (o.collect.empty() && !o.output.empty())
     throw std::runtime_error("-o needs --collect AGENT[:VARIABLES]");
-  framework::BehaviourRegistry registry;
-  registerAlaBehaviours(registry);
-  if (moreBehaviours) moreBehaviours(registry);
+  const framework::BehaviourRegistry registry = runRegistry(moreBehaviours);
   framework::ModelDescription model = framework::loadModelFile(o.file, registry);
   std::optional<framework::ModelDescription::Collection> collect;
   if (!o.collect.empty()) collect = parseCollect(model, o);

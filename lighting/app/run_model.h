@@ -43,6 +43,11 @@ struct RunModelOptions {
   std::string snapshot;
 };
 
+// The behaviours `ala run` loads a model file with: the expression and ALA behaviours, then
+// whatever `moreBehaviours` registers (Python's ala.framework.Model.load uses it too).
+framework::BehaviourRegistry runRegistry(
+    const std::function<void(framework::BehaviourRegistry&)>& moreBehaviours = {});
+
 // Throws std::runtime_error naming the flag or the file for bad input. The registry holds the
 // expression and ALA behaviours, and whatever `moreBehaviours` registers (the `ala` program
 // adds the C++ behaviours of the shipped examples, framework/examples/sir/).

@@ -96,6 +96,10 @@ class Scene {
   // Loads and validates a JSON scene file (see docs/scene-format.md) and builds the BVH.
   // Throws framework::json::InputError naming the file and JSON path of any problem.
   static std::unique_ptr<Scene> load(const std::string& path, const RenderSettingsSchema& schema);
+  // The same from the text of a scene file: errors name `name` as the file, and mesh files are
+  // found relative to `baseDir` (a scene built in memory, e.g. from a Python dict).
+  static std::unique_ptr<Scene> fromText(const std::string& text, const std::string& name,
+                                         const std::string& baseDir, const RenderSettingsSchema& schema);
 
   // Builds the Embree scene; called by load(), or by code that assembles a scene by hand.
   void commit();

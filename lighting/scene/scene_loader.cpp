@@ -376,15 +376,14 @@ void readRender(Scene& scene, const Node& r, const RenderSettingsSchema& schema)
   if (auto n = r.find("crop")) d.crop = readCrop(*n, scene.width, scene.height);
 }
 
-}  // namespace
-
-std::unique_ptr<Scene> Scene::load(const std::string& path, const RenderSettingsSchema& schema) {
-  Document doc = Document::fromFile(path);
+// The scene of a parsed document, named `name` (its sourceFile), its meshes found from `baseDir`.
+std::unique_ptr<Scene> readScene(const Document& doc, const std::string& name,
+                                 const std::filesystem::path& baseDir, const RenderSettingsSchema& schema) {
   Node root = doc.root();
   if (!root.isObject()) root.fail("expected a JSON object at the top level");
   auto scene = std::make_unique<Scene>();
-  scene->sourceFile = path;
-  ParsedScene ps{*scene, {}, {}, std::filesystem::path(path).parent_path()};
+  scene->sourceFile = name;
+  ParsedScene ps{*scene, {}, {}, baseDir};
 
   if (auto d = root.find("description")) scene->description = d->string();
   readCamera(*scene, root.at("camera"));
@@ -404,6 +403,17 @@ std::unique_ptr<Scene> Scene::load(const std::string& path, const RenderSettings
   doc.requireAllRead();
   scene->commit();
   return scene;
+}
+
+}  // namespace
+
+std::unique_ptr<Scene> Scene::load(const std::string& path, const RenderSettingsSchema& schema) {
+  return readScene(Document::fromFile(path), path, std::filesystem::path(path).parent_path(), schema);
+}
+
+std::unique_ptr<Scene> Scene::fromText(const std::string& text, const std::string& name,
+                                       const std::string& baseDir, const RenderSettingsSchema& schema) {
+  return readScene(Document::fromString(text, name), name, baseDir, schema);
 }
 
 }  // namespace lighting

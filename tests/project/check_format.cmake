@@ -2,7 +2,7 @@
 # project's .clang-format) makes of it. Run by ctest as Format.ClangFormat.
 file(GLOB_RECURSE files ${SOURCE_DIR}/framework/*.h ${SOURCE_DIR}/framework/*.cpp
      ${SOURCE_DIR}/lighting/*.h ${SOURCE_DIR}/lighting/*.cpp ${SOURCE_DIR}/tests/*.h ${SOURCE_DIR}/tests/*.cpp
-     ${SOURCE_DIR}/bench/*.h ${SOURCE_DIR}/bench/*.cpp)
+     ${SOURCE_DIR}/bench/*.h ${SOURCE_DIR}/bench/*.cpp ${SOURCE_DIR}/python/*.h ${SOURCE_DIR}/python/*.cpp)
 set(bad "")
 foreach(f ${files})
   execute_process(COMMAND ${CLANG_FORMAT} --style=file --dry-run --Werror ${f}

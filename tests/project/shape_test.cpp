@@ -1,4 +1,4 @@
-// The shape of the tree: no source file over 500 lines in framework/, lighting/ and bench/, and
+// The shape of the tree: no source file over 500 lines in framework/, lighting/, bench/ and python/, and
 // no function over 80 lines outside the option tables. A function is found by a brace-matching
 // scan of each .cpp and .h file (comments, string and character literals and preprocessor lines
 // set aside): its body is a `{` at the depth of a namespace or a class that follows a `)` (or a
@@ -189,7 +189,7 @@ std::string readText(const fs::path& p) {
 
 std::vector<Offence> treeOffences() {
   std::vector<Offence> out;
-  for (const char* top : {"framework", "lighting", "bench"}) {
+  for (const char* top : {"framework", "lighting", "bench", "python"}) {
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(fs::path(ALA_SOURCE_DIR) / top))
       if (e.is_regular_file() && (e.path().extension() == ".h" || e.path().extension() == ".cpp"))

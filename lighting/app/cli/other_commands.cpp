@@ -9,11 +9,11 @@
 #include "lighting/app/cli/run_commands.h"
 #include "lighting/app/output_rules.h"
 #include "lighting/app/registry.h"
+#include "lighting/app/scene_info.h"
 #include "lighting/film/false_colour.h"
 #include "lighting/film/image.h"
 #include "lighting/film/staged_outputs.h"
 #include "lighting/scene/scene.h"
-#include "lighting/scene/scene_hash.h"
 
 namespace lighting::cli {
 
@@ -100,21 +100,7 @@ int runCompare(const CompareArgs& args) {
 
 int runInfo(const std::string& path) {
   auto scene = loadScene(path);
-  nlohmann::json lights = nlohmann::json::array();
-  for (const auto& l : scene->lights) lights.push_back(l.name());
-  const Bounds3& b = scene->bounds();
-  nlohmann::json out = {{"scene", path},
-                        {"fingerprint", sceneFingerprint(path)},
-                        {"width", scene->width},
-                        {"height", scene->height},
-                        {"materials", scene->materials.size()},
-                        {"shapes", scene->shapes.size()},
-                        {"triangles", scene->triangleCount()},
-                        {"lights", lights},
-                        {"has_specular", scene->hasSpecular()},
-                        {"bounds", {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}}},
-                        {"bvh_bytes", scene->bvhBytes()}};
-  std::cout << out.dump(2) << "\n";
+  std::cout << sceneInfo(*scene, path).dump(2) << "\n";
   return 0;
 }
 

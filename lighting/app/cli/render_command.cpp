@@ -50,23 +50,6 @@ RenderFiles checkRenderFiles(const RenderArgs& a) {
   return f;
 }
 
-// Counts are integrator settings: the flags override the scene's for the integrator used.
-nlohmann::json countOverrides(const RenderArgs& a, const std::string& name) {
-  const std::vector<std::string> counts = integratorCounts(name);
-  auto takes = [&](const char* key) { return std::find(counts.begin(), counts.end(), key) != counts.end(); };
-  nlohmann::json overrides = nlohmann::json::object();
-  if (a.photons) {
-    if (!takes("photons"))
-      throw std::runtime_error("--photons: the " + name + " integrator traces no photons");
-    overrides["photons"] = *a.photons;
-  }
-  if (a.agents) {
-    if (!takes("agents")) throw std::runtime_error("--agents: the " + name + " integrator casts no agents");
-    overrides["agents"] = *a.agents;
-  }
-  return overrides;
-}
-
 // Every output into its staged temporary: the EXR (with the AOV layers, --aov), the PNG, the
 // stats and one PNG per AOV layer. Returns the AOV PNGs written.
 std::vector<std::string> writeRenderOutputs(const RenderArgs& a, const RenderFiles& f, RenderResult& r,
@@ -147,7 +130,8 @@ int runRender(const RenderArgs& a, const framework::Comm& world) {
   o.aovs = files.aovs;
   o.comm = &world;  // under mpirun: the ranks share the work, rank 0 writes (docs/distributed.md)
   const std::string name = a.integrator.value_or(scene->defaults.integrator);
-  const nlohmann::json overrides = countOverrides(a, name);
+  // Counts are integrator settings: the flags override the scene's for the integrator used.
+  const nlohmann::json overrides = countOverrides(name, a.photons, a.agents);
   auto integrator = makeIntegrator(name, *scene, overrides);
   // The AOV PNGs (their oracle channels are the integrator's decisions) and the inputs found by
   // loading (the meshes, the model file) join the check; then the integrator refuses what cannot
