@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # The same lookups serve the installed package (cmake/alaConfig.cmake.in repeats them).
 include(cmake/AlaDependencies.cmake)
 include(cmake/AlaLayers.cmake)
+include(cmake/AlaPython.cmake)
 
 add_subdirectory(framework)
 add_subdirectory(lighting)
@@ -24,6 +25,11 @@ add_subdirectory(bench)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+
+# After include(CTest): its tests (python/tests/) are registered with the others.
+if(ALA_PYTHON)
+  add_subdirectory(python)  # the module `ala` (docs/python.md)
 endif()
 
 # --- Install: libraries, headers, the programs, the ALA model, and a CMake package ----------

@@ -22,9 +22,11 @@ phase() {  # the wall seconds so far, then the CPU time (user, sys) of the comma
 # Measured in docs/reliability.md ("Sanitizers"): each of these took 10 s or more under ASan.
 slow='^(Format|Install)\.|^(Energy|Mpi|PathReference|CacheGradients|Furnace|Scale|PathFurnace|Aov|SimulateCli|ShowCli|RunModelCli|LuddCli|DiffCli|ExpressionExamples|KnnUpkeep|KnnNetwork|PointKdTree|AlaIntegrator|AlaOracle)\.|^(Leak|EveryIntegrator)/|^Scheduler\.(OneAndTwo|ChangingThreads)|^StrictJson\.MarkSubtreeReadIsLinear$|^CliReliability\.Interrupt|^ExpressionColumns\.(Flocking|EveryKind)'
 
+# The Python module is left out (-DALA_PYTHON=OFF): an instrumented extension cannot be loaded
+# into the uninstrumented interpreter.
 cmake -S . -B build-asan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" \
-  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$flags" -DALA_SANITIZE=ON -DALA_FUZZ=ON
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$flags" -DALA_SANITIZE=ON -DALA_FUZZ=ON -DALA_PYTHON=OFF
 cmake --build build-asan -j2
 phase "build-asan built"
 export ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1

@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox clang-format python3
   clang libclang-rt-14-dev dpkg-dev xz-utils
   libopenmpi-dev openmpi-bin
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

@@ -68,7 +68,7 @@ phase "TBB ($tbb_source $tbb_version) built with ThreadSanitizer"
 cmake -S . -B build-tsan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" \
   "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$flags" -DALA_TSAN=ON "-DTBB_DIR=$tbb/lib/cmake/TBB" \
-  "-DCMAKE_BUILD_RPATH=$tbb/lib" -DALA_MPI=OFF
+  "-DCMAKE_BUILD_RPATH=$tbb/lib" -DALA_MPI=OFF -DALA_PYTHON=OFF
 cmake --build build-tsan -j2 --target framework_tests lighting_tests tsan_canary
 phase "build-tsan built"
 

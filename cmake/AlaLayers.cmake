@@ -83,6 +83,11 @@ function(ala_layer target folder)
   if(ARG_PROGRAM)
     return()
   endif()
+  # The Python module (python/) links the libraries into a shared object: position-independent
+  # code then, for the libraries only (the programs are position-independent executables anyway).
+  if(ALA_PYTHON)
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${target})
   set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ${target} PARENT_SCOPE)
 endfunction()

@@ -1,0 +1,42 @@
+"""Ctrl-C during ala.render: a KeyboardInterrupt carrying what was rendered, as `ala render`
+writes what is done at a first SIGINT (tested in a subprocess that is sent SIGINT)."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+SCRIPT = r"""
+import json, sys, numpy as np, ala
+scene = ala.Scene.load(sys.argv[1])
+print("loaded", flush=True)
+try:
+    ala.render(scene, "path", width=128, height=128, spp=512, threads=1)
+    print(json.dumps({"finished": True}))
+except KeyboardInterrupt as e:
+    r = e.result
+    rows_lit = int(np.count_nonzero(r.image.reshape(128, -1).max(axis=1) > 0))
+    print(json.dumps({"finished": False, "partial": r.partial, "stats_partial": r.stats.get("partial"),
+                      "tiles_done": r.stats.get("tiles_done"), "tiles_total": r.stats.get("tiles_total"),
+                      "rows_lit": rows_lit}))
+"""
+
+
+def test_ctrl_c_stops_the_render_with_the_partial_image(cornell):
+    p = subprocess.Popen([sys.executable, "-c", SCRIPT, cornell], stdout=subprocess.PIPE, text=True,
+                         env=os.environ.copy())
+    assert p.stdout.readline().strip() == "loaded"
+    time.sleep(1.0)
+    started = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    stopped_in = time.monotonic() - started
+    result = json.loads(out.strip().splitlines()[-1])
+    assert result["finished"] is False
+    assert result["partial"] is True and result["stats_partial"] is True
+    assert 0 < result["tiles_done"] < result["tiles_total"]
+    assert 0 < result["rows_lit"] < 128
+    assert stopped_in < 20
+    assert p.returncode == 0
