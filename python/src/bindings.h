@@ -24,6 +24,8 @@ py::object toPython(const nlohmann::json& value);
 // A Python object as JSON, as json.dumps writes it (a NaN or an infinity is refused by the
 // strict readers, which name it).
 std::string toJsonText(const py::handle& object);
+// A path given as a str or an os.PathLike (pathlib.Path), as os.fspath reads it.
+std::string toPath(const py::handle& object);
 
 // Runs `work` on a thread of its own, the GIL released, while this thread checks for signals
 // every few milliseconds: a Ctrl-C (KeyboardInterrupt from Python's handler) sets `stop`, and

@@ -31,7 +31,8 @@ struct SimulationHandle {
   std::unique_ptr<framework::Simulation> sim;
 };
 
-ModelHandle loadModel(const std::string& path) {
+ModelHandle loadModel(const py::object& file) {
+  const std::string path = toPath(file);
   const framework::BehaviourRegistry registry =
       lighting::runRegistry(framework::examples::registerSirBehaviours);
   return {std::make_shared<const framework::ModelDescription>(framework::loadModelFile(path, registry)),
@@ -117,14 +118,16 @@ void defineSimulation(py::module_& m) {
           "The reductions of the current state (count and means per agent type), a dict of floats.")
       .def(
           "checkpoint",
-          [](SimulationHandle& s, const std::string& path) {
+          [](SimulationHandle& s, const py::object& file) {
+            const std::string path = toPath(file);
             py::gil_scoped_release released;
             framework::writeCheckpoint(*s.sim, path);
           },
           py::arg("path"), "Writes a checkpoint, the bytes `ala run --checkpoint` writes for the same state.")
       .def(
           "resume",
-          [](SimulationHandle& s, const std::string& path) {
+          [](SimulationHandle& s, const py::object& file) {
+            const std::string path = toPath(file);
             py::gil_scoped_release released;
             framework::readCheckpoint(*s.sim, path);
           },

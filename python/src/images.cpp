@@ -13,17 +13,13 @@ namespace {
 // An image given as an array, a RenderResult (its image) or a path (read as `ala compare` reads it).
 lighting::Image imageOf(const py::handle& object) {
   if (py::isinstance<py::str>(object) || py::hasattr(object, "__fspath__")) {
-    const std::string path = py::module_::import("os").attr("fspath")(object).cast<std::string>();
+    const std::string path = toPath(object);
     py::gil_scoped_release released;
     return lighting::readImage(path);
   }
   if (py::hasattr(object, "image") && py::hasattr(object, "stats"))
     return imageFromArray(object.attr("image"));
   return imageFromArray(object);
-}
-
-std::string pathOf(const py::handle& object) {
-  return py::module_::import("os").attr("fspath")(object).cast<std::string>();
 }
 
 }  // namespace
@@ -49,7 +45,7 @@ void defineImages(py::module_& m) {
   m.def(
       "write_exr",
       [](const py::object& path, const py::object& image) {
-        const std::string p = pathOf(path);
+        const std::string p = toPath(path);
         const lighting::Image i = imageOf(image);
         py::gil_scoped_release released;
         lighting::writeImage(p, i);
@@ -59,7 +55,7 @@ void defineImages(py::module_& m) {
   m.def(
       "write_png",
       [](const py::object& path, const py::object& image) {
-        const std::string p = pathOf(path);
+        const std::string p = toPath(path);
         const lighting::Image i = imageOf(image);
         py::gil_scoped_release released;
         lighting::writePngSrgb(p, i);

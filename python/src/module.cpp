@@ -15,6 +15,10 @@ std::string toJsonText(const py::handle& object) {
   return py::module_::import("json").attr("dumps")(object).cast<std::string>();
 }
 
+std::string toPath(const py::handle& object) {
+  return py::module_::import("os").attr("fspath")(object).cast<std::string>();
+}
+
 }  // namespace ala_python
 
 PYBIND11_MODULE(_ala, m) {

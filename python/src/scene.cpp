@@ -15,7 +15,8 @@ void defineScene(py::module_& m) {
                           "A scene (docs/scene-format.md), loaded and checked as `ala render` loads it.")
       .def_static(
           "load",
-          [](const std::string& path) {
+          [](const py::object& file) {
+            const std::string path = toPath(file);
             py::gil_scoped_release released;  // the BVH build
             return SceneHandle{asSceneError([&] { return std::shared_ptr(lighting::loadScene(path)); }),
                                path};

@@ -21,7 +21,7 @@ def test_a_simulation_stepped_from_python_checkpoints_the_bytes_of_ala_run(sourc
     for _ in range(7):
         sim.step()
     assert sim.step_count == 12
-    sim.checkpoint(str(tmp_path / "py.ckpt"))
+    sim.checkpoint(tmp_path / "py.ckpt")  # a str or an os.PathLike
     assert (tmp_path / "py.ckpt").read_bytes() == (tmp_path / "cli.ckpt").read_bytes()
 
 
