@@ -85,8 +85,14 @@ function(ala_layer target folder)
   endif()
   # The Python module (python/) links the libraries into a shared object: position-independent
   # code then, for the libraries only (the programs are position-independent executables anyway).
+  # -fno-semantic-interposition: GCC's -fPIC would otherwise assume that any global function may
+  # be replaced at load time and inline none into its callers in the same file, which made the
+  # programs a few percent slower; nothing replaces ours.
   if(ALA_PYTHON)
     set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+    endif()
   endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${target})
   set(ALA_EXPORTED_TARGETS ${ALA_EXPORTED_TARGETS} ${target} PARENT_SCOPE)

@@ -32,6 +32,15 @@ if(ALA_PYTHON AND NOT _ala_python_found)
                       "found: install python3-dev python3-numpy pybind11-dev or pass -DALA_PYTHON=OFF")
 endif()
 if(ALA_PYTHON)
+  # Where `cmake --install` puts the package under the prefix: the interpreter's platform library
+  # directory relative to its prefix. Debian's interpreter names its own scheme (deb_system:
+  # lib/python3/dist-packages), others the standard one (lib/python3.X/site-packages).
+  execute_process(
+    COMMAND ${Python3_EXECUTABLE} -c "import os, sys, sysconfig
+scheme = 'deb_system' if 'deb_system' in sysconfig.get_scheme_names() else 'posix_prefix'
+print(os.path.relpath(sysconfig.get_path('platlib', scheme), sys.prefix))"
+    OUTPUT_VARIABLE _ala_site OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  set(ALA_PYTHON_INSTALL_DIR ${_ala_site} CACHE STRING "Where `cmake --install` puts the package ala, under the prefix")
   message(STATUS "ala: Python module ON (${Python3_EXECUTABLE}, NumPy ${Python3_NumPy_VERSION}, pybind11 ${pybind11_VERSION})")
 else()
   message(STATUS "ala: Python module OFF")

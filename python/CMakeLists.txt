@@ -19,16 +19,8 @@ foreach(f ${ALA_PYTHON_FILES})
   configure_file(${f} ${ALA_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
 endforeach()
 
-# Installed into the interpreter's site-packages under the prefix: its platform library directory
-# relative to the interpreter's prefix (lib/python3/dist-packages with Debian's python3).
-# Debian's interpreter names its own scheme (deb_system: lib/python3/dist-packages), others the
-# standard one (lib/python3.X/site-packages).
-execute_process(
-  COMMAND ${Python3_EXECUTABLE} -c "import os, sys, sysconfig
-scheme = 'deb_system' if 'deb_system' in sysconfig.get_scheme_names() else 'posix_prefix'
-print(os.path.relpath(sysconfig.get_path('platlib', scheme), sys.prefix))"
-  OUTPUT_VARIABLE _ala_site OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set(ALA_PYTHON_INSTALL_DIR ${_ala_site} CACHE STRING "Where `cmake --install` puts the package ala, under the prefix")
+# Installed into the interpreter's site-packages under the prefix (ALA_PYTHON_INSTALL_DIR, set by
+# cmake/AlaPython.cmake).
 install(TARGETS _ala LIBRARY DESTINATION ${ALA_PYTHON_INSTALL_DIR}/ala)
 install(FILES ${ALA_PYTHON_FILES} DESTINATION ${ALA_PYTHON_INSTALL_DIR}/ala)
 

@@ -78,5 +78,6 @@ add_test(NAME Install.OutsideProjectBuildsAgainstTheInstalledTree
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
                  -DTUTORIAL_DIR=${PROJECT_SOURCE_DIR}/framework/examples/cxx
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 "-DPYTHON=$<$<BOOL:${ALA_PYTHON}>:${Python3_EXECUTABLE}>" -DPYTHON_DIR=${ALA_PYTHON_INSTALL_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(Install.OutsideProjectBuildsAgainstTheInstalledTree PROPERTIES TIMEOUT 600)

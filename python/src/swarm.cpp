@@ -126,16 +126,16 @@ void defineSwarm(py::module_& m) {
       .def(
           "run",
           [](SwarmHandle& h, std::optional<std::string> until) {
-            const auto& names = swarmOf(h).phases().names();
-            if (until && std::find(names.begin(), names.end(), *until) == names.end())
+            const std::vector<std::string> names = swarmOf(h).phases().names();
+            const auto last = until ? std::find(names.begin(), names.end(), *until) : names.end() - 1;
+            if (last == names.end())
               throw std::invalid_argument("until: expected one of cast, network, deploy, got \"" + *until +
                                           "\"");
-            while (!swarmOf(h).phases().done()) {
-              const std::string ran = stepPhase(h).cast<std::string>();
-              if (until && ran == *until) break;
-            }
+            const auto count = static_cast<std::size_t>(last - names.begin()) + 1;
+            while (swarmOf(h).phases().completed() < count) stepPhase(h);
           },
-          py::arg("until") = py::none(), "Runs the phases up to and including `until` (None: all).")
+          py::arg("until") = py::none(),
+          "Runs the phases up to and including `until` (None: all); none when that phase has run.")
       .def_property_readonly("phases", [](SwarmHandle& h) { return swarmOf(h).phases().names(); })
       .def_property_readonly(
           "completed", [](SwarmHandle& h) { return swarmOf(h).phases().completed(); },

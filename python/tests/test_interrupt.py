@@ -1,5 +1,6 @@
 """Ctrl-C during ala.render: a KeyboardInterrupt carrying what was rendered, as `ala render`
-writes what is done at a first SIGINT (tested in a subprocess that is sent SIGINT)."""
+writes what is done at a first SIGINT; during Simulation.run: stopped after the step under way.
+Each in a subprocess that is sent SIGINT."""
 
 import json
 import os
@@ -40,3 +41,31 @@ def test_ctrl_c_stops_the_render_with_the_partial_image(cornell):
     assert 0 < result["rows_lit"] < 128
     assert stopped_in < 20
     assert p.returncode == 0
+
+
+RUN_SCRIPT = r"""
+import sys
+from ala.framework import Model, Simulation
+sim = Simulation(Model.load(sys.argv[1]), seed=7, threads=1)
+sim.initialise()
+print("initialised", flush=True)
+try:
+    sim.run(10**7)
+    print("finished")
+except KeyboardInterrupt:
+    stopped_at = sim.step_count
+    sim.step()  # the simulation is whole: it steps on
+    print("interrupted", stopped_at, sim.step_count)
+"""
+
+
+def test_ctrl_c_stops_a_run_after_the_step_under_way(source):
+    model = str(source / "framework" / "examples" / "sir_expressions.json")
+    p = subprocess.Popen([sys.executable, "-c", RUN_SCRIPT, model], stdout=subprocess.PIPE, text=True,
+                         env=os.environ.copy())
+    assert p.stdout.readline().strip() == "initialised"
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    word, stopped_at, after = out.split()
+    assert word == "interrupted" and 0 < int(stopped_at) < 10**7 and int(after) == int(stopped_at) + 1

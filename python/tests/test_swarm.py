@@ -19,6 +19,8 @@ def test_a_swarm_stepped_from_python_renders_the_image_of_integrator_ala(cornell
     assert sw.step() == "cast"
     sw.run(until="network")
     assert sw.completed == 2
+    sw.run(until="cast")  # ran already: nothing to do
+    assert sw.completed == 2
     sw.run()
     assert sw.step() is None
     r = ala.render(scene, swarm=sw, photons=20000, width=16, height=16, spp=2, threads=2)

@@ -1,7 +1,9 @@
 # Installs the build tree into a fresh prefix, then configures and builds the outside project
 # beside this script against it with find_package(ala CONFIG), and runs it. Any step failing
 # fails the test (Install.OutsideProjectBuildsAgainstTheInstalledTree). Then the same for the
-# framework tutorial's C++ project (TUTORIAL_DIR), whose program must write its CSV.
+# framework tutorial's C++ project (TUTORIAL_DIR), whose program must write its CSV. With the
+# Python module (PYTHON: its interpreter), the installed package renders the scene from
+# PYTHON_DIR under the prefix.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
@@ -31,4 +33,14 @@ file(STRINGS ${WORK_DIR}/tutorial/sir.csv rows)
 list(LENGTH rows count)
 if(NOT count EQUAL 7)  # the header, step 0 and steps 1 .. 5
   message(FATAL_ERROR "sir_cxx wrote ${count} lines to sir.csv, expected 7")
+endif()
+
+if(PYTHON)
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
+      "import ala; r = ala.render(ala.Scene.load('${SOURCE_DIR}/tiny-box.json'), 'path', width=8, height=8, spp=1); print(ala.__file__, r.image.shape)")
+  message(STATUS "${LAST_OUTPUT}")
+  string(FIND "${LAST_OUTPUT}" "${prefix}/${PYTHON_DIR}/ala/__init__.py (8, 8, 3)" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the installed Python package did not render: ${LAST_OUTPUT}")
+  endif()
 endif()
