@@ -98,7 +98,10 @@ RenderOutput render(const SceneHandle& scene, const RenderRequest& q, py::object
   const nlohmann::json overrides = lighting::countOverrides(name, q.photons, agents);
   std::unique_ptr<lighting::Integrator> integrator = lighting::makeIntegrator(name, s, overrides);
   integrator->preflight(s, o, lighting::settingOrigins(*integrator, s, overrides));
-  if (swarm) static_cast<lighting::AlaIntegrator&>(*integrator).useSwarm(std::move(swarm->swarm));
+  if (swarm) {  // the oracles built over it (sw.oracle) go with it
+    swarm->oracles = {};
+    static_cast<lighting::AlaIntegrator&>(*integrator).useSwarm(std::move(swarm->swarm));
+  }
 
   std::atomic<bool> stop{false};
   o.stop = &stop;

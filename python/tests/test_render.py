@@ -75,8 +75,9 @@ def test_a_scene_from_a_dict_renders_as_its_file(cornell, source):
     scene = ala.Scene.from_dict(d, base_dir=str(source / "scenes"))
     info = scene.info()
     assert info["scene"] is None and info["fingerprint"] is None
-    assert {k: v for k, v in info.items() if k not in ("scene", "fingerprint")} == \
-        {k: v for k, v in ala.Scene.load(cornell).info().items() if k not in ("scene", "fingerprint")}
+    varying = ("scene", "fingerprint", "bvh_bytes")  # Embree's BVH bytes vary from build to build
+    assert {k: v for k, v in info.items() if k not in varying} == \
+        {k: v for k, v in ala.Scene.load(cornell).info().items() if k not in varying}
     a = ala.render(scene, "path", **SMALL)
     b = ala.render(ala.Scene.load(cornell), "path", **SMALL)
     assert a.image.tobytes() == b.image.tobytes()

@@ -35,9 +35,9 @@ if(NOT count EQUAL 7)  # the header, step 0 and steps 1 .. 5
   message(FATAL_ERROR "sir_cxx wrote ${count} lines to sir.csv, expected 7")
 endif()
 
-if(PYTHON)
+if(PYTHON)  # (lines, not semicolons, between the statements: a semicolon splits a CMake argument)
   run(${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
-      "import ala; r = ala.render(ala.Scene.load('${SOURCE_DIR}/tiny-box.json'), 'path', width=8, height=8, spp=1); print(ala.__file__, r.image.shape)")
+      "import ala\nr = ala.render(ala.Scene.load('${SOURCE_DIR}/tiny-box.json'), 'path', width=8, height=8, spp=1)\nprint(ala.__file__, r.image.shape)")
   message(STATUS "${LAST_OUTPUT}")
   string(FIND "${LAST_OUTPUT}" "${prefix}/${PYTHON_DIR}/ala/__init__.py (8, 8, 3)" at)
   if(at EQUAL -1)
