@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "lighting/ala/ala_integrator.h"
@@ -31,9 +32,22 @@ struct SwarmHandle {
   std::shared_ptr<lighting::Scene> scene;
   std::unique_ptr<lighting::AlaIntegrator> integrator;
   lighting::AlaSwarmOptions options;
-  std::unique_ptr<lighting::AlaSwarm> swarm;  // null once ala.render used it
+  std::unique_ptr<lighting::AlaSwarm> swarm;  // null once ala.render used it, or a phase was interrupted
+  std::string gone;                           // why it is null
   std::atomic<bool> stop{false};              // polled by the cast (a Ctrl-C)
   SwarmOracles oracles;
+
+  // The swarm; throws std::runtime_error saying why it is gone.
+  lighting::AlaSwarm& live() {
+    if (!swarm) throw std::runtime_error(gone);
+    return *swarm;
+  }
+  // Drops the swarm (and the oracles over it), saying why.
+  std::unique_ptr<lighting::AlaSwarm> takeAway(std::string why) {
+    oracles = {};
+    gone = std::move(why);
+    return std::move(swarm);
+  }
 };
 
 }  // namespace ala_python

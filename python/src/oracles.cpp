@@ -24,8 +24,7 @@ struct OracleView {
 
 SwarmHandle& deployed(const OracleView& v) {
   SwarmHandle& h = v.owner.cast<SwarmHandle&>();
-  if (!h.swarm) throw std::runtime_error("this swarm was rendered (ala.render uses a swarm up)");
-  if (!h.swarm->phases().done())
+  if (!h.live().phases().done())
     throw std::runtime_error("the oracles read the deployed swarm: run sw.run() first");
   return h;
 }

@@ -88,8 +88,7 @@ RenderOutput render(const SceneHandle& scene, const RenderRequest& q, py::object
     throw std::invalid_argument("swarm: only the ala integrator renders with a swarm");
   std::optional<std::int64_t> agents = q.agents;
   if (swarm) {
-    if (!swarm->swarm)
-      throw std::runtime_error("swarm: this swarm was rendered already (a render uses it up)");
+    swarm->live();  // throws, saying why, when it is gone
     if (swarm->scene != scene.scene) throw std::invalid_argument("swarm: a swarm of another scene");
     if (agents && *agents != swarm->options.agents)
       throw std::invalid_argument("agents: the swarm cast " + std::to_string(swarm->options.agents));
@@ -98,10 +97,9 @@ RenderOutput render(const SceneHandle& scene, const RenderRequest& q, py::object
   const nlohmann::json overrides = lighting::countOverrides(name, q.photons, agents);
   std::unique_ptr<lighting::Integrator> integrator = lighting::makeIntegrator(name, s, overrides);
   integrator->preflight(s, o, lighting::settingOrigins(*integrator, s, overrides));
-  if (swarm) {  // the oracles built over it (sw.oracle) go with it
-    swarm->oracles = {};
-    static_cast<lighting::AlaIntegrator&>(*integrator).useSwarm(std::move(swarm->swarm));
-  }
+  if (swarm)  // the oracles built over it (sw.oracle) go with it
+    static_cast<lighting::AlaIntegrator&>(*integrator)
+        .useSwarm(swarm->takeAway("this swarm was rendered (ala.render uses a swarm up)"));
 
   std::atomic<bool> stop{false};
   o.stop = &stop;

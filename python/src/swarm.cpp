@@ -21,10 +21,7 @@ namespace ala_python {
 
 namespace {
 
-lighting::AlaSwarm& swarmOf(SwarmHandle& h) {
-  if (!h.swarm) throw std::runtime_error("this swarm was rendered (ala.render uses a swarm up)");
-  return *h.swarm;
-}
+lighting::AlaSwarm& swarmOf(SwarmHandle& h) { return h.live(); }
 
 std::unique_ptr<SwarmHandle> makeSwarm(const SceneHandle& scene, std::optional<std::int64_t> agents,
                                        std::optional<std::int64_t> seed, int threads,
@@ -59,7 +56,7 @@ py::object stepPhase(SwarmHandle& h) {
   Interruptible work;
   h.stop.store(false);
   if (work.run([&] { swarm.stepPhase(); }, h.stop)) {
-    h.swarm.reset();
+    h.takeAway("this swarm's " + name + " phase was interrupted: make a new swarm");
     work.raise();
   }
   return py::str(name);

@@ -1,6 +1,6 @@
 """Ctrl-C during ala.render: a KeyboardInterrupt carrying what was rendered, as `ala render`
-writes what is done at a first SIGINT; during Simulation.run: stopped after the step under way.
-Each in a subprocess that is sent SIGINT."""
+writes what is done at a first SIGINT; during Simulation.run: stopped after the step under way;
+during a swarm's phase: the phase stopped, the swarm unusable. Each in a subprocess sent SIGINT."""
 
 import json
 import os
@@ -69,3 +69,28 @@ def test_ctrl_c_stops_a_run_after_the_step_under_way(source):
     out, _ = p.communicate(timeout=60)
     word, stopped_at, after = out.split()
     assert word == "interrupted" and 0 < int(stopped_at) < 10**7 and int(after) == int(stopped_at) + 1
+
+
+SWARM_SCRIPT = r"""
+import sys, ala
+sw = ala.Swarm(ala.Scene.load(sys.argv[1]), agents=2000000, threads=1)
+print("made", flush=True)
+try:
+    sw.step()
+    print("finished")
+except KeyboardInterrupt:
+    try:
+        sw.agents
+    except RuntimeError as e:
+        print(e)
+"""
+
+
+def test_ctrl_c_stops_a_swarm_phase(cornell):
+    p = subprocess.Popen([sys.executable, "-c", SWARM_SCRIPT, cornell], stdout=subprocess.PIPE, text=True,
+                         env=os.environ.copy())
+    assert p.stdout.readline().strip() == "made"
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert out.strip() == "this swarm's cast phase was interrupted: make a new swarm"
