@@ -11,8 +11,6 @@ the rounds alternate, and the best round of each is compared (prints one JSON ob
 
 import argparse
 import json
-import pathlib
-import tempfile
 import time
 
 from ala.framework import Model, Simulation
@@ -35,10 +33,7 @@ model = {
          "writes": ["position"], "update": {"position": "position + dt * velocity"}},
     ],
 }
-with tempfile.TemporaryDirectory() as d:
-    path = pathlib.Path(d) / "step_timing.json"
-    path.write_text(json.dumps(model))
-    m = Model.load(str(path))
+m = Model.from_dict(model)
 python_side, cxx_side = Simulation(m, seed=1, threads=args.threads), Simulation(m, seed=1, threads=args.threads)
 python_side.run(2)  # initialised and warm
 cxx_side.run(2)

@@ -31,12 +31,22 @@ struct SimulationHandle {
   std::unique_ptr<framework::Simulation> sim;
 };
 
+// The behaviours `ala run` knows, with the shipped examples' C++ ones.
+framework::BehaviourRegistry registry() {
+  return lighting::runRegistry(framework::examples::registerSirBehaviours);
+}
+
 ModelHandle loadModel(const py::object& file) {
   const std::string path = toPath(file);
-  const framework::BehaviourRegistry registry =
-      lighting::runRegistry(framework::examples::registerSirBehaviours);
-  return {std::make_shared<const framework::ModelDescription>(framework::loadModelFile(path, registry)),
+  return {std::make_shared<const framework::ModelDescription>(framework::loadModelFile(path, registry())),
           path};
+}
+
+ModelHandle modelFromDict(const py::dict& d, const std::string& name) {
+  const std::string text = toJsonText(d);
+  return {
+      std::make_shared<const framework::ModelDescription>(framework::loadModelString(text, name, registry())),
+      ""};
 }
 
 py::dict reductions(const framework::Simulation& sim) {
@@ -164,6 +174,9 @@ void defineFramework(py::module_& m) {
           "load", &loadModel, py::arg("path"),
           "Loads a model file with the behaviours `ala run` knows (expressions, ALA, the shipped examples' "
           "C++ behaviours). Raises ala.InputError naming the file and JSON path of any problem.")
+      .def_static("from_dict", &modelFromDict, py::arg("d"), py::arg("name") = "<dict>",
+                  "A model from a dict of the model file's format, checked as strictly as a file; errors "
+                  "(ala.InputError) name `name` as the file.")
       .def_property_readonly("name", [](const ModelHandle& h) { return h.model->name(); })
       .def_property_readonly("path", [](const ModelHandle& h) { return h.path; })
       .def_property_readonly("agent_types", [](const ModelHandle& h) {

@@ -80,3 +80,19 @@ def test_model_errors_name_the_file_and_json_path(tmp_path):
         Model.load(str(bad))
     assert e.value.file == str(bad) and e.value.path.startswith("agents[0]")
     assert str(e.value) in run_ala("run", bad, "--steps", 1, check=False).stderr
+
+
+def test_a_model_from_a_dict_runs_as_its_file(source, tmp_path):
+    import json
+    d = json.loads(open(model(source, "sir_expressions")).read())
+    a = Simulation(Model.from_dict(d), seed=5, threads=2)
+    b = Simulation(Model.load(model(source, "sir_expressions")), seed=5, threads=2)
+    a.run(6)
+    b.run(6)
+    a.checkpoint(tmp_path / "a.ckpt")
+    b.checkpoint(tmp_path / "b.ckpt")
+    assert (tmp_path / "a.ckpt").read_bytes() == (tmp_path / "b.ckpt").read_bytes()
+    d["agents"][0]["population"] = "many"
+    with pytest.raises(ala.InputError) as e:
+        Model.from_dict(d, name="sweep")
+    assert e.value.file == "sweep" and e.value.path == "agents[0].population"
