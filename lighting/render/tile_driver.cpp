@@ -3,44 +3,15 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <unistd.h>
 
 #include <atomic>
-#include <cstdio>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
 #include "lighting/core/memory_budget.h"
+#include "lighting/render/progress_bar.h"
 
 namespace lighting {
-
-namespace {
-class ProgressBar {
- public:
-  ProgressBar(bool enabled, int total) : enabled_(enabled && ::isatty(2)), total_(total) {}
-  void tick() {
-    if (!enabled_) return;
-    int done = ++done_;
-    int percent = static_cast<int>(100LL * done / total_);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (percent == shown_) return;
-    shown_ = percent;
-    int bars = percent / 2;
-    std::fprintf(stderr, "\rrendering [%.*s%*s] %3d%%", bars,
-                 "##################################################", 50 - bars, "", percent);
-    if (done == total_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_;
-  int total_;
-  std::atomic<int> done_{0};
-  std::mutex mutex_;
-  int shown_ = -1;
-};
-}  // namespace
 
 struct TileDriver::Arena {
   explicit Arena(int threads) : arena(threads) {}

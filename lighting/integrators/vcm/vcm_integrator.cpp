@@ -10,6 +10,7 @@
 #include "lighting/integrators/vcm/camera_paths.h"
 #include "lighting/integrators/vcm/light_paths.h"
 #include "lighting/integrators/vcm/vertex_grid.h"
+#include "lighting/render/progress_bar.h"
 #include "lighting/render/rank_times.h"
 
 namespace lighting {
@@ -157,7 +158,8 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
     return "the " + name() + " setting " + key + (values.contains(key) ? " = " + values[key].dump() : "");
   });
   RenderOptions driverOptions = options;
-  driverOptions.progress = false;  // the TileDriver's bar would restart at every iteration
+  driverOptions.progress = false;  // the TileDriver's bar would restart at every iteration: one bar
+                                   // over the iterations instead, drawn by rank 0
   TileDriver driver(driverOptions);
   RenderResult result;
   nlohmann::json& stats = result.stats;
@@ -171,7 +173,11 @@ RenderResult BidirIntegrator::render(const Scene& scene, const RenderOptions& op
   Iterations iterations(scene, options, driver, strategy_, merging_, settings_.radiusFactor * scene.radius(),
                         settings_.alpha);
   bool complete = true;
-  for (int it = 0; it < options.spp && complete; ++it) complete = iterations.run(it);
+  ProgressBar progress(options.progress && (!options.comm || options.comm->isRoot()), options.spp);
+  for (int it = 0; it < options.spp && complete; ++it) {
+    complete = iterations.run(it);
+    if (complete) progress.tick();
+  }
   // Stopped (on any rank) before an iteration was done: no image, as an integrator stopped in
   // its preparation.
   if (iterations.done() == 0 && !complete) throw Interrupted("tracing light sub-paths");
