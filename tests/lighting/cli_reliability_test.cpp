@@ -112,16 +112,32 @@ pid_t startLongRender(const std::filesystem::path& dir, const std::string& out, 
   return pid;
 }
 
+// Starts a long render (startLongRender), lets it run `wait`, sends `sig` and returns the exit
+// status. A render still preparing when the signal comes ends with nothing written, as it must;
+// on a loaded machine that can take longer than the first wait, so then the run is repeated
+// with a longer one (1 s, then 4 s) until it was stopped among its pixels.
+int interruptAmongThePixels(const std::filesystem::path& dir, const std::string& out,
+                            const std::string& stats, int sig, const std::vector<std::string>& extra = {},
+                            std::size_t staged = 3) {
+  int status = -1;
+  for (int waitMs : {200, 1000, 4000}) {
+    pid_t pid = startLongRender(dir, out, stats, extra, staged);
+    if (pid <= 0) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(waitMs));
+    status = testutil::signalAndWait(pid, sig);
+    const bool wroteNothing = WIFEXITED(status) && WEXITSTATUS(status) == 128 + sig && filesIn(dir).empty();
+    if (!wroteNothing) break;
+  }
+  return status;
+}
+
 // The AOV PNGs are staged with the other outputs before the render (an unwritable place would
 // be found before any work) and committed with them: an interrupted render with --aov leaves
 // the partial EXR with its layers, every PNG, the stats listing them, and no temporary.
 TEST(CliReliability, AovOutputsAreStagedAndCommittedWithTheOthers) {
   auto dir = testutil::tempDir("interrupt-aov");
   std::string out = (dir / "out" / "x.exr").string(), stats = (dir / "s.json").string();
-  pid_t pid = startLongRender(dir, out, stats, {"--aov", "albedo,depth"}, 5);
-  ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const int status = testutil::signalAndWait(pid, SIGINT);
+  const int status = interruptAmongThePixels(dir, out, stats, SIGINT, {"--aov", "albedo,depth"}, 5);
   ASSERT_TRUE(WIFEXITED(status)) << status;
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
   EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"out", "out/x.albedo.png", "out/x.depth.png", "out/x.exr",
@@ -137,10 +153,7 @@ TEST(CliReliability, InterruptKeepsThePartialImageAndNoTemporary) {
   for (int sig : {SIGINT, SIGTERM}) {
     auto dir = testutil::tempDir("interrupt-" + std::to_string(sig));
     std::string out = (dir / "out" / "x.exr").string(), stats = (dir / "s.json").string();
-    pid_t pid = startLongRender(dir, out, stats);
-    ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    const int status = testutil::signalAndWait(pid, sig);
+    const int status = interruptAmongThePixels(dir, out, stats, sig);
     ASSERT_TRUE(WIFEXITED(status)) << status;
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
     EXPECT_EQ(filesIn(dir), (std::vector<std::string>{"out", "out/x.exr", "out/x.png", "s.json"}));
