@@ -9,6 +9,20 @@ import subprocess
 import sys
 import time
 
+def interrupted(script, arg, ready, wait):
+    """Runs `script` with `arg` in a fresh interpreter, waits for it to print `ready`, lets it run
+    `wait` seconds more, sends SIGINT; returns its stdout, its exit status and how long it took to
+    stop after the signal."""
+    p = subprocess.Popen([sys.executable, "-c", script, arg], stdout=subprocess.PIPE, text=True,
+                         env=os.environ.copy())
+    assert p.stdout.readline().strip() == ready
+    time.sleep(wait)
+    started = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    return out, p.returncode, time.monotonic() - started
+
+
 SCRIPT = r"""
 import json, sys, numpy as np, ala
 scene = ala.Scene.load(sys.argv[1])
@@ -26,21 +40,14 @@ except KeyboardInterrupt as e:
 
 
 def test_ctrl_c_stops_the_render_with_the_partial_image(cornell):
-    p = subprocess.Popen([sys.executable, "-c", SCRIPT, cornell], stdout=subprocess.PIPE, text=True,
-                         env=os.environ.copy())
-    assert p.stdout.readline().strip() == "loaded"
-    time.sleep(1.0)
-    started = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    stopped_in = time.monotonic() - started
+    out, returncode, stopped_in = interrupted(SCRIPT, cornell, "loaded", 1.0)
     result = json.loads(out.strip().splitlines()[-1])
     assert result["finished"] is False
     assert result["partial"] is True and result["stats_partial"] is True
     assert 0 < result["tiles_done"] < result["tiles_total"]
     assert 0 < result["rows_lit"] < 128
     assert stopped_in < 20
-    assert p.returncode == 0
+    assert returncode == 0
 
 
 RUN_SCRIPT = r"""
@@ -61,12 +68,7 @@ except KeyboardInterrupt:
 
 def test_ctrl_c_stops_a_run_after_the_step_under_way(source):
     model = str(source / "framework" / "examples" / "sir_expressions.json")
-    p = subprocess.Popen([sys.executable, "-c", RUN_SCRIPT, model], stdout=subprocess.PIPE, text=True,
-                         env=os.environ.copy())
-    assert p.stdout.readline().strip() == "initialised"
-    time.sleep(0.5)
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
+    out, _, _ = interrupted(RUN_SCRIPT, model, "initialised", 0.5)
     word, stopped_at, after = out.split()
     assert word == "interrupted" and 0 < int(stopped_at) < 10**7 and int(after) == int(stopped_at) + 1
 
@@ -87,10 +89,5 @@ except KeyboardInterrupt:
 
 
 def test_ctrl_c_stops_a_swarm_phase(cornell):
-    p = subprocess.Popen([sys.executable, "-c", SWARM_SCRIPT, cornell], stdout=subprocess.PIPE, text=True,
-                         env=os.environ.copy())
-    assert p.stdout.readline().strip() == "made"
-    time.sleep(0.5)
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
+    out, _, _ = interrupted(SWARM_SCRIPT, cornell, "made", 0.5)
     assert out.strip() == "this swarm's cast phase was interrupted: make a new swarm"
