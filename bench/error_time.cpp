@@ -36,11 +36,16 @@ std::vector<Budget> ladder(const lighting::Scene& scene, const std::string& inte
       b.agents = scaled(sceneCount(scene, "ala", "agents"), k + countOffset);
       // The caustic map's photons (scenes with mirrors or glass) scale as pm's photons do.
       b.photons = scaled(sceneCount(scene, "ala", "photons"), k + countOffset);
+    } else if (integrator == "ala-path") {
+      // The path tracer's samples; the agents that guide them scale as ALA's do.
+      b.spp = std::max(1, scene.defaults.spp / (quick ? 4 : 2)) << k;
+      b.agents = scaled(sceneCount(scene, "ala-path", "agents"), k + countOffset);
+      b.photons = scaled(sceneCount(scene, "ala-path", "photons"), k + countOffset);
     } else if (integrator == "bdpt" || integrator == "vcm") {
       b.spp = std::max(1, scene.defaults.spp / (quick ? 16 : 8)) << k;
     } else {
       throw std::invalid_argument("no ladder for integrator '" + integrator +
-                                  "' (known: path, pm, ala, bdpt, vcm)");
+                                  "' (known: path, pm, ala, ala-path, bdpt, vcm)");
     }
     budgets.push_back(b);
   }
@@ -213,11 +218,10 @@ nlohmann::json pointJson(const LadderPoint& p) {
 }
 
 const std::vector<RatioPair>& ratioPairs() {
-  static const std::vector<RatioPair> pairs = {{"ala_over_pm", "ala", "pm"},
-                                               {"ala_over_path", "ala", "path"},
-                                               {"pm_over_path", "pm", "path"},
-                                               {"ala_over_vcm", "ala", "vcm"},
-                                               {"pm_over_vcm", "pm", "vcm"}};
+  static const std::vector<RatioPair> pairs = {
+      {"ala_over_pm", "ala", "pm"},   {"ala_over_path", "ala", "path"},
+      {"pm_over_path", "pm", "path"}, {"ala_over_vcm", "ala", "vcm"},
+      {"pm_over_vcm", "pm", "vcm"},   {"ala_path_over_path", "ala-path", "path"}};
   return pairs;
 }
 
@@ -268,11 +272,15 @@ double castSeconds(const LadderPoint& p) {
   const char* pmKeys[] = {"cast_s", "maps_s", "cache_s"};
   const char* alaKeys[] = {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "caustic_s", "cache_s"};
   const char* bidirKeys[] = {"light_s", "grid_s"};
+  const char* guidedKeys[] = {"cast_s",    "network_s", "deploy_s", "irradiance_refine_s",
+                              "caustic_s", "guide_s"};
   double sum = 0;
   if (p.integrator == "pm")
     for (const char* k : pmKeys) sum += t.value(k, 0.0);
   else if (p.integrator == "ala")
     for (const char* k : alaKeys) sum += t.value(k, 0.0);
+  else if (p.integrator == "ala-path")
+    for (const char* k : guidedKeys) sum += t.value(k, 0.0);
   else if (p.integrator == "bdpt" || p.integrator == "vcm")
     for (const char* k : bidirKeys) sum += t.value(k, 0.0);
   return sum;

@@ -131,17 +131,17 @@ void runErrorTime(const ErrorTimeArgs& args, const CLI::App* cmd) {
 
 void registerErrorTime(CLI::App& app) {
   auto args = std::make_shared<ErrorTimeArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "error-time",
-      "Error against time for path, pm, ala (and bdpt, vcm) at ladders of budgets; CSV, JSON and a log-log "
-      "plot");
+  CLI::App* cmd = app.add_subcommand("error-time",
+                                     "Error against time for path, pm, ala (and ala-path, bdpt, vcm) at "
+                                     "ladders of budgets; CSV, JSON and a log-log "
+                                     "plot");
   addCommonOptions(cmd, args->common);
   cmd->add_flag("--quick", args->quick,
                 "Smaller ladders and a 128x128 image (unless --width/--height say otherwise)");
   cmd->add_option("--integrators", args->integrators,
-                  "Integrators to run, comma-separated, of path, pm, ala, bdpt, vcm (path,pm,ala)")
+                  "Integrators to run, comma-separated, of path, pm, ala, ala-path, bdpt, vcm (path,pm,ala)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"path", "pm", "ala", "bdpt", "vcm"}));
+      ->check(CLI::IsMember({"path", "pm", "ala", "ala-path", "bdpt", "vcm"}));
   addReferenceSppOption(cmd, args->referenceSpp);
   addReferenceIntegratorOption(cmd, args->referenceIntegrator);
   addSeedsOption(cmd, args->seeds);

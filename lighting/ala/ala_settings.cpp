@@ -58,15 +58,6 @@ void visitFields(Settings& s, ChoiceTexts& t, Visitor&& v) {
   visitGatherCacheFields(s.gather, v);
 }
 
-// The enum named by `text`, or an error at `key` naming the choices.
-template <typename Enum, std::size_t N>
-void choose(const framework::json::Node& object, const char* key, const std::string& text,
-            const Choices<Enum, N>& choices, Enum& field) {
-  const std::optional<Enum> e = choices.parse(text);
-  if (!e) object.at(key).fail(choices.mismatch(text));
-  field = *e;
-}
-
 }  // namespace
 
 AlaSettings AlaSettings::fromJson(const framework::json::Node& object) {

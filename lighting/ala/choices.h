@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "framework/core/strict_json.h"
+
 namespace lighting {
 
 template <typename Enum, std::size_t N>
@@ -31,5 +33,15 @@ struct Choices {
     return out + ", got \"" + std::string(text) + "\"";
   }
 };
+
+// The choice `text` names, read from the key `key` of a settings object; an InputError at that key
+// naming the choices when it is none of them.
+template <typename Enum, std::size_t N>
+void choose(const framework::json::Node& object, const char* key, const std::string& text,
+            const Choices<Enum, N>& choices, Enum& field) {
+  const std::optional<Enum> e = choices.parse(text);
+  if (!e) object.at(key).fail(choices.mismatch(text));
+  field = *e;
+}
 
 }  // namespace lighting

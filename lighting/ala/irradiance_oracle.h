@@ -85,6 +85,8 @@ class AlaIrradianceOracle : public GatherSource {
   std::size_t sensors() const { return field_.size(); }
   float medianDistance() const { return field_.medianDistance(); }
   const TransportStats& transport() const { return transport_; }
+  // The sensors, their values as the transport left them (until keepOnlyWhatIsRead).
+  const SensorField& field() const { return field_; }
   std::size_t guideAgents() const { return guide_.size(); }
 
  private:

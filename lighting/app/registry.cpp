@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "lighting/ala/ala_integrator.h"
+#include "lighting/ala/ala_path_integrator.h"
 #include "lighting/integrators/bdpt/bdpt_integrator.h"
 #include "lighting/integrators/path/path_tracer.h"
 #include "lighting/integrators/pm/photon_mapper.h"
@@ -44,6 +45,11 @@ const std::vector<Entry>& registry() {
        {"agents", "photons"},
        [](const Node& settings) -> std::unique_ptr<Integrator> {
          return std::make_unique<AlaIntegrator>(AlaSettings::fromJson(settings));
+       }},
+      {"ala-path",
+       {"agents", "photons"},
+       [](const Node& settings) -> std::unique_ptr<Integrator> {
+         return std::make_unique<AlaPathIntegrator>(AlaPathSettings::fromJson(settings));
        }},
       {"bdpt",
        {},

@@ -16,6 +16,7 @@ enum class RandomDomain : std::uint64_t {
   Agent = 4,
   Bench = 5,
   LightPath = 6,  // the bidirectional integrators' light sub-paths, keyed by (path, iteration)
+  Guide = 7,      // the guided path tracer's guide rays, keyed by site (ala/guide_field.h)
 };
 
 class Sampler {

@@ -7,7 +7,8 @@
 //   rho = r / R the wall sees the light over a fraction rho^2 of its cosine-weighted
 //   hemisphere, so L = a (Le rho^2 + L (1 - rho^2)), i.e. L = a Le rho^2 / (1 - a + a rho^2).
 // The path tracer must be within 1% (tests/lighting/path_furnace_test.cpp), pm and ala within
-// 2%, each with its default settings.
+// 2%, each with its default settings; the guided path tracer (ala-path), unbiased as the path
+// tracer is, within 1% at the path tracer's samples.
 
 #include "lighting/app/registry.h"
 #include "tests/lighting/test_util.h"
@@ -19,8 +20,9 @@ class Furnace : public ::testing::TestWithParam<std::string> {};
 TEST_P(Furnace, PointLightInsideDiffuseSphere) {
   const std::string integrator = GetParam();
   auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-every-integrator.json"));
-  auto r = testutil::render(*scene, integrator, 32, 32, integrator == "path" ? 32 : 4, 1);
-  const double tolerance = integrator == "path" ? 0.01 : 0.02;
+  const bool unbiased = integrator == "path" || integrator == "ala-path";
+  auto r = testutil::render(*scene, integrator, 32, 32, unbiased ? 32 : 4, 1);
+  const double tolerance = unbiased ? 0.01 : 0.02;
   std::cout << "[ furnace point ] " << integrator << ": mean " << testutil::meanChannel(r.image, 0)
             << " (analytic 1)\n";
   for (int c = 0; c < 3; ++c)
@@ -34,16 +36,17 @@ TEST_P(Furnace, SphereLightInsideDiffuseSphere) {
   const double expected = a * Le * rho * rho / (1.0 - a + a * rho * rho);
   auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-sphere-light.json"));
   scene->defaults.photons = 100000;  // pm (the file is the path tracer's: its default 200,000)
-  scene->defaults.agents = 20000;    // ala (default 50,000)
-  auto r = testutil::render(*scene, integrator, 32, 32, integrator == "path" ? 64 : 4, 5);
-  const double tolerance = integrator == "path" ? 0.01 : 0.02;
+  scene->defaults.agents = 20000;    // ala and ala-path (default 50,000)
+  const bool unbiased = integrator == "path" || integrator == "ala-path";
+  auto r = testutil::render(*scene, integrator, 32, 32, unbiased ? 64 : 4, 5);
+  const double tolerance = unbiased ? 0.01 : 0.02;
   std::cout << "[ furnace sphere light ] " << integrator << ": mean " << testutil::meanChannel(r.image, 0)
             << " (analytic " << expected << ")\n";
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(testutil::meanChannel(r.image, c), expected, tolerance * expected) << "channel " << c;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIntegrator, Furnace, ::testing::Values("path", "pm", "ala"));
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, Furnace, ::testing::Values("path", "pm", "ala", "ala-path"));
 
 // The same closed sphere with the light inside a glass ball: every path from the light reaches
 // the wall through glass, so no light sample from a diffuse point sees the light (L S+ D ... E

@@ -62,15 +62,15 @@ TEST_P(TwoRooms, DarkRoomStaysDark) {
   std::cout << "[ two rooms ] " << integrator << ": dark room mean " << dark.mean << ", max " << dark.max
             << "; lit room mean " << lit << "\n";
   ASSERT_GT(lit, 0.05) << "the lit room must be lit, or the bound means nothing";
-  if (integrator == "path") {
-    EXPECT_EQ(dark.max, 0.0);  // no path reaches the dark room
+  if (integrator == "path" || integrator == "ala-path") {  // exact: no path reaches it
+    EXPECT_EQ(dark.max, 0.0);
   } else {
     EXPECT_LE(dark.mean, 1e-4 * lit);
     EXPECT_LE(dark.max, 1e-2 * lit);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, TwoRooms, ::testing::Values("path", "pm", "ala", "bdpt", "vcm"));
+INSTANTIATE_TEST_SUITE_P(Leak, TwoRooms, ::testing::Values("path", "pm", "ala", "ala-path", "bdpt", "vcm"));
 
 // ---------------------------------------------------------------------------------------------
 // A thin table top 0.04 above a floor in its shadow: everything under it is 0.
@@ -86,7 +86,7 @@ TEST_P(TableTop, NoLightUnderATableTop) {
   const double top = 0.75 / 3.14159265 * 8.0 / (1.96 * 1.96);  // the lit table top's radiance
   std::cout << "[ table ] " << integrator << ": under the table mean " << under.mean << ", max " << under.max
             << " (table top " << top << ")\n";
-  if (integrator == "path") {
+  if (integrator == "path" || integrator == "ala-path") {  // exact: no path reaches it
     EXPECT_EQ(under.max, 0.0);
   } else {
     EXPECT_LE(under.mean, 1e-4 * top);
@@ -94,7 +94,7 @@ TEST_P(TableTop, NoLightUnderATableTop) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, TableTop, ::testing::Values("path", "pm", "ala", "bdpt", "vcm"));
+INSTANTIATE_TEST_SUITE_P(Leak, TableTop, ::testing::Values("path", "pm", "ala", "ala-path", "bdpt", "vcm"));
 
 // ---------------------------------------------------------------------------------------------
 // A closed sphere, the lamp outside, the camera inside: 0.
@@ -110,7 +110,7 @@ TEST_P(ClosedSphere, NoLightInsideAClosedSphereLitFromOutside) {
   const double top = 0.75 / 3.14159265 * 8.0 / (0.6 * 0.6);  // outside, at the top of the shell
   std::cout << "[ sphere ] " << integrator << ": inside mean " << inside.mean << ", max " << inside.max
             << " (outside top " << top << ")\n";
-  if (integrator == "path") {
+  if (integrator == "path" || integrator == "ala-path") {  // exact: no path reaches it
     EXPECT_EQ(inside.max, 0.0);
   } else {
     EXPECT_LE(inside.mean, 1e-4 * top);
@@ -118,7 +118,8 @@ TEST_P(ClosedSphere, NoLightInsideAClosedSphereLitFromOutside) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Leak, ClosedSphere, ::testing::Values("path", "pm", "ala", "bdpt", "vcm"));
+INSTANTIATE_TEST_SUITE_P(Leak, ClosedSphere,
+                         ::testing::Values("path", "pm", "ala", "ala-path", "bdpt", "vcm"));
 
 }  // namespace
 

@@ -1,0 +1,434 @@
+#include "lighting/ala/ala_path_integrator.h"
+
+#include <tbb/parallel_for.h>
+#include <algorithm>
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "lighting/ala/distributed_cast.h"
+#include "lighting/ala/irradiance_oracle.h"
+#include "lighting/ala/model_file.h"
+#include "lighting/ala/swarm.h"
+#include "lighting/core/interrupt.h"
+#include "lighting/core/memory_budget.h"
+#include "lighting/core/stopwatch.h"
+#include "lighting/photon/photon_tracer.h"
+#include "lighting/render/bsdf.h"
+#include "lighting/render/direct_light.h"
+
+namespace lighting {
+
+namespace {
+// The agents and their irradiance sensors, while the guide is built (as ALA's guard, which
+// measured about 1,000 B per cast: ala_integrator.cpp).
+constexpr double kBytesPerCast = 1000.0;
+constexpr int kThroughputRouletteDepth = 3;  // the path tracer's
+constexpr float kMinSurvival = 0.05f;        // the adjoint roulette's lowest survival probability
+constexpr int kMaxPaths = 16;                // paths one camera sample may hold (splits included)
+constexpr int kCameraSpecularBounces = 8;    // mirrors and glass a camera point's path goes through
+
+// The density of the mixture a guided diffuse vertex draws its direction from.
+class MixtureDensity : public ScatterDensity {
+ public:
+  MixtureDensity(const GuideField& guide, const GuideField::Site& site, const Frame& frame, float share,
+                 const Material& m, const SurfaceHit& hit, const Vec3& wo)
+      : guide_(guide), site_(site), frame_(frame), share_(share), m_(m), hit_(hit), wo_(wo) {}
+  float pdf(const Vec3& wi) const override {
+    return share_ * guide_.pdf(site_, frame_, wi) + (1.0f - share_) * bsdfPdf(m_, hit_, wo_, wi);
+  }
+
+ private:
+  const GuideField& guide_;
+  const GuideField::Site& site_;
+  const Frame& frame_;
+  float share_;
+  const Material& m_;
+  const SurfaceHit& hit_;
+  const Vec3& wo_;
+};
+
+// Where the camera's paths meet diffuse surfaces: one path per `stride` x `stride` pixels of the
+// full film (its centre jittered), followed through mirrors and glass and by cosine sampling
+// over `vertices` diffuse vertices, each of which is a point. The sites they make let the guide
+// and the roulette reach surfaces no agent landed on.
+std::vector<GuideField::SurfacePoint> cameraPoints(const Scene& scene, const RenderOptions& o, int stride,
+                                                   int vertices) {
+  const int gx = (o.width + stride - 1) / stride, gy = (o.height + stride - 1) / stride;
+  std::vector<std::vector<GuideField::SurfacePoint>> rows(static_cast<std::size_t>(gy));
+  tbb::parallel_for(0, gy, [&](int j) {
+    for (int i = 0; i < gx; ++i) {
+      Sampler rng(o.seed, RandomDomain::Guide,
+                  (std::uint64_t{1} << 40) + static_cast<std::uint64_t>(j) * gx + i);
+      const Vec2 jitter = rng.next2D();
+      Ray ray = scene.camera.generateRay(std::min(static_cast<float>(o.width), (i + jitter.x) * stride),
+                                         std::min(static_cast<float>(o.height), (j + jitter.y) * stride),
+                                         o.width, o.height);
+      int found = 0;
+      for (int bounce = 0; bounce < vertices + kCameraSpecularBounces && found < vertices; ++bounce) {
+        SurfaceHit hit;
+        if (!scene.intersect(ray, hit) || hit.light >= 0) break;
+        const Vec3 wo = -ray.direction;
+        const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+        if (m.isDiffuse()) {
+          rows[static_cast<std::size_t>(j)].push_back({hit.p, dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns});
+          ++found;
+        }
+        BsdfSample bs;
+        if (!bsdfSample(m, hit, wo, rng.next2D(), rng.next1D(), TransportMode::Radiance, bs)) break;
+        ray = scene.spawnRay(hit, bs.wi);
+      }
+    }
+  });
+  std::vector<GuideField::SurfacePoint> points;
+  for (const auto& row : rows) points.insert(points.end(), row.begin(), row.end());
+  return points;
+}
+
+// One path of a camera sample, about to trace `ray` (a split pushes its siblings).
+struct PathState {
+  Ray ray;
+  Rgb beta{1.0f};
+  int depth = 0;
+  bool specularBounce = true;  // the camera "bounce" sees emitters unweighted
+  float prevPdf = 0;
+  Vec3 prevP;
+  const float* prevLightPmf = nullptr;
+  float prevLightSample = 1.0f;  // the probability of the light sample taken there
+};
+
+// The paths of a camera sample waiting to be traced, left uninitialised until pushed (a camera
+// sample seldom splits: constructing every slot would cost more than most of its paths).
+struct PathStack {
+  union {
+    PathState slot[kMaxPaths];
+  };
+  PathStack() {}
+  PathState& operator[](int i) { return slot[i]; }
+};
+}  // namespace
+
+void AlaPathIntegrator::preflight(const Scene& scene, const RenderOptions& options,
+                                  const SettingOrigin& origin) const {
+  TileIntegrator::preflight(scene, options, origin);
+  requireMemory(static_cast<double>(settings_.agents) * kBytesPerCast,
+                origin("agents") + ": the agents and their sensors");
+  loadAlaModel(settings_.modelFile);  // throws InputError with the file and the JSON path
+}
+
+std::vector<RunInput> AlaPathIntegrator::inputFiles() const {
+  const std::string name = alaModelName(settings_.modelFile);
+  if (name == kBuiltInAlaModelName) return {};
+  return {{settings_.modelFile.empty() ? "ALA_MODEL_FILE" : "the ALA model file (model_file)", name}};
+}
+
+std::vector<Photon> AlaPathIntegrator::traceCaustics(const Scene& scene, const RenderOptions& options) {
+  causticSeconds_ = 0;
+  causticEmitted_ = 0;
+  if (!scene.hasSpecular() || settings_.photons == 0) return {};
+  auto t0 = std::chrono::steady_clock::now();
+  PhotonTraceOptions po;
+  po.photons = settings_.photons;
+  po.seed = options.seed;
+  po.maxDepth = maxDepth_;
+  po.storeDirect = po.storeGlobal = po.storeShadow = false;
+  po.stop = options.stop;
+  po.comm = options.comm;
+  TracedPhotons traced = tracePhotons(scene, po);
+  causticEmitted_ = traced.emitted;
+  causticSeconds_ = secondsSince(t0);
+  return std::move(traced.caustic);
+}
+
+void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
+  maxDepth_ = options.maxDepth;
+  for (Counts& c : counts_) c = Counts{};
+  totals_.clear();
+  castSeconds_ = networkSeconds_ = deploySeconds_ = refineSeconds_ = 0;
+  transportRays_ = 0;
+  if (settings_.irradiance == GuideIrradiance::Agents) {
+    // The cast alone: the agents are the guide's data and their flux density its irradiance.
+    auto t0 = std::chrono::steady_clock::now();
+    CastOptions co;
+    co.agents = settings_.agents;
+    co.seed = options.seed;
+    co.maxCrossings = settings_.maxCrossings;
+    co.maxBounces = settings_.maxBounces;
+    co.stop = options.stop;
+    const CastResult cast = options.comm ? castAgentsOver(*options.comm, scene, co) : castAgents(scene, co);
+    castSeconds_ = secondsSince(t0);
+    const std::vector<Photon> caustic = traceCaustics(scene, options);
+    auto tg = std::chrono::steady_clock::now();
+    const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
+    cameraPoints_ = points.size();
+    guide_.build(scene, cast.agents, points, nullptr, settings_.guide, options.seed,
+                 caustic.empty() ? nullptr : &caustic);
+    guideSeconds_ = secondsSince(tg);
+    swarmFigures_ = {{"agents_cast", cast.cast}, {"cast_rays", cast.rays}, {"agents", cast.agents.size()}};
+    return;
+  }
+  AlaSwarmOptions so;
+  so.agents = settings_.agents;
+  so.seed = options.seed;
+  so.threads = options.threads;
+  so.maxCrossings = settings_.maxCrossings;
+  so.maxBounces = settings_.maxBounces;
+  so.modelFile = settings_.modelFile;
+  so.stop = options.stop;
+  so.comm = options.comm;
+  so.deployOnly = {"irradiance"};  // the guide's irradiance reads these alone
+  AlaSwarm swarm;
+  swarm.build(scene, so);
+  throwIfStopped(options.stop, "deploying the sensors");
+  castSeconds_ = swarm.castSeconds();
+  networkSeconds_ = swarm.networkSeconds();
+  deploySeconds_ = swarm.deploySeconds();
+
+  auto tr = std::chrono::steady_clock::now();
+  AlaOracleSettings oracleSettings = settings_.oracle;
+  oracleSettings.guideAgents = 0;  // the guide field reads the cast agents itself
+  AlaIrradianceOracle sensors(scene, swarm, oracleSettings, options.comm, nullptr);
+  throwIfStopped(options.stop, "refining the irradiance sensors");
+  refineSeconds_ = secondsSince(tr);
+  transportRays_ = sensors.transport().rays;
+
+  const std::vector<Photon> caustic = traceCaustics(scene, options);
+  auto tg = std::chrono::steady_clock::now();
+  const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
+  cameraPoints_ = points.size();
+  guide_.build(scene, swarm.cast().agents, points, &sensors.field(), settings_.guide, options.seed,
+               caustic.empty() ? nullptr : &caustic);
+  guideSeconds_ = secondsSince(tg);
+  swarmFigures_ = {{"agents_cast", swarm.cast().cast},
+                   {"cast_rays", swarm.cast().rays},
+                   {"agents", swarm.cast().agents.size()},
+                   {"sensors", sensors.sensors()}};
+}  // the swarm and the sensors are freed here: the pixel loop reads the guide field alone
+
+Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sampler,
+                          RayCounts& counts) const {
+  Counts& c = counts_.local();
+  const float share = settings_.guideShare;
+  const bool adjoint = settings_.roulette == GuidedRoulette::Adjoint;
+  const bool chooseLights =
+      settings_.lightSelection == GuidedLightSelection::Agents && scene.lights.size() > 1;
+  const float window = settings_.rouletteWindow;
+  Rgb L(0.0f);
+  float pixel = -1;  // the pixel's expected contribution, from its first diffuse vertex; < 0: unknown
+  PathStack stack;
+  int pending = 0, paths = 1;
+  stack[pending] = PathState{};
+  stack[pending++].ray = cameraRay;
+  while (pending > 0) {
+    PathState s = stack[--pending];
+    // depth = index of the surface vertex; a path ending at vertex k has k + 1 segments.
+    for (;; ++s.depth) {
+      SurfaceHit hit;
+      if (!scene.intersect(s.ray, hit)) break;  // no environment light
+      const Vec3 wo = -s.ray.direction;
+      const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+      if (hit.light >= 0) {
+        const Rgb Le = scene.lights[static_cast<std::size_t>(hit.light)].emitted(hit.ng, wo);
+        if (!isBlack(Le)) {
+          const float w = s.specularBounce ? 1.0f
+                                           : emissionMisWeight(scene, s.prevP, s.prevPdf, s.ray, hit,
+                                                               s.prevLightPmf, s.prevLightSample);
+          L += s.beta * Le * w;
+        }
+        break;  // emitters do not reflect
+      }
+      if (s.depth + 2 > maxDepth_) break;  // no segment left for light to arrive through
+
+      BsdfSample bs;
+      const float* lightPmf = nullptr;
+      bool decided = false;  // did the adjoint roulette decide at this vertex?
+      int split = 1;
+      if (m.isDiffuse()) {
+        const Vec3 n = dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
+        const GuideField::Site* site = guide_.find(hit.p, n);
+        // The adjoint roulette: this vertex's expected contribution against the pixel's.
+        if (adjoint && site && site->irradiance > 0) {
+          const float expected = luminance(s.beta * m.albedo) * kInvPi * site->irradiance;
+          if (pixel < 0) {
+            pixel = expected;
+          } else if (pixel > 0) {
+            decided = true;
+            ++c.c[kRouletteAsked];
+            const float r = expected / pixel;
+            if (r < 1.0f / window) {
+              const float q = std::max(kMinSurvival, r);
+              if (sampler.next1D() >= q) {
+                ++c.c[kRouletteKilled];
+                break;
+              }
+              ++c.c[kRouletteSurvived];
+              s.beta = s.beta / q;
+            } else if (r > window) {
+              split = std::min({settings_.maxSplit, static_cast<int>(r), kMaxPaths - paths + 1});
+            }
+          }
+        }
+        if (chooseLights && site) lightPmf = guide_.lightPmf(*site);
+        const bool guided = site && site->guide != GuideField::kNone && share > 0;
+        const Frame frame(n);
+        DirectOptions direct;
+        direct.lightPmf = lightPmf;
+        const float lightSample = site ? site->lightSampleProbability : 1.0f;
+        direct.sampleProbability = lightSample;
+        std::optional<MixtureDensity> mixture;
+        if (guided) {
+          mixture.emplace(guide_, *site, frame, share, m, hit, wo);
+          direct.scatter = &*mixture;
+        }
+        L += s.beta * estimateDirect(scene, hit, m, wo, sampler, counts, direct);
+        if (split > 1) {
+          ++c.c[kSplits];
+          c.c[kSplitPaths] += static_cast<std::uint64_t>(split - 1);
+        }
+        // One direction per path of the split; the last continues here, the others wait.
+        const Rgb beta = s.beta / static_cast<float>(split);
+        bool continued = false;
+        for (int k = 0; k < split; ++k) {
+          const Vec2 u = sampler.next2D();
+          const float uLobe = sampler.next1D();
+          Vec3 wi;
+          float pdf = 0;
+          Rgb weight;  // f |cos| / pdf
+          ++c.c[kDiffuseVertices];
+          if (guided) {
+            // The mixture: the first number picks the guide (below `share`) or the BSDF, and is
+            // reused (rescaled) as the guide's cell choice.
+            ++c.c[kMixtureVertices];
+            const float uSelect = sampler.next1D();
+            if (uSelect < share) {
+              wi = guide_.sample(*site, frame, uSelect / share, u);
+              ++c.c[kGuidedDirections];
+              counts.recordDecision(static_cast<std::size_t>(GuideDecision::Guided));
+            } else {
+              if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) continue;
+              wi = bs.wi;
+              counts.recordDecision(static_cast<std::size_t>(GuideDecision::Bsdf));
+            }
+            pdf = mixture->pdf(wi);
+            const Rgb f = bsdfEvalCos(m, hit, wo, wi);
+            if (!(pdf > 0) || isBlack(f)) continue;
+            weight = f / pdf;
+          } else {
+            // No guide here: the path tracer's own step.
+            counts.recordDecision(static_cast<std::size_t>(GuideDecision::Unguided));
+            if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) continue;
+            wi = bs.wi;
+            pdf = bs.pdf;
+            weight = bs.weight;
+            if (isBlack(weight)) continue;
+          }
+          PathState next;
+          next.beta = beta * weight;
+          next.specularBounce = false;
+          next.prevPdf = pdf;
+          next.prevP = hit.p;
+          next.prevLightPmf = lightPmf;
+          next.prevLightSample = lightSample;
+          next.ray = scene.spawnRay(hit, wi);
+          if (k + 1 < split) {
+            next.depth = s.depth + 1;  // it starts at the next vertex when it is taken up
+            stack[pending++] = next;
+            ++paths;
+          } else {
+            next.depth = s.depth;  // the loop steps it to the next vertex
+            s = next;
+            continued = true;
+          }
+          ++counts.indirect;
+        }
+        if (!continued) break;
+      } else {
+        const Vec2 u = sampler.next2D();
+        const float uLobe = sampler.next1D();
+        if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) break;
+        s.beta *= bs.weight;
+        s.specularBounce = bs.delta;
+        s.prevPdf = bs.pdf;
+        s.prevP = hit.p;
+        s.prevLightPmf = nullptr;
+        s.prevLightSample = 1.0f;
+        s.ray = scene.spawnRay(hit, bs.wi);
+        ++counts.indirect;
+      }
+      if (!decided && s.depth >= kThroughputRouletteDepth) {
+        const float q = std::max(0.05f, 1.0f - maxComponent(s.beta));
+        if (sampler.next1D() < q) {
+          ++c.c[kThroughputKilled];
+          break;
+        }
+        s.beta /= 1.0f - q;
+      }
+      if (isBlack(s.beta)) break;
+    }
+  }
+  return L;
+}
+
+std::vector<std::uint64_t> AlaPathIntegrator::sums() const {
+  if (!totals_.empty()) return totals_;
+  std::vector<std::uint64_t> total(kCounters, 0);
+  for (const Counts& c : counts_)
+    for (std::size_t i = 0; i < kCounters; ++i) total[i] += c.c[i];
+  return total;
+}
+
+std::vector<std::uint64_t> AlaPathIntegrator::pixelCounters() const { return sums(); }
+
+void AlaPathIntegrator::setPixelCounters(const std::vector<std::uint64_t>& sums) {
+  if (sums.size() != kCounters)
+    throw std::logic_error("ala-path: expected " + std::to_string(kCounters) + " pixel counters");
+  totals_ = sums;
+}
+
+std::vector<std::pair<std::string, double>> AlaPathIntegrator::rankPhaseTimes() const {
+  return {{"cast_s", castSeconds_},     {"network_s", networkSeconds_},
+          {"deploy_s", deploySeconds_}, {"irradiance_refine_s", refineSeconds_},
+          {"guide_s", guideSeconds_},   {"caustic_s", causticSeconds_}};
+}
+
+void AlaPathIntegrator::report(nlohmann::json& stats) const {
+  const std::vector<std::uint64_t> t = sums();
+  auto share = [](std::uint64_t part, std::uint64_t whole) {
+    return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+  };
+  stats["ala"] = swarmFigures_;
+  stats["ala"]["transport_rays"] = transportRays_;
+  stats["guide"] = {{"sites", guide_.sites()},
+                    {"source", std::string(kGuideSources.name(settings_.guide.source))},
+                    {"rays", guide_.rays()},
+                    {"camera_points", cameraPoints_},
+                    {"caustic_photons_emitted", causticEmitted_},
+                    {"guided_sites", guide_.guidedSites()},
+                    {"shadowed_sites", guide_.shadowedSites()},
+                    {"selection_probability", settings_.guideShare},
+                    {"diffuse_vertices", t[kDiffuseVertices]},
+                    {"mixture_vertices", t[kMixtureVertices]},
+                    {"guided_directions", t[kGuidedDirections]},
+                    {"guided_share", share(t[kGuidedDirections], t[kDiffuseVertices])},
+                    {"mixture_share", share(t[kMixtureVertices], t[kDiffuseVertices])}};
+  stats["roulette"] = {{"mode", std::string(kGuidedRoulettes.name(settings_.roulette))},
+                       {"asked", t[kRouletteAsked]},
+                       {"killed", t[kRouletteKilled]},
+                       {"survived", t[kRouletteSurvived]},
+                       {"splits", t[kSplits]},
+                       {"split_paths", t[kSplitPaths]},
+                       {"throughput_killed", t[kThroughputKilled]}};
+  stats["memory"]["guide_bytes"] = guide_.bytes();
+  stats["time"]["cast_s"] = castSeconds_;
+  stats["time"]["network_s"] = networkSeconds_;
+  stats["time"]["deploy_s"] = deploySeconds_;
+  stats["time"]["irradiance_refine_s"] = refineSeconds_;
+  stats["time"]["guide_s"] = guideSeconds_;
+  stats["time"]["caustic_s"] = causticSeconds_;
+  addSkipped(stats, "shadow_oracle", "ala-path: every shadow ray is traced (the estimate stays unbiased)");
+  addSkipped(stats, "photon_maps", "ala-path: the agents guide the paths; no density estimate is made");
+}
+
+}  // namespace lighting

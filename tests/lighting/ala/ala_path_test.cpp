@@ -1,0 +1,237 @@
+// The guided path tracer (`--integrator ala-path`): its guide is a density (it integrates to one
+// and its samples follow it), and every weight it adds keeps the path tracer's estimate: on every
+// benchmark scene its mean image agrees with the path tracer's within their noise, its light
+// selection follows the agents and still converges, and the same seed gives the same image on
+// any thread count. The furnaces and the leak scenes run it with the other integrators
+// (furnace_test.cpp, leak_test.cpp).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lighting/ala/ala_path_integrator.h"
+#include "lighting/ala/guide_field.h"
+#include "lighting/ala/swarm.h"
+#include "lighting/app/registry.h"
+#include "lighting/core/sampling.h"
+#include "tests/lighting/test_util.h"
+
+namespace {
+
+using lighting::GuideField;
+using lighting::Vec3;
+
+std::unique_ptr<lighting::Scene> benchmarkScene(const std::string& name) {
+  return lighting::loadScene(testutil::sourcePath("scenes/" + name + ".json"));
+}
+
+// A guide field of the Cornell box's agents (no sensors: the irradiance is unknown).
+GuideField cornellGuide(const lighting::Scene& scene) {
+  lighting::AlaSwarmOptions so;
+  so.agents = 20000;
+  so.seed = 3;
+  so.deployOnly = {"irradiance"};
+  lighting::AlaSwarm swarm;
+  swarm.build(scene, so);
+  GuideField guide;
+  guide.build(scene, swarm.cast().agents, {}, nullptr, lighting::GuideFieldSettings{}, 3);
+  return guide;
+}
+
+TEST(AlaPathGuide, EachSiteDensityIntegratesToOneAndItsSamplesFollowIt) {
+  auto scene = benchmarkScene("cornell-box");
+  const GuideField guide = cornellGuide(*scene);
+  ASSERT_GT(guide.guidedSites(), 20u) << "sites " << guide.sites();
+  // A point of the floor, the left wall and the back wall, where the light arrives from
+  // everywhere but not evenly.
+  int checked = 0;
+  for (const auto& [p, n] :
+       {std::pair{Vec3(2.0f, 0.0f, 4.8f), Vec3(0, 1, 0)}, std::pair{Vec3(5.56f, 2.7f, 2.8f), Vec3(-1, 0, 0)},
+        std::pair{Vec3(2.78f, 2.7f, 5.592f), Vec3(0, 0, -1)}}) {
+    const GuideField::Site* site = nullptr;
+    // A site's voxel may hold the wall's point or one just off it.
+    for (float d = 0; d < 0.3f && !(site && site->guide != GuideField::kNone); d += 0.02f)
+      site = guide.find(p + n * d, n);
+    if (!site || site->guide == GuideField::kNone) continue;
+    ++checked;
+    const lighting::Frame frame(n);
+    // Uniform hemisphere sampling: the mean of pdf / (1 / 2 pi) is the integral of the density.
+    lighting::Sampler rng(5, lighting::RandomDomain::Bench, static_cast<std::uint64_t>(checked));
+    const int samples = 200000;
+    double integral = 0, importance = 0;
+    for (int i = 0; i < samples; ++i) {
+      const lighting::Vec2 u = rng.next2D();
+      const float z = u.x, r = std::sqrt(std::max(0.0f, 1 - z * z)), phi = 2 * lighting::kPi * u.y;
+      const Vec3 w = frame.toWorld(Vec3(r * std::cos(phi), r * std::sin(phi), z));
+      integral += guide.pdf(*site, frame, w) * 2 * lighting::kPi;
+      // Drawn from the guide: E[g / pdf] is the integral of g, for g = cos / pi (which is 1).
+      const Vec3 s = guide.sample(*site, frame, rng.next1D(), rng.next2D());
+      const float pdf = guide.pdf(*site, frame, s);
+      ASSERT_GT(pdf, 0.0f);
+      importance += dot(s, n) * lighting::kInvPi / pdf;
+    }
+    EXPECT_NEAR(integral / samples, 1.0, 0.01) << "site near " << p.x << " " << p.y << " " << p.z;
+    EXPECT_NEAR(importance / samples, 1.0, 0.01) << "site near " << p.x << " " << p.y << " " << p.z;
+  }
+  EXPECT_GE(checked, 2);
+}
+
+struct Means {
+  double value[3] = {0, 0, 0};
+  double stderr2[3] = {0, 0, 0};  // the squared standard error of each
+};
+
+// The mean of each channel over two renders of different seeds, and its squared standard error
+// from their difference (each pixel's noise is independent of the others').
+Means meansOf(const lighting::Image& a, const lighting::Image& b) {
+  Means m;
+  const double n = static_cast<double>(a.pixels.size());
+  for (int c = 0; c < 3; ++c) {
+    double sum = 0, diff = 0, diff2 = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+      sum += 0.5 * (a.pixels[i][c] + b.pixels[i][c]);
+      const double d = a.pixels[i][c] - b.pixels[i][c];
+      diff += d;
+      diff2 += d * d;
+    }
+    const double varD = diff2 / n - (diff / n) * (diff / n);
+    m.value[c] = sum / n;
+    m.stderr2[c] = varD / (4 * n);  // var((a + b) / 2) = var(a - b) / 4 per pixel
+  }
+  return m;
+}
+
+void expectSameMeans(const Means& path, const Means& guided, const std::string& what) {
+  for (int c = 0; c < 3; ++c) {
+    const double sigma = std::sqrt(path.stderr2[c] + guided.stderr2[c]);
+    std::cout << "[ ala-path ] " << what << " channel " << c << ": path " << path.value[c] << ", ala-path "
+              << guided.value[c] << ", sigma " << sigma << "\n";
+    EXPECT_LE(std::fabs(path.value[c] - guided.value[c]), 4.0 * sigma + 1e-7) << what << ", channel " << c;
+  }
+}
+
+lighting::RenderResult renderGuided(const lighting::Scene& scene, int size, int spp, std::uint64_t seed,
+                                    int threads, const nlohmann::json& settings = nlohmann::json::object()) {
+  auto integrator = lighting::makeIntegrator("ala-path", scene, nlohmann::json{{"agents", 6000}}, settings);
+  return integrator->render(scene,
+                            testutil::renderOptions(size, size, spp, seed, threads, scene.defaults.maxDepth));
+}
+
+class AlaPathOnEveryScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AlaPathOnEveryScene, MeanImageAgreesWithThePathTracer) {
+  auto scene = benchmarkScene(GetParam());
+  const int size = 24, spp = 48;
+  auto p1 = testutil::render(*scene, "path", size, size, spp, 101),
+       p2 = testutil::render(*scene, "path", size, size, spp, 102);
+  auto g1 = renderGuided(*scene, size, spp, 201, 0), g2 = renderGuided(*scene, size, spp, 202, 0);
+  const Means path = meansOf(p1.image, p2.image), guided = meansOf(g1.image, g2.image);
+  expectSameMeans(path, guided, GetParam());
+  EXPECT_GT(g1.stats["guide"]["guided_directions"].get<std::uint64_t>(), 0u) << "no direction was guided";
+  EXPECT_EQ(g1.rays.nonfiniteSamples, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BenchmarkScenes, AlaPathOnEveryScene,
+                         ::testing::Values("cornell-box", "diffuse-room", "two-rooms", "caustics"));
+
+TEST(AlaPath, LightSelectionFollowsTheAgentsAndTheImageStaysThePathTracers) {
+  auto scene = lighting::loadScene(testutil::sourcePath("tests/lighting/data/two-lights.json"));
+  ASSERT_EQ(scene->lights.size(), 2u);
+  // The dim lamp is the right room's (index 1): by power the scene gives it a tenth.
+  EXPECT_LT(scene->lightPmf(1), 0.15f);
+  auto integrator = lighting::makeIntegrator("ala-path", *scene);
+  auto r1 = integrator->render(*scene, testutil::renderOptions(24, 24, 48, 301, 0, scene->defaults.maxDepth));
+  auto& guided = dynamic_cast<lighting::AlaPathIntegrator&>(*integrator);
+  // On the right room's ceiling, which the bright lamp's light through the doorway cannot reach
+  // (the doorway is below the lamp), the agents give the dim lamp far more than a tenth.
+  const GuideField::Site* site = nullptr;
+  for (float d = 0; d < 0.3f && !site; d += 0.02f)
+    site = guided.guide().find(Vec3(1.5f, 2.0f - d, 0.5f), Vec3(0, -1, 0));
+  ASSERT_NE(site, nullptr);
+  const float* pmf = guided.guide().lightPmf(*site);
+  ASSERT_NE(pmf, nullptr);
+  std::cout << "[ ala-path ] right room ceiling: light probabilities " << pmf[0] << ", " << pmf[1]
+            << " (scene " << scene->lightPmf(0) << ", " << scene->lightPmf(1) << ")\n";
+  EXPECT_GT(pmf[1], 0.3f);
+  EXPECT_NEAR(pmf[0] + pmf[1], 1.0f, 1e-5f);
+  auto r2 = integrator->render(*scene, testutil::renderOptions(24, 24, 48, 302, 0, scene->defaults.maxDepth));
+  auto p1 = testutil::render(*scene, "path", 24, 24, 48, 303),
+       p2 = testutil::render(*scene, "path", 24, 24, 48, 304);
+  expectSameMeans(meansOf(p1.image, p2.image), meansOf(r1.image, r2.image), "two lights");
+}
+
+TEST(AlaPath, UnguidedWithThePathTracersRouletteIsThePathTracer) {
+  // No guided direction, no shadow ray skipped, the throughput roulette: every random number is
+  // drawn as the path tracer draws it, so the image is the path tracer's, bit for bit.
+  auto scene = benchmarkScene("cornell-box");
+  const nlohmann::json off = {{"guide_share", 0}, {"roulette", "throughput"}, {"shadow_probability", 1}};
+  auto guided = renderGuided(*scene, 32, 4, 17, 0, off);
+  auto path = testutil::render(*scene, "path", 32, 32, 4, 17);
+  ASSERT_EQ(guided.image.pixels.size(), path.image.pixels.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < path.image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) differ += guided.image.pixels[i][c] != path.image.pixels[i][c];
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(guided.stats["guide"]["guided_directions"], 0);
+}
+
+TEST(AlaPath, RouletteAndSplittingKeepTheMean) {
+  // The doorway scene with a narrow weight window: many paths are killed and many split.
+  auto scene = benchmarkScene("two-rooms");
+  const nlohmann::json narrow = {{"roulette_window", 1.5}, {"max_split", 4}, {"shadow_probability", 0.2}};
+  auto g1 = renderGuided(*scene, 24, 48, 401, 0, narrow), g2 = renderGuided(*scene, 24, 48, 402, 0, narrow);
+  auto p1 = testutil::render(*scene, "path", 24, 24, 48, 403),
+       p2 = testutil::render(*scene, "path", 24, 24, 48, 404);
+  const auto& roulette = g1.stats["roulette"];
+  EXPECT_GT(roulette["killed"].get<std::uint64_t>(), 0u);
+  EXPECT_GT(roulette["splits"].get<std::uint64_t>(), 0u);
+  EXPECT_GT(g1.stats["guide"]["shadowed_sites"].get<std::uint64_t>(), 0u);
+  EXPECT_GT(g1.stats["rays"]["shadow_skipped"].get<std::uint64_t>(), 0u);
+  expectSameMeans(meansOf(p1.image, p2.image), meansOf(g1.image, g2.image), "two-rooms, window 1.5");
+}
+
+TEST(AlaPath, SameSeedSameImageOnOneAndTwoThreads) {
+  auto scene = benchmarkScene("cornell-box");
+  auto one = renderGuided(*scene, 32, 8, 7, 1), two = renderGuided(*scene, 32, 8, 7, 2);
+  ASSERT_EQ(one.image.pixels.size(), two.image.pixels.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < one.image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) differ += one.image.pixels[i][c] != two.image.pixels[i][c];
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(one.stats["guide"], two.stats["guide"]);
+  EXPECT_EQ(one.stats["roulette"], two.stats["roulette"]);
+}
+
+TEST(AlaPath, StatsAndTheGuideLayer) {
+  auto scene = benchmarkScene("cornell-box");
+  auto integrator = lighting::makeIntegrator("ala-path", *scene, nlohmann::json{{"agents", 6000}});
+  lighting::RenderOptions o = testutil::renderOptions(16, 16, 4, 9, 0, scene->defaults.maxDepth);
+  o.aovs = lighting::AovSelection::parse("oracle");
+  auto r = integrator->render(*scene, o);
+  const auto& g = r.stats["guide"];
+  EXPECT_GT(g["sites"].get<std::uint64_t>(), 0u);
+  EXPECT_GT(g["guided_share"].get<double>(), 0.1);
+  EXPECT_LT(g["guided_share"].get<double>(), 0.6);  // at most the selection probability, 0.5, and noise
+  EXPECT_EQ(g["selection_probability"].get<double>(), 0.5);
+  EXPECT_GT(r.stats["memory"]["guide_bytes"].get<std::uint64_t>(), 0u);
+  for (const char* key : {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "guide_s"})
+    EXPECT_TRUE(r.stats["time"].contains(key)) << key;
+  bool found = false;
+  for (const auto& layer : r.aovs)
+    if (layer.name == "oracle") {
+      found = std::find(layer.channels.begin(), layer.channels.end(), "guide_guided") != layer.channels.end();
+    }
+  EXPECT_TRUE(found) << "the oracle layer has no guide_guided channel";
+}
+
+TEST(AlaPath, BadSettingsNameTheirKey) {
+  auto scene = benchmarkScene("cornell-box");
+  EXPECT_THROW(lighting::makeIntegrator("ala-path", *scene, nlohmann::json::object(),
+                                        nlohmann::json{{"guide_share", 1.5}}),
+               std::exception);
+  EXPECT_THROW(lighting::makeIntegrator("ala-path", *scene, nlohmann::json::object(),
+                                        nlohmann::json{{"roulette", "sometimes"}}),
+               std::exception);
+}
+
+}  // namespace
