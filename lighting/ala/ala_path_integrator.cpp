@@ -29,9 +29,10 @@ constexpr int kThroughputRouletteDepth = 3;  // the path tracer's
 constexpr float kMinSurvival = 0.05f;        // the adjoint roulette's lowest survival probability
 constexpr int kMaxPaths = 16;                // paths one camera sample may hold (splits included)
 constexpr int kCameraSpecularBounces = 8;    // mirrors and glass a camera point's path goes through
+}  // namespace
 
 // The density of the mixture a guided diffuse vertex draws its direction from.
-class MixtureDensity : public ScatterDensity {
+class AlaPathIntegrator::MixtureDensity : public ScatterDensity {
  public:
   MixtureDensity(const GuideField& guide, const GuideField::Site& site, const Frame& frame, float share,
                  const Material& m, const SurfaceHit& hit, const Vec3& wo)
@@ -50,6 +51,7 @@ class MixtureDensity : public ScatterDensity {
   const Vec3& wo_;
 };
 
+namespace {
 // Where the camera's paths meet diffuse surfaces: one path per `stride` x `stride` pixels of the
 // full film (its centre jittered), followed through mirrors and glass and by cosine sampling
 // over `vertices` diffuse vertices, each of which is a point. The sites they make let the guide
@@ -86,9 +88,10 @@ std::vector<GuideField::SurfacePoint> cameraPoints(const Scene& scene, const Ren
   for (const auto& row : rows) points.insert(points.end(), row.begin(), row.end());
   return points;
 }
+}  // namespace
 
 // One path of a camera sample, about to trace `ray` (a split pushes its siblings).
-struct PathState {
+struct AlaPathIntegrator::PathState {
   Ray ray;
   Rgb beta{1.0f};
   int depth = 0;
@@ -101,14 +104,13 @@ struct PathState {
 
 // The paths of a camera sample waiting to be traced, left uninitialised until pushed (a camera
 // sample seldom splits: constructing every slot would cost more than most of its paths).
-struct PathStack {
+struct AlaPathIntegrator::PathStack {
   union {
     PathState slot[kMaxPaths];
   };
   PathStack() {}
   PathState& operator[](int i) { return slot[i]; }
 };
-}  // namespace
 
 void AlaPathIntegrator::preflight(const Scene& scene, const RenderOptions& options,
                                   const SettingOrigin& origin) const {
@@ -207,22 +209,26 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
                    {"sensors", sensors.sensors()}};
 }  // the swarm and the sensors are freed here: the pixel loop reads the guide field alone
 
-Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sampler,
-                          RayCounts& counts) const {
-  Counts& c = counts_.local();
-  const float share = settings_.guideShare;
-  const bool adjoint = settings_.roulette == GuidedRoulette::Adjoint;
-  const bool chooseLights =
-      settings_.lightSelection == GuidedLightSelection::Agents && scene.lights.size() > 1;
-  const float window = settings_.rouletteWindow;
-  Rgb L(0.0f);
-  float pixel = -1;  // the pixel's expected contribution, from its first diffuse vertex; < 0: unknown
+// One camera sample: its paths (the camera's and those splits add), what they found, and the
+// pixel's expected contribution that the adjoint roulette compares with (< 0: not yet known).
+struct AlaPathIntegrator::Sample {
+  Sample(Sampler& s, RayCounts& r, Counts& k) : sampler(s), counts(r), c(k) {}
+  Sampler& sampler;
+  RayCounts& counts;
+  Counts& c;
+  Rgb L{0.0f};
+  float pixel = -1;
   PathStack stack;
   int pending = 0, paths = 1;
-  stack[pending] = PathState{};
-  stack[pending++].ray = cameraRay;
-  while (pending > 0) {
-    PathState s = stack[--pending];
+};
+
+Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sampler,
+                          RayCounts& counts) const {
+  Sample x(sampler, counts, counts_.local());
+  x.stack[x.pending] = PathState{};
+  x.stack[x.pending++].ray = cameraRay;
+  while (x.pending > 0) {
+    PathState s = x.stack[--x.pending];
     // depth = index of the surface vertex; a path ending at vertex k has k + 1 segments.
     for (;; ++s.depth) {
       SurfaceHit hit;
@@ -235,116 +241,16 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
           const float w = s.specularBounce ? 1.0f
                                            : emissionMisWeight(scene, s.prevP, s.prevPdf, s.ray, hit,
                                                                s.prevLightPmf, s.prevLightSample);
-          L += s.beta * Le * w;
+          x.L += s.beta * Le * w;
         }
         break;  // emitters do not reflect
       }
       if (s.depth + 2 > maxDepth_) break;  // no segment left for light to arrive through
-
-      BsdfSample bs;
-      const float* lightPmf = nullptr;
-      bool decided = false;  // did the adjoint roulette decide at this vertex?
-      int split = 1;
+      bool decided = false;                // did the adjoint roulette decide at this vertex?
       if (m.isDiffuse()) {
-        const Vec3 n = dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
-        const GuideField::Site* site = guide_.find(hit.p, n);
-        // The adjoint roulette: this vertex's expected contribution against the pixel's.
-        if (adjoint && site && site->irradiance > 0) {
-          const float expected = luminance(s.beta * m.albedo) * kInvPi * site->irradiance;
-          if (pixel < 0) {
-            pixel = expected;
-          } else if (pixel > 0) {
-            decided = true;
-            ++c.c[kRouletteAsked];
-            const float r = expected / pixel;
-            if (r < 1.0f / window) {
-              const float q = std::max(kMinSurvival, r);
-              if (sampler.next1D() >= q) {
-                ++c.c[kRouletteKilled];
-                break;
-              }
-              ++c.c[kRouletteSurvived];
-              s.beta = s.beta / q;
-            } else if (r > window) {
-              split = std::min({settings_.maxSplit, static_cast<int>(r), kMaxPaths - paths + 1});
-            }
-          }
-        }
-        if (chooseLights && site) lightPmf = guide_.lightPmf(*site);
-        const bool guided = site && site->guide != GuideField::kNone && share > 0;
-        const Frame frame(n);
-        DirectOptions direct;
-        direct.lightPmf = lightPmf;
-        const float lightSample = site ? site->lightSampleProbability : 1.0f;
-        direct.sampleProbability = lightSample;
-        std::optional<MixtureDensity> mixture;
-        if (guided) {
-          mixture.emplace(guide_, *site, frame, share, m, hit, wo);
-          direct.scatter = &*mixture;
-        }
-        L += s.beta * estimateDirect(scene, hit, m, wo, sampler, counts, direct);
-        if (split > 1) {
-          ++c.c[kSplits];
-          c.c[kSplitPaths] += static_cast<std::uint64_t>(split - 1);
-        }
-        // One direction per path of the split; the last continues here, the others wait.
-        const Rgb beta = s.beta / static_cast<float>(split);
-        bool continued = false;
-        for (int k = 0; k < split; ++k) {
-          const Vec2 u = sampler.next2D();
-          const float uLobe = sampler.next1D();
-          Vec3 wi;
-          float pdf = 0;
-          Rgb weight;  // f |cos| / pdf
-          ++c.c[kDiffuseVertices];
-          if (guided) {
-            // The mixture: the first number picks the guide (below `share`) or the BSDF, and is
-            // reused (rescaled) as the guide's cell choice.
-            ++c.c[kMixtureVertices];
-            const float uSelect = sampler.next1D();
-            if (uSelect < share) {
-              wi = guide_.sample(*site, frame, uSelect / share, u);
-              ++c.c[kGuidedDirections];
-              counts.recordDecision(static_cast<std::size_t>(GuideDecision::Guided));
-            } else {
-              if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) continue;
-              wi = bs.wi;
-              counts.recordDecision(static_cast<std::size_t>(GuideDecision::Bsdf));
-            }
-            pdf = mixture->pdf(wi);
-            const Rgb f = bsdfEvalCos(m, hit, wo, wi);
-            if (!(pdf > 0) || isBlack(f)) continue;
-            weight = f / pdf;
-          } else {
-            // No guide here: the path tracer's own step.
-            counts.recordDecision(static_cast<std::size_t>(GuideDecision::Unguided));
-            if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) continue;
-            wi = bs.wi;
-            pdf = bs.pdf;
-            weight = bs.weight;
-            if (isBlack(weight)) continue;
-          }
-          PathState next;
-          next.beta = beta * weight;
-          next.specularBounce = false;
-          next.prevPdf = pdf;
-          next.prevP = hit.p;
-          next.prevLightPmf = lightPmf;
-          next.prevLightSample = lightSample;
-          next.ray = scene.spawnRay(hit, wi);
-          if (k + 1 < split) {
-            next.depth = s.depth + 1;  // it starts at the next vertex when it is taken up
-            stack[pending++] = next;
-            ++paths;
-          } else {
-            next.depth = s.depth;  // the loop steps it to the next vertex
-            s = next;
-            continued = true;
-          }
-          ++counts.indirect;
-        }
-        if (!continued) break;
+        if (!diffuseVertex(scene, hit, m, wo, s, x, decided)) break;
       } else {
+        BsdfSample bs;
         const Vec2 u = sampler.next2D();
         const float uLobe = sampler.next1D();
         if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) break;
@@ -360,7 +266,7 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
       if (!decided && s.depth >= kThroughputRouletteDepth) {
         const float q = std::max(0.05f, 1.0f - maxComponent(s.beta));
         if (sampler.next1D() < q) {
-          ++c.c[kThroughputKilled];
+          ++x.c.c[kThroughputKilled];
           break;
         }
         s.beta /= 1.0f - q;
@@ -368,7 +274,127 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
       if (isBlack(s.beta)) break;
     }
   }
-  return L;
+  return x.L;
+}
+
+int AlaPathIntegrator::adjointRoulette(PathState& s, const Material& m, const GuideField::Site* site,
+                                       Sample& x, bool& decided) const {
+  if (settings_.roulette != GuidedRoulette::Adjoint || !site || !(site->irradiance > 0)) return 1;
+  const float expected = luminance(s.beta * m.albedo) * kInvPi * site->irradiance;
+  if (x.pixel < 0) {  // the first diffuse vertex: the pixel's own estimate
+    x.pixel = expected;
+    return 1;
+  }
+  if (!(x.pixel > 0)) return 1;
+  decided = true;
+  ++x.c.c[kRouletteAsked];
+  const float window = settings_.rouletteWindow, r = expected / x.pixel;
+  if (r < 1.0f / window) {
+    const float q = std::max(kMinSurvival, r);
+    if (x.sampler.next1D() >= q) {
+      ++x.c.c[kRouletteKilled];
+      return 0;
+    }
+    ++x.c.c[kRouletteSurvived];
+    s.beta = s.beta / q;
+    return 1;
+  }
+  if (r > window) return std::min({settings_.maxSplit, static_cast<int>(r), kMaxPaths - x.paths + 1});
+  return 1;
+}
+
+bool AlaPathIntegrator::diffuseVertex(const Scene& scene, const SurfaceHit& hit, const Material& m,
+                                      const Vec3& wo, PathState& s, Sample& x, bool& decided) const {
+  const Vec3 n = dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
+  const GuideField::Site* site = guide_.find(hit.p, n);
+  const int split = adjointRoulette(s, m, site, x, decided);
+  if (split == 0) return false;
+  const float share = settings_.guideShare;
+  const float* lightPmf =
+      settings_.lightSelection == GuidedLightSelection::Agents && scene.lights.size() > 1 && site
+          ? guide_.lightPmf(*site)
+          : nullptr;
+  const bool guided = site && site->guide != GuideField::kNone && share > 0;
+  const Frame frame(n);
+  DirectOptions direct;
+  direct.lightPmf = lightPmf;
+  const float lightSample = site ? site->lightSampleProbability : 1.0f;
+  direct.sampleProbability = lightSample;
+  std::optional<MixtureDensity> mixture;
+  if (guided) {
+    mixture.emplace(guide_, *site, frame, share, m, hit, wo);
+    direct.scatter = &*mixture;
+  }
+  x.L += s.beta * estimateDirect(scene, hit, m, wo, x.sampler, x.counts, direct);
+  if (split > 1) {
+    ++x.c.c[kSplits];
+    x.c.c[kSplitPaths] += static_cast<std::uint64_t>(split - 1);
+  }
+  // One direction per path of the split; the last continues here, the others wait.
+  const Rgb beta = s.beta / static_cast<float>(split);
+  bool continued = false;
+  for (int k = 0; k < split; ++k) {
+    Vec3 wi;
+    float pdf = 0;
+    Rgb weight;  // f |cos| / pdf
+    if (!scatter(m, hit, wo, guided ? &*mixture : nullptr, frame, site, x, wi, pdf, weight)) continue;
+    PathState next;
+    next.beta = beta * weight;
+    next.specularBounce = false;
+    next.prevPdf = pdf;
+    next.prevP = hit.p;
+    next.prevLightPmf = lightPmf;
+    next.prevLightSample = lightSample;
+    next.ray = scene.spawnRay(hit, wi);
+    ++x.counts.indirect;
+    if (k + 1 < split) {
+      next.depth = s.depth + 1;  // it starts at the next vertex when it is taken up
+      x.stack[x.pending++] = next;
+      ++x.paths;
+    } else {
+      next.depth = s.depth;  // the loop steps it to the next vertex
+      s = next;
+      continued = true;
+    }
+  }
+  return continued;
+}
+
+bool AlaPathIntegrator::scatter(const Material& m, const SurfaceHit& hit, const Vec3& wo,
+                                const MixtureDensity* mixture, const Frame& frame,
+                                const GuideField::Site* site, Sample& x, Vec3& wi, float& pdf,
+                                Rgb& weight) const {
+  const Vec2 u = x.sampler.next2D();
+  const float uLobe = x.sampler.next1D();
+  BsdfSample bs;
+  ++x.c.c[kDiffuseVertices];
+  if (!mixture) {
+    // No guide here: the path tracer's own step.
+    x.counts.recordDecision(static_cast<std::size_t>(GuideDecision::Unguided));
+    if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) return false;
+    wi = bs.wi;
+    pdf = bs.pdf;
+    weight = bs.weight;
+    return !isBlack(weight);
+  }
+  // The mixture: one number picks the guide (below the share) or the BSDF, and is reused
+  // (rescaled) as the guide's cell choice.
+  ++x.c.c[kMixtureVertices];
+  const float share = settings_.guideShare, uSelect = x.sampler.next1D();
+  if (uSelect < share) {
+    wi = guide_.sample(*site, frame, uSelect / share, u);
+    ++x.c.c[kGuidedDirections];
+    x.counts.recordDecision(static_cast<std::size_t>(GuideDecision::Guided));
+  } else {
+    if (!bsdfSample(m, hit, wo, u, uLobe, TransportMode::Radiance, bs)) return false;
+    wi = bs.wi;
+    x.counts.recordDecision(static_cast<std::size_t>(GuideDecision::Bsdf));
+  }
+  pdf = mixture->pdf(wi);
+  const Rgb f = bsdfEvalCos(m, hit, wo, wi);
+  if (!(pdf > 0) || isBlack(f)) return false;
+  weight = f / pdf;
+  return true;
 }
 
 std::vector<std::uint64_t> AlaPathIntegrator::sums() const {

@@ -34,7 +34,7 @@ namespace lighting {
 // layer (render/aov.h) under kGuideDecisions, index for index: drew its direction from the guide,
 // from the BSDF (at a site with a guide), or had no guide (the BSDF alone).
 enum class GuideDecision { Guided, Bsdf, Unguided };
-inline const DecisionGroup kGuideDecisions{"guide", {"guided", "bsdf", "unguided"}};
+inline const DecisionGroup kGuideDecisions{"guide", {"from_guide", "from_bsdf", "no_guide"}};
 
 class AlaPathIntegrator : public TileIntegrator {
  public:
@@ -70,6 +70,27 @@ class AlaPathIntegrator : public TileIntegrator {
   void setPixelCounters(const std::vector<std::uint64_t>& sums) override;
 
  private:
+  class MixtureDensity;
+  struct PathState;
+  struct PathStack;
+  struct Sample;
+  struct Counts {
+    std::uint64_t c[kCounters] = {};
+  };
+  // The adjoint roulette at a diffuse vertex: 0 (the path ends), 1, or the paths it splits into;
+  // `decided` says that it decided (the throughput roulette then does not play).
+  int adjointRoulette(PathState& s, const Material& m, const GuideField::Site* site, Sample& x,
+                      bool& decided) const;
+  // A diffuse vertex: the roulette, the light sample, the direction of each path; false when the
+  // path ends there.
+  bool diffuseVertex(const Scene& scene, const SurfaceHit& hit, const Material& m, const Vec3& wo,
+                     PathState& s, Sample& x, bool& decided) const;
+  // One direction at a diffuse vertex, from the mixture (or the BSDF where there is no guide), with
+  // its density and its weight f |cos| / pdf; false when none.
+  bool scatter(const Material& m, const SurfaceHit& hit, const Vec3& wo, const MixtureDensity* mixture,
+               const Frame& frame, const GuideField::Site* site, Sample& x, Vec3& wi, float& pdf,
+               Rgb& weight) const;
+
   AlaPathSettings settings_;
   int maxDepth_ = 32;
   GuideField guide_;
@@ -81,9 +102,6 @@ class AlaPathIntegrator : public TileIntegrator {
   std::uint64_t causticEmitted_ = 0;
   // The caustic photons of the guide (none in a scene without mirrors or glass).
   std::vector<Photon> traceCaustics(const Scene& scene, const RenderOptions& options);
-  struct Counts {
-    std::uint64_t c[kCounters] = {};
-  };
   mutable tbb::enumerable_thread_specific<Counts> counts_;
   std::vector<std::uint64_t> totals_;  // set by setPixelCounters (the sums over ranks), else empty
   std::vector<std::uint64_t> sums() const;

@@ -33,9 +33,9 @@ inline constexpr Choices<GuidedRoulette, 2> kGuidedRoulettes{{"adjoint", "throug
 // How the light of a next-event estimate is chosen.
 enum class GuidedLightSelection {
   Agents,  // "agents": by the direct agents' flux from each light near the point (guide_field.h)
-  Scene,   // "scene": by the lights' power, as the path tracer
+  Power,   // "power": by the lights' power, as the path tracer
 };
-inline constexpr Choices<GuidedLightSelection, 2> kGuidedLightSelections{{"agents", "scene"}};
+inline constexpr Choices<GuidedLightSelection, 2> kGuidedLightSelections{{"agents", "power"}};
 
 // Where a site's irradiance (the roulette's expected contributions) comes from (guide_field.h).
 enum class GuideIrradiance {

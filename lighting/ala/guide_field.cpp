@@ -168,13 +168,276 @@ bool GuideField::inShadow(const Scene& scene, const Vec3& p, const Vec3& n, floa
   return true;
 }
 
+// The build's working state, one pass per member function: the sites (index), each site's
+// neighbourhood of agents and caustic photons (neighbourhood), each site's guide (guide), the
+// tables in site order (join).
+class GuideField::Builder {
+ public:
+  struct Keyed {
+    std::uint64_t key;
+    std::uint32_t item;  // an agent, a camera's point (numbered after the agents) or a photon
+  };
+  Builder(GuideField& g, const Scene& scene, const std::vector<CastAgent>& agents,
+          const std::vector<SurfacePoint>& points, const SensorField* field,
+          const std::vector<Photon>* caustic, std::uint64_t seed)
+      : g_(g),
+        scene_(scene),
+        agents_(agents),
+        points_(points),
+        field_(field),
+        caustic_(caustic),
+        seed_(seed),
+        firstPoint_(static_cast<std::uint32_t>(agents.size())) {}
+
+  // The agents that carry light (a clone marks a crossing and carries none) and the camera's
+  // points, by site key; one site per key, in key order; the caustic photons by key.
+  void index() {
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      if (!isBlack(agents_[i].power))
+        keyed_.push_back({g_.key(agents_[i].position, agents_[i].normal), static_cast<std::uint32_t>(i)});
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      keyed_.push_back({g_.key(points_[i].p, points_[i].n), firstPoint_ + static_cast<std::uint32_t>(i)});
+    std::sort(keyed_.begin(), keyed_.end(), byKey);
+    for (std::size_t i = 0; i < keyed_.size(); ++i)
+      if (i == 0 || keyed_[i].key != keyed_[i - 1].key) begin_.push_back(static_cast<std::uint32_t>(i));
+    count_ = begin_.size();
+    std::size_t slots = 16;
+    while (slots < 2 * count_) slots *= 2;
+    g_.slotKeys_.assign(slots, kEmptySlot);
+    g_.slotSites_.assign(slots, kNone);
+    g_.slotMask_ = slots - 1;
+    for (std::size_t s = 0; s < count_; ++s) g_.insert(keyed_[begin_[s]].key, static_cast<std::uint32_t>(s));
+    begin_.push_back(static_cast<std::uint32_t>(keyed_.size()));
+    g_.sites_.assign(count_, Site{});
+    if (caustic_) {
+      for (std::size_t i = 0; i < caustic_->size(); ++i)
+        photons_.push_back(
+            {g_.key((*caustic_)[i].position, (*caustic_)[i].normal), static_cast<std::uint32_t>(i)});
+      std::sort(photons_.begin(), photons_.end(), byKey);
+    }
+    const std::size_t n = count_;
+    p_.resize(n);
+    n_.resize(n);
+    flux_.resize(n);
+    causticCells_.resize(n);
+    cdf_.resize(n);
+    lights_.resize(n);
+    rays_.assign(n, 0);
+    traced_.assign(n, -1.0f);
+    causticE_.assign(n, 0.0f);
+  }
+  std::size_t count() const { return count_; }
+
+  // Site s's plane (the centroid and mean normal of what made it), the agents of its 3 x 3 x 3
+  // neighbourhood on that plane (the reflected ones' flux by the cell they arrived through, the
+  // direct ones' by light), its caustic photons, its shadow and its irradiance.
+  void neighbourhood(std::size_t s) {
+    Vec3 centroid(0.0f), normalSum(0.0f);
+    for (std::uint32_t e = begin_[s]; e < begin_[s + 1]; ++e) {
+      centroid += positionOf(keyed_[e].item);
+      normalSum += normalOf(keyed_[e].item);
+    }
+    centroid = centroid / static_cast<float>(begin_[s + 1] - begin_[s]);
+    const Vec3 n = length(normalSum) > 0 ? normalize(normalSum) : normalOf(keyed_[begin_[s]].item);
+    p_[s] = centroid;
+    n_[s] = n;
+    const std::size_t lights = scene_.lights.size();
+    std::vector<double> flux(static_cast<std::size_t>(g_.cells()), 0.0), lightFlux(lights, 0.0);
+    int reflected = 0, direct = 0;
+    double density = 0;  // the agents' flux within the density disc
+    forNeighbours(keyed_[begin_[s]].key, [&](std::uint32_t other) {
+      for (std::uint32_t e = begin_[other]; e < begin_[other + 1]; ++e) {
+        if (keyed_[e].item >= firstPoint_) continue;  // a camera's point carries no light
+        const CastAgent& a = agents_[keyed_[e].item];
+        if (!onPlane(a.position, a.normal, s)) continue;
+        if (length(a.position - centroid) <= densityRadius()) density += luminance(a.power);
+        if (a.bounces > 0) {
+          const Vec3 local = Frame(a.normal).toLocal(a.wi);
+          if (local.z <= 0) continue;
+          flux[static_cast<std::size_t>(g_.cellIndex(local))] += average(a.power);
+          ++reflected;
+        } else {
+          ++direct;
+          if (a.light >= 0 && static_cast<std::size_t>(a.light) < lights)
+            lightFlux[static_cast<std::size_t>(a.light)] += average(a.power);
+        }
+      }
+    });
+    if (reflected >= g_.settings_.minAgents) flux_[s] = std::move(flux);
+    if (!photons_.empty()) causticsOf(s);
+    if (direct == 0 && g_.settings_.shadowProbability < 1.0f &&
+        g_.inShadow(scene_, centroid, n, cellWorld(), seed_, s))
+      g_.sites_[s].lightSampleProbability = g_.settings_.shadowProbability;
+    const double lightTotal = std::accumulate(lightFlux.begin(), lightFlux.end(), 0.0);
+    if (lights > 1 && lightTotal > 0) {
+      lights_[s].resize(lights);
+      for (std::size_t l = 0; l < lights; ++l)
+        lights_[s][l] =
+            static_cast<float>(0.5 * lightFlux[l] / lightTotal + 0.5 * scene_.lightPmf(static_cast<int>(l)));
+    }
+    if (field_) {
+      const SensorField::Blend b =
+          field_->blend(centroid, n, g_.settings_.irradianceLookup, SensorValue::Total);
+      if (b.used > 0) g_.sites_[s].irradiance = luminance(b.value);
+    } else if (density > 0) {
+      g_.sites_[s].irradiance = static_cast<float>(density / densityArea());
+    }
+  }
+
+  // Site s's guide: its cells' shares of the light arriving (the traced radiance with the caustic
+  // photons' light, or the reflected agents' flux), mixed with the uniform share.
+  void guide(std::size_t s) {
+    const GuideFieldSettings& set = g_.settings_;
+    const int cellCount = g_.cells();
+    std::vector<double> weight;
+    if (set.source == GuideSource::Trace) {
+      weight = g_.tracedRadiance(scene_, p_[s], n_[s], seed_, s, caustic_ == nullptr, rays_[s]);
+      // Each cell's mean radiance x its share of the cosine-weighted hemisphere (pi / cells): the
+      // irradiance arriving through it; their sum, the irradiance the rays saw (all but the
+      // light's own, which next-event estimation adds).
+      const double toIrradiance = kPi / (static_cast<double>(cellCount) * set.raysPerCell);
+      for (double& w : weight) w *= toIrradiance;
+    } else {
+      weight = std::move(flux_[s]);
+    }
+    double total = std::accumulate(weight.begin(), weight.end(), 0.0);
+    if (set.source == GuideSource::Trace && total > 0) traced_[s] = static_cast<float>(total);
+    if (!causticCells_[s].empty()) {
+      // The caustic light, in the traced cells' units (irradiance by cell); against the agents'
+      // flux (another scale), as an equal share.
+      const std::vector<double>& cc = causticCells_[s];
+      const double caustics = std::accumulate(cc.begin(), cc.end(), 0.0);
+      const double scale = set.source == GuideSource::Trace || !(total > 0) ? 1.0 : total / caustics;
+      if (weight.empty()) weight.assign(static_cast<std::size_t>(cellCount), 0.0);
+      for (std::size_t c = 0; c < weight.size(); ++c) weight[c] += scale * cc[c];
+      causticE_[s] = static_cast<float>(caustics);
+      total = std::accumulate(weight.begin(), weight.end(), 0.0);
+    }
+    if (weight.empty() || !(total > 0)) return;
+    // A guide close to the cosine's (no cell above minPeak x its even share) would cost its
+    // lookups and gain nothing: the site draws from the BSDF alone.
+    const double peak = *std::max_element(weight.begin(), weight.end()) * cellCount / total;
+    if (peak * (1.0 - set.uniform) + set.uniform < set.minPeak) return;
+    std::vector<float>& cdf = cdf_[s];
+    cdf.resize(static_cast<std::size_t>(cellCount));
+    const double share = (1.0 - set.uniform) / total, floor = set.uniform / cellCount;
+    double sum = 0;
+    for (int c = 0; c < cellCount; ++c) {
+      sum += weight[static_cast<std::size_t>(c)] * share + floor;
+      cdf[static_cast<std::size_t>(c)] = static_cast<float>(sum);
+    }
+    cdf.back() = 1.0f;
+  }
+
+  // The tables in site order: the same whatever the thread count.
+  void join() {
+    g_.rays_ = std::accumulate(rays_.begin(), rays_.end(), std::uint64_t{0});
+    for (std::size_t s = 0; s < count_; ++s) {
+      Site& site = g_.sites_[s];
+      if (!(site.irradiance > 0) && traced_[s] > 0) site.irradiance = traced_[s];
+      if (causticE_[s] > 0) site.irradiance = std::max(0.0f, site.irradiance) + causticE_[s];
+      g_.shadowed_ += site.lightSampleProbability < 1.0f ? 1 : 0;
+      if (!cdf_[s].empty()) {
+        site.guide = static_cast<std::uint32_t>(g_.cdfs_.size());
+        g_.cdfs_.insert(g_.cdfs_.end(), cdf_[s].begin(), cdf_[s].end());
+        ++g_.guided_;
+      }
+      if (!lights_[s].empty()) {
+        site.lights = static_cast<std::uint32_t>(g_.lightPmfs_.size());
+        g_.lightPmfs_.insert(g_.lightPmfs_.end(), lights_[s].begin(), lights_[s].end());
+      }
+    }
+    g_.cdfs_.shrink_to_fit();
+    g_.lightPmfs_.shrink_to_fit();
+  }
+
+ private:
+  static bool byKey(const Keyed& a, const Keyed& b) {
+    return a.key != b.key ? a.key < b.key : a.item < b.item;
+  }
+  float cellWorld() const { return 1.0f / g_.invCell_; }
+  // Without sensors, a site's irradiance is the agents' flux density over this disc.
+  float densityRadius() const { return 1.5f * cellWorld(); }
+  double densityArea() const { return kPi * densityRadius() * densityRadius(); }
+  Vec3 positionOf(std::uint32_t e) const {
+    return e < firstPoint_ ? agents_[e].position : points_[e - firstPoint_].p;
+  }
+  Vec3 normalOf(std::uint32_t e) const {
+    return e < firstPoint_ ? agents_[e].normal : points_[e - firstPoint_].n;
+  }
+  // On site s's plane: facing within 60 degrees of it and within half a cell of it.
+  bool onPlane(const Vec3& p, const Vec3& n, std::size_t s) const {
+    return dot(n, n_[s]) >= 0.5f && std::abs(dot(p - p_[s], n_[s])) <= 0.5f * cellWorld();
+  }
+  // Calls f with every key of the 3 x 3 x 3 voxels around `key`'s, of its normal class.
+  template <typename F>
+  void forNeighbourKeys(std::uint64_t key, F&& f) const {
+    const int cls = static_cast<int>(key & 7);
+    const auto iz = static_cast<std::int64_t>((key >> 3) & kAxisMax);
+    const auto iy = static_cast<std::int64_t>((key >> (3 + kAxisBits)) & kAxisMax);
+    const auto ix = static_cast<std::int64_t>((key >> (3 + 2 * kAxisBits)) & kAxisMax);
+    for (std::int64_t jx = ix - 1; jx <= ix + 1; ++jx)
+      for (std::int64_t jy = iy - 1; jy <= iy + 1; ++jy)
+        for (std::int64_t jz = iz - 1; jz <= iz + 1; ++jz)
+          if (jx >= 0 && jy >= 0 && jz >= 0 && jx <= kAxisMax && jy <= kAxisMax && jz <= kAxisMax)
+            f(packKey(jx, jy, jz, cls));
+  }
+  // Calls f with every site among them.
+  template <typename F>
+  void forNeighbours(std::uint64_t key, F&& f) const {
+    forNeighbourKeys(key, [&](std::uint64_t k) {
+      const std::uint32_t other = g_.lookup(k);
+      if (other != kNone) f(other);
+    });
+  }
+  // The caustic photons of site s's neighbourhood on its plane within the density disc: their
+  // irradiance by the cell they arrived through.
+  void causticsOf(std::size_t s) {
+    std::vector<double> cells(static_cast<std::size_t>(g_.cells()), 0.0);
+    double sum = 0;
+    forNeighbourKeys(keyed_[begin_[s]].key, [&](std::uint64_t k) {
+      auto range = std::equal_range(photons_.begin(), photons_.end(), Keyed{k, 0},
+                                    [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+      for (auto it = range.first; it != range.second; ++it) {
+        const Photon& ph = (*caustic_)[it->item];
+        if (!onPlane(ph.position, ph.normal, s) || length(ph.position - p_[s]) > densityRadius()) continue;
+        const Vec3 local = Frame(ph.normal).toLocal(ph.wi);
+        if (local.z <= 0) continue;
+        const double e = luminance(ph.power) / densityArea();
+        cells[static_cast<std::size_t>(g_.cellIndex(local))] += e;
+        sum += e;
+      }
+    });
+    if (sum > 0) causticCells_[s] = std::move(cells);
+  }
+
+  GuideField& g_;
+  const Scene& scene_;
+  const std::vector<CastAgent>& agents_;
+  const std::vector<SurfacePoint>& points_;
+  const SensorField* field_;
+  const std::vector<Photon>* caustic_;
+  std::uint64_t seed_;
+  std::uint32_t firstPoint_;
+  std::vector<Keyed> keyed_, photons_;
+  std::vector<std::uint32_t> begin_;  // per site, its first entry of keyed_ (and the end)
+  std::size_t count_ = 0;
+  // Per site, until join(): its plane, the reflected agents' flux and the caustic irradiance by
+  // cell, its guide's cumulative distribution, its light probabilities, its guide rays, the
+  // irradiance its guide rays saw (read from the others' sites, so set only in join()) and the
+  // caustic photons'.
+  std::vector<Vec3> p_, n_;
+  std::vector<std::vector<double>> flux_, causticCells_;
+  std::vector<std::vector<float>> cdf_, lights_;
+  std::vector<std::uint64_t> rays_;
+  std::vector<float> traced_, causticE_;
+};
+
 void GuideField::build(const Scene& scene, const std::vector<CastAgent>& agents,
                        const std::vector<SurfacePoint>& points, const SensorField* field,
                        const GuideFieldSettings& settings, std::uint64_t seed,
                        const std::vector<Photon>* caustic) {
   settings_ = settings;
-  slotKeys_.clear();
-  slotSites_.clear();
   sites_.clear();
   cdfs_.clear();
   lightPmfs_.clear();
@@ -183,224 +446,15 @@ void GuideField::build(const Scene& scene, const std::vector<CastAgent>& agents,
   const float cellWorld = std::max(1e-6f, settings.cell * scene.radius());
   invCell_ = 1.0f / cellWorld;
   origin_ = scene.bounds().lo - Vec3(cellWorld);
+  Builder b(*this, scene, agents, points, field, caustic, seed);
+  b.index();
+  tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.neighbourhood(s); });
+  tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.guide(s); });
+  b.join();
+}
 
-  // The agents that carry light (a clone marks a crossing and carries none), then the camera's
-  // points (numbered after the agents), by site key.
-  struct Keyed {
-    std::uint64_t key;
-    std::uint32_t agent;
-  };
-  const std::uint32_t firstPoint = static_cast<std::uint32_t>(agents.size());
-  std::vector<Keyed> keyed;
-  keyed.reserve(agents.size() + points.size());
-  for (std::size_t i = 0; i < agents.size(); ++i) {
-    const CastAgent& a = agents[i];
-    if (isBlack(a.power)) continue;
-    keyed.push_back({key(a.position, a.normal), static_cast<std::uint32_t>(i)});
-  }
-  for (std::size_t i = 0; i < points.size(); ++i)
-    keyed.push_back({key(points[i].p, points[i].n), firstPoint + static_cast<std::uint32_t>(i)});
-  auto positionOf = [&](std::uint32_t e) {
-    return e < firstPoint ? agents[e].position : points[e - firstPoint].p;
-  };
-  auto normalOf = [&](std::uint32_t e) {
-    return e < firstPoint ? agents[e].normal : points[e - firstPoint].n;
-  };
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-    return a.key != b.key ? a.key < b.key : a.agent < b.agent;
-  });
-  std::vector<std::uint32_t> begin;  // per site, its first entry of `keyed`
-  for (std::size_t i = 0; i < keyed.size(); ++i)
-    if (i == 0 || keyed[i].key != keyed[i - 1].key) begin.push_back(static_cast<std::uint32_t>(i));
-  const std::size_t count = begin.size();
-  std::size_t slots = 16;
-  while (slots < 2 * count) slots *= 2;
-  slotKeys_.assign(slots, kEmptySlot);
-  slotSites_.assign(slots, kNone);
-  slotMask_ = slots - 1;
-  for (std::size_t s = 0; s < count; ++s) insert(keyed[begin[s]].key, static_cast<std::uint32_t>(s));
-  begin.push_back(static_cast<std::uint32_t>(keyed.size()));
-  sites_.assign(count, Site{});
-
-  // The caustic photons by site key, for the neighbourhoods below.
-  std::vector<Keyed> photons;
-  if (caustic) {
-    photons.reserve(caustic->size());
-    for (std::size_t i = 0; i < caustic->size(); ++i)
-      photons.push_back({key((*caustic)[i].position, (*caustic)[i].normal), static_cast<std::uint32_t>(i)});
-    std::sort(photons.begin(), photons.end(), [](const Keyed& a, const Keyed& b) {
-      return a.key != b.key ? a.key < b.key : a.agent < b.agent;
-    });
-  }
-  const int cellCount = cells();
-  const std::size_t lights = scene.lights.size();
-  std::vector<std::vector<double>> siteCaustic(count);  // caustic irradiance by cell
-  std::vector<std::vector<float>> siteCdf(count), siteLights(count);
-  std::vector<std::vector<double>> siteFlux(count);  // the reflected agents' flux by cell
-  std::vector<Vec3> siteP(count), siteN(count);
-  // Each site: its plane, the agents of its neighbourhood on that plane (their flux by the
-  // cell they arrived through, their flux by light), its irradiance.
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t s) {
-    const std::uint64_t k = keyed[begin[s]].key;
-    const int cls = static_cast<int>(k & 7);
-    const std::int64_t iz = static_cast<std::int64_t>((k >> 3) & kAxisMax);
-    const std::int64_t iy = static_cast<std::int64_t>((k >> (3 + kAxisBits)) & kAxisMax);
-    const std::int64_t ix = static_cast<std::int64_t>((k >> (3 + 2 * kAxisBits)) & kAxisMax);
-    Vec3 centroid(0.0f), normalSum(0.0f);
-    for (std::uint32_t e = begin[s]; e < begin[s + 1]; ++e) {
-      centroid += positionOf(keyed[e].agent);
-      normalSum += normalOf(keyed[e].agent);
-    }
-    centroid = centroid / static_cast<float>(begin[s + 1] - begin[s]);
-    const Vec3 n = length(normalSum) > 0 ? normalize(normalSum) : normalOf(keyed[begin[s]].agent);
-    siteP[s] = centroid;
-    siteN[s] = n;
-
-    std::vector<double> flux(static_cast<std::size_t>(cellCount), 0.0), lightFlux(lights, 0.0);
-    int reflected = 0, direct = 0;
-    // Without sensors, the site's irradiance is the agents' flux density: every agent (direct or
-    // reflected) on the site's plane within 1.5 cells of its centroid, over that disc's area.
-    const float densityRadius = 1.5f * cellWorld;
-    double density = 0;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const std::int64_t jx = ix + dx, jy = iy + dy, jz = iz + dz;
-          if (jx < 0 || jy < 0 || jz < 0 || jx > kAxisMax || jy > kAxisMax || jz > kAxisMax) continue;
-          const std::uint32_t other = lookup(packKey(jx, jy, jz, cls));
-          if (other == kNone) continue;
-          for (std::uint32_t e = begin[other]; e < begin[other + 1]; ++e) {
-            if (keyed[e].agent >= firstPoint) continue;  // a camera's point carries no light
-            const CastAgent& a = agents[keyed[e].agent];
-            // The same plane: facing within 60 degrees and within half a cell of the site's plane.
-            if (dot(a.normal, n) < 0.5f || std::abs(dot(a.position - centroid, n)) > 0.5f * cellWorld)
-              continue;
-            if (!field && length(a.position - centroid) <= densityRadius) density += luminance(a.power);
-            if (a.bounces > 0) {
-              const Vec3 local = Frame(a.normal).toLocal(a.wi);
-              if (local.z <= 0) continue;
-              flux[static_cast<std::size_t>(cellOf(local, settings_.thetaCells, settings_.phiCells))] +=
-                  average(a.power);
-              ++reflected;
-            } else {
-              ++direct;
-              if (lights > 1 && a.light >= 0 && static_cast<std::size_t>(a.light) < lights)
-                lightFlux[static_cast<std::size_t>(a.light)] += average(a.power);
-            }
-          }
-        }
-    if (reflected >= settings_.minAgents) siteFlux[s] = std::move(flux);
-    // The caustic photons of the neighbourhood on the site's plane, within the density disc.
-    if (!photons.empty()) {
-      std::vector<double> causticCells(static_cast<std::size_t>(cellCount), 0.0);
-      double sum = 0;
-      const double area = kPi * densityRadius * densityRadius;
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            const std::int64_t jx = ix + dx, jy = iy + dy, jz = iz + dz;
-            if (jx < 0 || jy < 0 || jz < 0 || jx > kAxisMax || jy > kAxisMax || jz > kAxisMax) continue;
-            const std::uint64_t want = packKey(jx, jy, jz, cls);
-            auto range = std::equal_range(photons.begin(), photons.end(), Keyed{want, 0},
-                                          [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
-            for (auto it = range.first; it != range.second; ++it) {
-              const Photon& ph = (*caustic)[it->agent];
-              if (dot(ph.normal, n) < 0.5f || length(ph.position - centroid) > densityRadius) continue;
-              const Vec3 local = Frame(ph.normal).toLocal(ph.wi);
-              if (local.z <= 0) continue;
-              const double e = luminance(ph.power) / area;
-              causticCells[static_cast<std::size_t>(
-                  cellOf(local, settings_.thetaCells, settings_.phiCells))] += e;
-              sum += e;
-            }
-          }
-      if (sum > 0) siteCaustic[s] = std::move(causticCells);
-    }
-    if (direct == 0 && settings_.shadowProbability < 1.0f && inShadow(scene, centroid, n, cellWorld, seed, s))
-      sites_[s].lightSampleProbability = settings_.shadowProbability;
-    const double lightTotal = std::accumulate(lightFlux.begin(), lightFlux.end(), 0.0);
-    if (lights > 1 && lightTotal > 0) {
-      std::vector<float>& pmf = siteLights[s];
-      pmf.resize(lights);
-      for (std::size_t l = 0; l < lights; ++l)
-        pmf[l] =
-            static_cast<float>(0.5 * lightFlux[l] / lightTotal + 0.5 * scene.lightPmf(static_cast<int>(l)));
-    }
-    if (field) {
-      const SensorField::Blend b = field->blend(centroid, n, settings_.irradianceLookup, SensorValue::Total);
-      if (b.used > 0) sites_[s].irradiance = luminance(b.value);
-    } else if (density > 0) {
-      sites_[s].irradiance = static_cast<float>(density / (kPi * densityRadius * densityRadius));
-    }
-  });
-
-  // The guide of each site: its cells' shares of the light arriving (the traced radiance, or the
-  // reflected agents' flux), mixed with the uniform share.
-  std::vector<std::uint64_t> siteRays(count, 0);
-  std::vector<float> tracedIrradiance(count, -1.0f);  // read from the others' before it is set
-  std::vector<float> causticIrradiance(count, 0.0f);
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t s) {
-    std::vector<double> weight;
-    if (settings_.source == GuideSource::Trace) {
-      weight = tracedRadiance(scene, siteP[s], siteN[s], seed, s, caustic == nullptr, siteRays[s]);
-      // Each cell's mean radiance x its share of the cosine-weighted hemisphere (pi / cells): the
-      // irradiance arriving through it.
-      const double toIrradiance = kPi / (static_cast<double>(cellCount) * settings_.raysPerCell);
-      for (double& w : weight) w *= toIrradiance;
-    } else {
-      weight = std::move(siteFlux[s]);
-    }
-    double total = std::accumulate(weight.begin(), weight.end(), 0.0);
-    // The rays are cosine-distributed: pi x their mean radiance is the irradiance they saw (all but
-    // the light's own, which next-event estimation adds).
-    if (settings_.source == GuideSource::Trace && total > 0) tracedIrradiance[s] = static_cast<float>(total);
-    if (!siteCaustic[s].empty()) {
-      // The caustic light, in the traced cells' units (irradiance by cell); against the agents'
-      // flux (another scale), as an equal share.
-      const double caustics = std::accumulate(siteCaustic[s].begin(), siteCaustic[s].end(), 0.0);
-      const double scale = settings_.source == GuideSource::Trace || !(total > 0) ? 1.0 : total / caustics;
-      if (weight.empty()) weight.assign(static_cast<std::size_t>(cellCount), 0.0);
-      for (int c = 0; c < cellCount; ++c)
-        weight[static_cast<std::size_t>(c)] += scale * siteCaustic[s][static_cast<std::size_t>(c)];
-      causticIrradiance[s] = static_cast<float>(caustics);
-      total = std::accumulate(weight.begin(), weight.end(), 0.0);
-    }
-    if (weight.empty() || !(total > 0)) return;
-    // A guide close to the cosine's (no cell above minPeak x its even share) would cost its
-    // lookups and gain nothing: the site draws from the BSDF alone.
-    const double peak = *std::max_element(weight.begin(), weight.end()) * cellCount / total;
-    if (peak * (1.0 - settings_.uniform) + settings_.uniform < settings_.minPeak) return;
-    std::vector<float>& cdf = siteCdf[s];
-    cdf.resize(static_cast<std::size_t>(cellCount));
-    const double u = settings_.uniform, share = (1.0 - u) / total, floor = u / cellCount;
-    double sum = 0;
-    for (int c = 0; c < cellCount; ++c) {
-      sum += weight[static_cast<std::size_t>(c)] * share + floor;
-      cdf[static_cast<std::size_t>(c)] = static_cast<float>(sum);
-    }
-    cdf.back() = 1.0f;
-  });
-  rays_ = std::accumulate(siteRays.begin(), siteRays.end(), std::uint64_t{0});
-  for (const Site& site : sites_) shadowed_ += site.lightSampleProbability < 1.0f ? 1 : 0;
-  for (std::size_t s = 0; s < count; ++s) {
-    if (!(sites_[s].irradiance > 0) && tracedIrradiance[s] > 0) sites_[s].irradiance = tracedIrradiance[s];
-    if (causticIrradiance[s] > 0)
-      sites_[s].irradiance = std::max(0.0f, sites_[s].irradiance) + causticIrradiance[s];
-  }
-  // Joined in site order: the same tables whatever the thread count.
-  for (std::size_t s = 0; s < count; ++s) {
-    if (!siteCdf[s].empty()) {
-      sites_[s].guide = static_cast<std::uint32_t>(cdfs_.size());
-      cdfs_.insert(cdfs_.end(), siteCdf[s].begin(), siteCdf[s].end());
-      ++guided_;
-    }
-    if (!siteLights[s].empty()) {
-      sites_[s].lights = static_cast<std::uint32_t>(lightPmfs_.size());
-      lightPmfs_.insert(lightPmfs_.end(), siteLights[s].begin(), siteLights[s].end());
-    }
-  }
-  cdfs_.shrink_to_fit();
-  lightPmfs_.shrink_to_fit();
+int GuideField::cellIndex(const Vec3& local) const {
+  return cellOf(local, settings_.thetaCells, settings_.phiCells);
 }
 
 const GuideField::Site* GuideField::find(const Vec3& p, const Vec3& n) const {

@@ -117,7 +117,9 @@ class GuideField {
   const GuideFieldSettings& settings() const { return settings_; }
 
  private:
+  class Builder;
   std::uint64_t key(const Vec3& p, const Vec3& n) const;
+  int cellIndex(const Vec3& local) const;  // the cell of a direction in a frame (local.z > 0)
   // Do all the shadow probes from points of the site's cell (p, n, edge cellWorld) end on a
   // surface before the light?
   bool inShadow(const Scene& scene, const Vec3& p, const Vec3& n, float cellWorld, std::uint64_t seed,

@@ -211,7 +211,7 @@ TEST(CliReliability, NumbersOutOfRangeAreRefusedNotWrapped) {
   }
   CommandResult r = run("render " + cornell() + " --spp 1 --width 8 --height 8 -q --integrator '' -o " + exr);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("--integrator: expected one of path, pm, ala, bdpt, vcm, got ''"),
+  EXPECT_NE(r.output.find("--integrator: expected one of path, pm, ala, ala-path, bdpt, vcm, got ''"),
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(exr));

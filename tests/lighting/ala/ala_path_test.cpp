@@ -219,9 +219,10 @@ TEST(AlaPath, StatsAndTheGuideLayer) {
   bool found = false;
   for (const auto& layer : r.aovs)
     if (layer.name == "oracle") {
-      found = std::find(layer.channels.begin(), layer.channels.end(), "guide_guided") != layer.channels.end();
+      found =
+          std::find(layer.channels.begin(), layer.channels.end(), "guide_from_guide") != layer.channels.end();
     }
-  EXPECT_TRUE(found) << "the oracle layer has no guide_guided channel";
+  EXPECT_TRUE(found) << "the oracle layer has no guide_from_guide channel";
 }
 
 TEST(AlaPath, BadSettingsNameTheirKey) {
