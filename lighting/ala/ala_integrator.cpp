@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lighting/ala/model_file.h"
+#include "lighting/ala/run_checks.h"
 #include "lighting/core/interrupt.h"
 #include "lighting/core/memory_budget.h"
 #include "lighting/photon/camera_path.h"
@@ -17,15 +18,6 @@
 namespace lighting {
 
 namespace {
-// What one cast costs once deployed, for the memory guard: measured 1,016 B per cast on the
-// Cornell box at 50,000 casts (agents 8.2 MB, ~15 sensors each 29.0 MB, both networks 13.5 MB;
-// docs/ala.md). A scene whose rays escape stores less per cast, so the guard may refuse a count
-// that would just have fitted; it refuses only beyond 90% of the machine's memory.
-constexpr double kBytesPerCast = 1000.0;
-// The caustic map's worst case: every photon emitted leaves at most one caustic record (the
-// first diffuse hit after only mirrors and glass), and the records are held twice while the
-// tracer joins its blocks (photon_tracer.cpp).
-constexpr double kWorstBytesPerCausticPhoton = 2.0 * sizeof(Photon);
 
 // The per-pixel counters (pixelCounters), by position: the cache's lookups, then the shadow
 // oracle's and the irradiance oracle's answers.
@@ -45,19 +37,10 @@ static_assert(kCacheUncached + 1 == GatherPipeline::kCounters, "the cache's look
 void AlaIntegrator::preflight(const Scene& scene, const RenderOptions& options,
                               const SettingOrigin& origin) const {
   TileIntegrator::preflight(scene, options, origin);
-  requireMemory(static_cast<double>(settings_.agents) * kBytesPerCast,
-                origin("agents") + ": the agents and their sensors");
-  if (scene.hasSpecular())
-    requireMemory(static_cast<double>(settings_.photons) * kWorstBytesPerCausticPhoton,
-                  origin("photons") + ": the caustic map (at most one record per photon emitted)");
-  loadAlaModel(settings_.modelFile);  // throws InputError with the file and the JSON path
+  preflightAgents(scene, settings_.agents, settings_.photons, settings_.modelFile, origin);
 }
 
-std::vector<RunInput> AlaIntegrator::inputFiles() const {
-  const std::string name = alaModelName(settings_.modelFile);
-  if (name == kBuiltInAlaModelName) return {};
-  return {{settings_.modelFile.empty() ? "ALA_MODEL_FILE" : "the ALA model file (model_file)", name}};
-}
+std::vector<RunInput> AlaIntegrator::inputFiles() const { return alaModelInputs(settings_.modelFile); }
 
 AlaSwarmOptions AlaIntegrator::swarmOptions(const RenderOptions& options) const {
   AlaSwarmOptions so;
@@ -115,14 +98,8 @@ void AlaIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
     skipped_.emplace_back("caustic_map", skip_reason::kNoSpecularSurface);
   } else {
     auto t0 = std::chrono::steady_clock::now();
-    PhotonTraceOptions po;
-    po.photons = settings_.photons;
-    po.seed = options.seed;
-    po.maxDepth = maxDepth_;
-    po.storeDirect = po.storeGlobal = po.storeShadow = false;
-    po.stop = options.stop;
-    po.comm = options.comm;
-    TracedPhotons traced = tracePhotons(scene, po);
+    TracedPhotons traced =
+        traceCausticPhotons(scene, settings_.photons, options.seed, maxDepth_, options.stop, options.comm);
     causticEmitted_ = traced.emitted;
     causticCulled_ = traced.culled;
     caustics_ = !traced.caustic.empty();

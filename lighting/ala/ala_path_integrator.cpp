@@ -11,6 +11,7 @@
 #include "lighting/ala/distributed_cast.h"
 #include "lighting/ala/irradiance_oracle.h"
 #include "lighting/ala/model_file.h"
+#include "lighting/ala/run_checks.h"
 #include "lighting/ala/swarm.h"
 #include "lighting/core/interrupt.h"
 #include "lighting/core/memory_budget.h"
@@ -22,9 +23,6 @@
 namespace lighting {
 
 namespace {
-// The agents and their irradiance sensors, while the guide is built (as ALA's guard, which
-// measured about 1,000 B per cast: ala_integrator.cpp).
-constexpr double kBytesPerCast = 1000.0;
 constexpr int kThroughputRouletteDepth = 3;  // the path tracer's
 constexpr float kMinSurvival = 0.05f;        // the adjoint roulette's lowest survival probability
 constexpr int kMaxPaths = 16;                // paths one camera sample may hold (splits included)
@@ -115,30 +113,18 @@ struct AlaPathIntegrator::PathStack {
 void AlaPathIntegrator::preflight(const Scene& scene, const RenderOptions& options,
                                   const SettingOrigin& origin) const {
   TileIntegrator::preflight(scene, options, origin);
-  requireMemory(static_cast<double>(settings_.agents) * kBytesPerCast,
-                origin("agents") + ": the agents and their sensors");
-  loadAlaModel(settings_.modelFile);  // throws InputError with the file and the JSON path
+  preflightAgents(scene, settings_.agents, settings_.photons, settings_.modelFile, origin);
 }
 
-std::vector<RunInput> AlaPathIntegrator::inputFiles() const {
-  const std::string name = alaModelName(settings_.modelFile);
-  if (name == kBuiltInAlaModelName) return {};
-  return {{settings_.modelFile.empty() ? "ALA_MODEL_FILE" : "the ALA model file (model_file)", name}};
-}
+std::vector<RunInput> AlaPathIntegrator::inputFiles() const { return alaModelInputs(settings_.modelFile); }
 
 std::vector<Photon> AlaPathIntegrator::traceCaustics(const Scene& scene, const RenderOptions& options) {
   causticSeconds_ = 0;
   causticEmitted_ = 0;
   if (!scene.hasSpecular() || settings_.photons == 0) return {};
   auto t0 = std::chrono::steady_clock::now();
-  PhotonTraceOptions po;
-  po.photons = settings_.photons;
-  po.seed = options.seed;
-  po.maxDepth = maxDepth_;
-  po.storeDirect = po.storeGlobal = po.storeShadow = false;
-  po.stop = options.stop;
-  po.comm = options.comm;
-  TracedPhotons traced = tracePhotons(scene, po);
+  TracedPhotons traced =
+      traceCausticPhotons(scene, settings_.photons, options.seed, maxDepth_, options.stop, options.comm);
   causticEmitted_ = traced.emitted;
   causticSeconds_ = secondsSince(t0);
   return std::move(traced.caustic);

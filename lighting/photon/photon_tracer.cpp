@@ -196,6 +196,18 @@ TracedPhotons allgatherPhotons(const framework::Comm& comm, TracedPhotons&& mine
 }
 }  // namespace
 
+TracedPhotons traceCausticPhotons(const Scene& scene, std::int64_t photons, std::uint64_t seed, int maxDepth,
+                                  const std::atomic<bool>* stop, const framework::Comm* comm) {
+  PhotonTraceOptions po;
+  po.photons = photons;
+  po.seed = seed;
+  po.maxDepth = maxDepth;
+  po.storeDirect = po.storeGlobal = po.storeShadow = false;
+  po.stop = stop;
+  po.comm = comm;
+  return tracePhotons(scene, po);
+}
+
 TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& o) {
   const std::uint64_t emitted = static_cast<std::uint64_t>(std::max<std::int64_t>(0, o.photons));
   if (o.photons <= 0 || scene.lights.empty()) {

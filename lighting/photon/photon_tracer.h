@@ -43,5 +43,9 @@ struct PhotonTraceOptions {
 
 // Runs tbb::parallel_for inside the caller's arena. Throws Interrupted once options.stop is set.
 TracedPhotons tracePhotons(const Scene& scene, const PhotonTraceOptions& options);
+// The caustic photons alone (no direct, global or shadow record), for the integrators that trace
+// no other map: ALA's caustic map and the guided path tracer's caustic guide.
+TracedPhotons traceCausticPhotons(const Scene& scene, std::int64_t photons, std::uint64_t seed, int maxDepth,
+                                  const std::atomic<bool>* stop, const framework::Comm* comm);
 
 }  // namespace lighting
