@@ -133,6 +133,7 @@ std::vector<Photon> AlaPathIntegrator::traceCaustics(const Scene& scene, const R
 void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
   for (Counts& c : counts_) c = Counts{};
+  render_ = nextRender_.fetch_add(1) + 1;  // a new render: every thread looks its counters up again
   totals_.clear();
   castSeconds_ = networkSeconds_ = deploySeconds_ = refineSeconds_ = 0;
   transportRays_ = 0;
@@ -210,7 +211,7 @@ struct AlaPathIntegrator::Sample {
 
 Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sampler,
                           RayCounts& counts) const {
-  Sample x(sampler, counts, counts_.local());
+  Sample x(sampler, counts, localCounts());
   x.stack[x.pending] = PathState{};
   x.stack[x.pending++].ray = cameraRay;
   while (x.pending > 0) {
@@ -381,6 +382,20 @@ bool AlaPathIntegrator::scatter(const Material& m, const SurfaceHit& hit, const 
   if (!(pdf > 0) || isBlack(f)) return false;
   weight = f / pdf;
   return true;
+}
+
+// This thread's counters. enumerable_thread_specific::local() looks the thread up in a table; a
+// camera sample costs about a microsecond, so the reference is kept per thread and checked
+// against the integrator and its render (the slots live until the integrator dies).
+AlaPathIntegrator::Counts& AlaPathIntegrator::localCounts() const {
+  struct Cached {
+    const AlaPathIntegrator* owner = nullptr;
+    std::uint64_t render = 0;
+    Counts* counts = nullptr;
+  };
+  thread_local Cached cached;
+  if (cached.owner != this || cached.render != render_) cached = {this, render_, &counts_.local()};
+  return *cached.counts;
 }
 
 std::vector<std::uint64_t> AlaPathIntegrator::sums() const {

@@ -22,6 +22,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include <atomic>
 #include <memory>
 
 #include "lighting/ala/ala_path_settings.h"
@@ -103,7 +104,13 @@ class AlaPathIntegrator : public TileIntegrator {
   // The caustic photons of the guide (none in a scene without mirrors or glass).
   std::vector<Photon> traceCaustics(const Scene& scene, const RenderOptions& options);
   mutable tbb::enumerable_thread_specific<Counts> counts_;
-  std::vector<std::uint64_t> totals_;  // set by setPixelCounters (the sums over ranks), else empty
+  std::vector<std::uint64_t> totals_;
+  Counts& localCounts() const;
+  // The render this integrator prepared last, numbered over every integrator of the process, so
+  // that a thread's cached counters (localCounts) never outlive the render they were looked up for.
+  std::uint64_t render_ = 0;
+  static inline std::atomic<std::uint64_t> nextRender_{
+      0};  // set by setPixelCounters (the sums over ranks), else empty
   std::vector<std::uint64_t> sums() const;
 };
 

@@ -32,8 +32,12 @@ std::uint64_t packKey(std::int64_t ix, std::int64_t iy, std::int64_t iz, int cls
          static_cast<std::uint64_t>(cls);
 }
 
+// The voxel index along one axis: truncation is the floor for the coordinates >= 0 of the scene's
+// points (the origin lies a cell below its bounds), and anything below is clamped to 0 anyway.
 std::int64_t axisIndex(float coordinate) {
-  return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(coordinate)), 0, kAxisMax);
+  if (!(coordinate > 0)) return 0;  // NaN too
+  if (coordinate >= static_cast<float>(kAxisMax)) return kAxisMax;
+  return static_cast<std::int64_t>(coordinate);
 }
 
 // The octant of phi (0..7, each pi / 4 from phi = 0), by comparisons alone.
