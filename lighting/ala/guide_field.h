@@ -61,7 +61,7 @@ struct GuideFieldSettings {
   // A site where no direct agent landed and none of `shadowProbes` shadow rays (from points of
   // its cell to points of the lights) is unoccluded is in shadow: a light sample is taken there
   // with this probability (1: always).
-  float shadowProbability = 0.1f;
+  float shadowProbability = 1.0f;
   // A guide none of whose cells holds more than this many times its even share is not kept (the
   // site draws from the BSDF alone); 0 keeps every guide.
   float minPeak = 2.0f;
