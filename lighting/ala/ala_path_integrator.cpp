@@ -1,8 +1,8 @@
 #include "lighting/ala/ala_path_integrator.h"
 
 #include <tbb/parallel_for.h>
-#include <algorithm>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -10,11 +10,9 @@
 
 #include "lighting/ala/distributed_cast.h"
 #include "lighting/ala/irradiance_oracle.h"
-#include "lighting/ala/model_file.h"
 #include "lighting/ala/run_checks.h"
 #include "lighting/ala/swarm.h"
 #include "lighting/core/interrupt.h"
-#include "lighting/core/memory_budget.h"
 #include "lighting/core/stopwatch.h"
 #include "lighting/photon/photon_tracer.h"
 #include "lighting/render/bsdf.h"

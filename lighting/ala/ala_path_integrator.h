@@ -3,22 +3,24 @@
 // Fresnel glass) guided by what the agents learnt before the first pixel (paper section 6: "handle
 // importance sampling in each intersection related to the whole light distribution in the
 // scene", "halting or not path tracing recursion").
-//   prepare  cast the agents, build the networks, deploy the irradiance sensors (AlaSwarm; timed
-//            as cast_s, network_s, deploy_s), solve the sensors' transport (irradiance_refine_s),
+//   prepare  cast the agents (cast_s; with "irradiance": "sensors" the whole swarm, its sensors
+//            and their transport, as for ala: network_s, deploy_s, irradiance_refine_s), trace
 //            the caustic photons of a scene with mirrors or glass (`photons` emitted; caustic_s),
-//            then the guide field (guide_field.h; guide_s); the swarm and the sensors are freed
+//            follow the camera's coarse paths, then build the guide field (guide_field.h;
+//            guide_s); the agents, the sensors and the photons are freed
 //   Li       at every diffuse vertex with a guide, the direction comes from a one-sample mixture
 //            of the guide (probability guide_share) and the BSDF, weighted by the mixture's
 //            density, which also enters the MIS weights of the light samples and of the emission
 //            the path finds; the light of the next-event estimate is chosen by the site's light
 //            probabilities (several lights); the adjoint roulette compares each diffuse vertex's
-//            expected contribution (the path's throughput x albedo / pi x the sensors' irradiance)
+//            expected contribution (the path's throughput x albedo / pi x the site's irradiance)
 //            with the pixel's (the same at the first diffuse vertex): below 1 / window of it the
 //            path survives with that ratio as probability, above window times it is split in up
 //            to max_split paths, each carrying its share. Every weight keeps the estimate
 //            unbiased: the image converges to the path tracer's.
-// No shadow ray is skipped and no irradiance is interpolated: the agents only decide where the
-// samples go. See docs/ala.md, "Guiding the path tracer".
+// No irradiance is interpolated, and no shadow ray is skipped unless shadow_probability < 1
+// (then with its weight): the agents decide where the samples go, not what they are worth. See
+// docs/ala.md, "Guiding the path tracer".
 
 #include <tbb/enumerable_thread_specific.h>
 
