@@ -22,6 +22,7 @@ std::string renderArgs(const std::string& integrator, const std::string& out, in
                   std::to_string(threads) + " -o " + out;
   if (integrator == "pm" || integrator == "ala") a += " --photons 20000";
   if (integrator == "ala") a += " --agents 2500";
+  if (integrator == "ala-path") a += " --agents 2500 --photons 20000";
   return a;
 }
 
@@ -38,6 +39,10 @@ nlohmann::json pixelLoopCounts(const nlohmann::json& s) {
     c["irradiance_recomputed"] = s["oracle"]["irradiance"]["recomputed"];
     c["irradiance_interpolated"] = s["oracle"]["irradiance"]["interpolated"];
   }
+  if (s.contains("guide")) {  // ala-path: its guide field and what the pixel loop did with it
+    c["guide"] = s["guide"];
+    c["roulette"] = s["roulette"];
+  }
   return c;
 }
 
@@ -46,6 +51,7 @@ std::vector<std::string> rankPhases(const std::string& integrator) {
   if (integrator == "ala")
     return {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "cache_s", "caustic_s"};
   if (integrator == "pm") return {"cast_s", "maps_s", "cache_s"};
+  if (integrator == "ala-path") return {"cast_s", "caustic_s", "guide_s"};
   if (integrator == "bdpt" || integrator == "vcm") return {"light_s", "grid_s", "camera_s"};
   return {};
 }
@@ -110,6 +116,8 @@ TEST(Mpi, VcmExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("vcm", {{2
 // Three ranks too: the 2,500 casts one block each, the agents' deployment in blocks of 256
 // agents dealt over three ranks.
 TEST(Mpi, AlaExrIsTheSameOnOneTwoAndThreeRanks) { expectSameBytesOverRanks("ala", {{2, 2}, {3, 1}}); }
+// The casts and the caustic photons split over the ranks and joined; the guide built on each.
+TEST(Mpi, AlaPathExrIsTheSameOnOneAndTwoRanks) { expectSameBytesOverRanks("ala-path", {{2, 1}, {3, 1}}); }
 
 // The check can fail: another seed over two ranks gives other bytes.
 TEST(Mpi, AnotherSeedOverTwoRanksGivesAnotherImage) {
