@@ -197,10 +197,10 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
 // One camera sample: its paths (the camera's and those splits add), what they found, and the
 // pixel's expected contribution that the adjoint roulette compares with (< 0: not yet known).
 struct AlaPathIntegrator::Sample {
-  Sample(Sampler& s, RayCounts& r, Counts& k) : sampler(s), counts(r), c(k) {}
+  Sample(Sampler& s, RayCounts& r) : sampler(s), counts(r) {}
   Sampler& sampler;
   RayCounts& counts;
-  Counts& c;
+  Counts c;  // this sample's, added to the thread's once it is done
   Rgb L{0.0f};
   float pixel = -1;
   PathStack stack;
@@ -209,7 +209,7 @@ struct AlaPathIntegrator::Sample {
 
 Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sampler,
                           RayCounts& counts) const {
-  Sample x(sampler, counts, localCounts());
+  Sample x(sampler, counts);
   x.stack[x.pending] = PathState{};
   x.stack[x.pending++].ray = cameraRay;
   while (x.pending > 0) {
@@ -259,6 +259,8 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
       if (isBlack(s.beta)) break;
     }
   }
+  Counts& total = localCounts();
+  for (std::size_t i = 0; i < kCounters; ++i) total.c[i] += x.c.c[i];
   return x.L;
 }
 

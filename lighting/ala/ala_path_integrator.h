@@ -77,7 +77,8 @@ class AlaPathIntegrator : public TileIntegrator {
   struct PathState;
   struct PathStack;
   struct Sample;
-  struct Counts {
+  // A thread's counters, on a cache line of their own (two threads' would otherwise share one).
+  struct alignas(64) Counts {
     std::uint64_t c[kCounters] = {};
   };
   // The adjoint roulette at a diffuse vertex: 0 (the path ends), 1, or the paths it splits into;
