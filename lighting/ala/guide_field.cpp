@@ -136,7 +136,8 @@ std::vector<double> GuideField::tracedRadiance(const Scene& scene, const Vec3& p
         const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
         if (m.isDiffuse()) {
           const Vec3 hn = dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
-          const Site* at = find(hit.p, hn);
+          const std::uint32_t index = lookup(key(hit.p, hn));  // the build's table: slots_ comes after
+          const Site* at = index == kNone ? nullptr : &sites_[index];
           if (at && at->irradiance > 0) L = luminance(throughput * m.albedo) * kInvPi * at->irradiance;
           break;
         }
@@ -442,6 +443,8 @@ void GuideField::build(const Scene& scene, const std::vector<CastAgent>& agents,
                        const GuideFieldSettings& settings, std::uint64_t seed,
                        const std::vector<Photon>* caustic) {
   settings_ = settings;
+  slots_.clear();
+  siteCount_ = 0;
   sites_.clear();
   cdfs_.clear();
   lightPmfs_.clear();
@@ -455,6 +458,13 @@ void GuideField::build(const Scene& scene, const std::vector<CastAgent>& agents,
   tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.neighbourhood(s); });
   tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.guide(s); });
   b.join();
+  siteCount_ = sites_.size();
+  slots_.assign(slotKeys_.size(), Slot{kEmptySlot, Site{}});
+  for (std::size_t i = 0; i < slotKeys_.size(); ++i)
+    if (slotKeys_[i] != kEmptySlot) slots_[i] = {slotKeys_[i], sites_[slotSites_[i]]};
+  std::vector<std::uint64_t>().swap(slotKeys_);
+  std::vector<std::uint32_t>().swap(slotSites_);
+  std::vector<Site>().swap(sites_);
 }
 
 int GuideField::cellIndex(const Vec3& local) const {
@@ -462,8 +472,12 @@ int GuideField::cellIndex(const Vec3& local) const {
 }
 
 const GuideField::Site* GuideField::find(const Vec3& p, const Vec3& n) const {
-  const std::uint32_t s = lookup(key(p, n));
-  return s == kNone ? nullptr : &sites_[s];
+  if (slots_.empty()) return nullptr;
+  const std::uint64_t k = key(p, n);
+  for (std::uint64_t i = mix(k) & slotMask_;; i = (i + 1) & slotMask_) {
+    if (slots_[i].key == k) return &slots_[i].site;
+    if (slots_[i].key == kEmptySlot) return nullptr;
+  }
 }
 
 Vec3 GuideField::sample(const Site& site, const Frame& frame, float uCell, Vec2 u) const {
@@ -489,9 +503,8 @@ float GuideField::pdf(const Site& site, const Frame& frame, const Vec3& wi) cons
 }
 
 std::size_t GuideField::bytes() const {
-  return sites_.capacity() * sizeof(Site) + cdfs_.capacity() * sizeof(float) +
-         lightPmfs_.capacity() * sizeof(float) + slotKeys_.capacity() * sizeof(std::uint64_t) +
-         slotSites_.capacity() * sizeof(std::uint32_t);
+  return slots_.capacity() * sizeof(Slot) + cdfs_.capacity() * sizeof(float) +
+         lightPmfs_.capacity() * sizeof(float);
 }
 
 }  // namespace lighting

@@ -109,7 +109,7 @@ class GuideField {
     return site.lights == kNone ? nullptr : lightPmfs_.data() + site.lights;
   }
 
-  std::size_t sites() const { return sites_.size(); }
+  std::size_t sites() const { return siteCount_; }
   std::size_t guidedSites() const { return guided_; }
   std::size_t shadowedSites() const { return shadowed_; }
   std::uint64_t rays() const { return rays_; }  // the guide rays traced (segments)
@@ -137,9 +137,19 @@ class GuideField {
   float invCell_ = 1;
   // key -> site, an open-addressing table (linear probing, a power-of-two size at most half full):
   // one probe or two per vertex, against a node per lookup for a std::unordered_map.
+  // While building: the keys and their sites' indices, in the table's slots. Once built, each slot
+  // holds its key and its site's data side by side (slots_), so that a vertex's lookup reads one
+  // cache line where three dependent reads (key, index, site) missed the cache a third of the
+  // time; the build's tables are then freed.
   std::vector<std::uint64_t> slotKeys_;
   std::vector<std::uint32_t> slotSites_;
   std::uint64_t slotMask_ = 0;
+  struct Slot {
+    std::uint64_t key;
+    Site site;
+  };
+  std::vector<Slot> slots_;
+  std::size_t siteCount_ = 0;
   void insert(std::uint64_t key, std::uint32_t site);
   std::uint32_t lookup(std::uint64_t key) const;  // kNone when absent
   std::vector<Site> sites_;
