@@ -128,10 +128,21 @@ std::vector<Photon> AlaPathIntegrator::traceCaustics(const Scene& scene, const R
   return std::move(traced.caustic);
 }
 
+void AlaPathIntegrator::buildGuide(const Scene& scene, const RenderOptions& options,
+                                   const std::vector<CastAgent>& agents, const SensorField* field) {
+  const std::vector<Photon> caustic = traceCaustics(scene, options);
+  auto t0 = std::chrono::steady_clock::now();
+  const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
+  cameraPoints_ = points.size();
+  guide_.build(scene, agents, points, field, settings_.guide, options.seed,
+               caustic.empty() ? nullptr : &caustic);
+  guideSeconds_ = secondsSince(t0);
+}
+
 void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
   for (Counts& c : counts_) c = Counts{};
-  render_ = nextRender_.fetch_add(1) + 1;  // a new render: every thread looks its counters up again
+
   totals_.clear();
   castSeconds_ = networkSeconds_ = deploySeconds_ = refineSeconds_ = 0;
   transportRays_ = 0;
@@ -146,13 +157,7 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
     co.stop = options.stop;
     const CastResult cast = options.comm ? castAgentsOver(*options.comm, scene, co) : castAgents(scene, co);
     castSeconds_ = secondsSince(t0);
-    const std::vector<Photon> caustic = traceCaustics(scene, options);
-    auto tg = std::chrono::steady_clock::now();
-    const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
-    cameraPoints_ = points.size();
-    guide_.build(scene, cast.agents, points, nullptr, settings_.guide, options.seed,
-                 caustic.empty() ? nullptr : &caustic);
-    guideSeconds_ = secondsSince(tg);
+    buildGuide(scene, options, cast.agents, nullptr);
     swarmFigures_ = {{"agents_cast", cast.cast}, {"cast_rays", cast.rays}, {"agents", cast.agents.size()}};
     return;
   }
@@ -181,13 +186,7 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
   refineSeconds_ = secondsSince(tr);
   transportRays_ = sensors.transport().rays;
 
-  const std::vector<Photon> caustic = traceCaustics(scene, options);
-  auto tg = std::chrono::steady_clock::now();
-  const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
-  cameraPoints_ = points.size();
-  guide_.build(scene, swarm.cast().agents, points, &sensors.field(), settings_.guide, options.seed,
-               caustic.empty() ? nullptr : &caustic);
-  guideSeconds_ = secondsSince(tg);
+  buildGuide(scene, options, swarm.cast().agents, &sensors.field());
   swarmFigures_ = {{"agents_cast", swarm.cast().cast},
                    {"cast_rays", swarm.cast().rays},
                    {"agents", swarm.cast().agents.size()},
@@ -259,7 +258,7 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
       if (isBlack(s.beta)) break;
     }
   }
-  Counts& total = localCounts();
+  Counts& total = counts_.local();  // once per camera sample
   for (std::size_t i = 0; i < kCounters; ++i) total.c[i] += x.c.c[i];
   return x.L;
 }
@@ -382,20 +381,6 @@ bool AlaPathIntegrator::scatter(const Material& m, const SurfaceHit& hit, const 
   if (!(pdf > 0) || isBlack(f)) return false;
   weight = f / pdf;
   return true;
-}
-
-// This thread's counters. enumerable_thread_specific::local() looks the thread up in a table; a
-// camera sample costs about a microsecond, so the reference is kept per thread and checked
-// against the integrator and its render (the slots live until the integrator dies).
-AlaPathIntegrator::Counts& AlaPathIntegrator::localCounts() const {
-  struct Cached {
-    const AlaPathIntegrator* owner = nullptr;
-    std::uint64_t render = 0;
-    Counts* counts = nullptr;
-  };
-  thread_local Cached cached;
-  if (cached.owner != this || cached.render != render_) cached = {this, render_, &counts_.local()};
-  return *cached.counts;
 }
 
 std::vector<std::uint64_t> AlaPathIntegrator::sums() const {

@@ -24,7 +24,6 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
-#include <atomic>
 #include <memory>
 
 #include "lighting/ala/ala_path_settings.h"
@@ -106,14 +105,12 @@ class AlaPathIntegrator : public TileIntegrator {
   std::uint64_t causticEmitted_ = 0;
   // The caustic photons of the guide (none in a scene without mirrors or glass).
   std::vector<Photon> traceCaustics(const Scene& scene, const RenderOptions& options);
+  // After the agents are cast (and, with "irradiance": "sensors", their sensors solved: `field`),
+  // the caustic photons, the camera's points and the guide field, timed as caustic_s and guide_s.
+  void buildGuide(const Scene& scene, const RenderOptions& options, const std::vector<CastAgent>& agents,
+                  const SensorField* field);
   mutable tbb::enumerable_thread_specific<Counts> counts_;
-  std::vector<std::uint64_t> totals_;
-  Counts& localCounts() const;
-  // The render this integrator prepared last, numbered over every integrator of the process, so
-  // that a thread's cached counters (localCounts) never outlive the render they were looked up for.
-  std::uint64_t render_ = 0;
-  static inline std::atomic<std::uint64_t> nextRender_{
-      0};  // set by setPixelCounters (the sums over ranks), else empty
+  std::vector<std::uint64_t> totals_;  // set by setPixelCounters (the sums over ranks), else empty
   std::vector<std::uint64_t> sums() const;
 };
 

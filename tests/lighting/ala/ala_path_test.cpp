@@ -227,12 +227,15 @@ TEST(AlaPath, StatsAndTheGuideLayer) {
 
 TEST(AlaPath, BadSettingsNameTheirKey) {
   auto scene = benchmarkScene("cornell-box");
-  EXPECT_THROW(lighting::makeIntegrator("ala-path", *scene, nlohmann::json::object(),
-                                        nlohmann::json{{"guide_share", 1.5}}),
-               std::exception);
-  EXPECT_THROW(lighting::makeIntegrator("ala-path", *scene, nlohmann::json::object(),
-                                        nlohmann::json{{"roulette", "sometimes"}}),
-               std::exception);
+  for (const auto& [key, value] : {std::pair<std::string, nlohmann::json>{"guide_share", 1.5},
+                                   std::pair<std::string, nlohmann::json>{"roulette", "sometimes"}}) {
+    try {
+      lighting::makeIntegrator("ala-path", *scene, nlohmann::json::object(), nlohmann::json{{key, value}});
+      ADD_FAILURE() << key << " = " << value.dump() << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("render.ala-path." + key), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
