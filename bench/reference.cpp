@@ -44,51 +44,79 @@ struct HalfJob {
   const std::string& integrator;
 };
 
+// Piece `piece` of crop `k` (its pixels rendered as `image`) placed in the stacked image at the
+// crop's own positions (gatherCrops' layout).
+void placePiece(const JudgeCrop& crop, std::size_t k, const lighting::PixelRect& piece,
+                const lighting::Image& image, lighting::Image& stacked) {
+  const int side = crop.size;
+  for (int py = piece.y0; py < piece.y1; ++py)
+    for (int px = piece.x0; px < piece.x1; ++px) {
+      const int i = (px - crop.x + crop.cell.width()) % crop.cell.width();
+      const int j = (py - crop.y + crop.cell.height()) % crop.cell.height();
+      stacked.pixels[(k * side + static_cast<std::size_t>(j)) * side + i] =
+          image.pixels[static_cast<std::size_t>(py - piece.y0) * piece.width() + (px - piece.x0)];
+    }
+}
+
 // Crop `k` of `job.crops` rendered by the path tracer (`budget`, `settings`): each of its pieces a
-// crop render, its pixels placed in the stacked image at the crop's own positions (gatherCrops'
-// layout).
+// crop render, placed in the stacked image.
 double renderCrop(const HalfJob& job, std::size_t k, const Budget& budget, RunSettings settings,
                   lighting::Image& stacked) {
   double seconds = 0;
-  const JudgeCrop& crop = job.crops[k];
-  const int side = crop.size;
-  for (const lighting::PixelRect& piece : crop.pieces()) {
+  for (const lighting::PixelRect& piece : job.crops[k].pieces()) {
     settings.crop = piece;
     RunResult r = runIntegrator(job.scene, "path", budget, settings);
     seconds += r.seconds;
-    for (int py = piece.y0; py < piece.y1; ++py)
-      for (int px = piece.x0; px < piece.x1; ++px) {
-        const int i = (px - crop.x + crop.cell.width()) % crop.cell.width();
-        const int j = (py - crop.y + crop.cell.height()) % crop.cell.height();
-        stacked.pixels[(k * side + static_cast<std::size_t>(j)) * side + i] =
-            r.image.pixels[static_cast<std::size_t>(py - piece.y0) * piece.width() + (px - piece.x0)];
-      }
+    placePiece(job.crops[k], k, piece, r.image, stacked);
   }
   return seconds;
 }
 
+// Every piece of every crop rendered at once by bdpt or vcm (one light side for all the windows,
+// cropLightPaths of them per iteration), placed in the stacked image.
+double renderBidirCrops(const HalfJob& job, const Budget& budget, RunSettings settings,
+                        lighting::Image& stacked) {
+  std::vector<lighting::PixelRect> windows;
+  std::vector<std::size_t> owner;
+  for (std::size_t k = 0; k < job.crops.size(); ++k)
+    for (const lighting::PixelRect& piece : job.crops[k].pieces()) {
+      windows.push_back(piece);
+      owner.push_back(k);
+    }
+  settings.extra["light_paths"] = cropLightPaths(job.crops, job.width, job.height);
+  WindowsResult r = runWindows(job.scene, job.integrator, budget, settings, windows);
+  for (std::size_t w = 0; w < windows.size(); ++w)
+    placePiece(job.crops[owner[w]], owner[w], windows[w], r.images[w], stacked);
+  return r.seconds;
+}
+
 // One half rendered now with `seed`: the whole film, or its crops stacked. The path tracer
-// renders only the crops' pixels; bdpt and vcm render the whole film and the crops are cut from
-// it (their light sub-paths cover the whole film whatever the camera side renders).
+// renders each crop alone; bdpt and vcm render all the crops in one render, their light
+// sub-paths shared.
 lighting::Image renderHalf(const HalfJob& job, unsigned seed, double& renderSeconds) {
   RunSettings s;
   s.width = job.width;
   s.height = job.height;
   s.threads = job.threads;
   s.seed = seed;
-  s.progress = ::isatty(2) && job.crops.empty();
+  s.progress = ::isatty(2);
   Budget b;
   b.spp = job.spp;
-  if (!job.crops.empty() && job.integrator == "path") {
+  if (!job.crops.empty()) {
     int w = 0, h = 0;
     halfSize(job.width, job.height, job.crops, w, h);
     lighting::Image image(w, h);
-    for (std::size_t k = 0; k < job.crops.size(); ++k) renderSeconds += renderCrop(job, k, b, s, image);
+    if (job.integrator == "path") {
+      s.progress = false;
+      for (std::size_t k = 0; k < job.crops.size(); ++k) renderSeconds += renderCrop(job, k, b, s, image);
+    } else {
+      renderSeconds += renderBidirCrops(job, b, s, image);
+    }
     return image;
   }
   RunResult r = runIntegrator(job.scene, job.integrator, b, s);
   renderSeconds += r.seconds;
-  return job.crops.empty() ? std::move(r.image) : gatherCrops(r.image, job.crops);
+  return std::move(r.image);
 }
 
 // One half: read from the cache or rendered now (and cached). Returns whether it was cached.
@@ -143,6 +171,12 @@ std::string integratorKey(const std::string& integrator, const nlohmann::json& s
 }
 }  // namespace
 
+std::int64_t cropLightPaths(const std::vector<JudgeCrop>& crops, int width, int height) {
+  std::int64_t judged = 0;
+  for (const JudgeCrop& c : crops) judged += static_cast<std::int64_t>(c.size) * c.size;
+  return std::min<std::int64_t>(kCropLightPathsPerPixel * judged, static_cast<std::int64_t>(width) * height);
+}
+
 const std::vector<std::string>& referenceIntegrators() {
   static const std::vector<std::string> names = {"path", "bdpt", "vcm"};
   return names;
@@ -160,7 +194,9 @@ Reference loadReference(const std::string& scenePath, int width, int height, int
   auto scene = lighting::loadScene(scenePath);
   Reference ref;
   ref.integrator = integrator;
-  ref.settings = lighting::makeIntegrator(integrator, *scene)->settings();
+  nlohmann::json extra = nlohmann::json::object();
+  if (!crops.empty() && integrator != "path") extra["light_paths"] = cropLightPaths(crops, width, height);
+  ref.settings = lighting::makeIntegrator(integrator, *scene, nlohmann::json::object(), extra)->settings();
   // The fingerprint leaves out the "render" object, but its max_depth changes the image, and so
   // do a bidirectional integrator's settings.
   const std::string stem = fs::path(scenePath).stem().string() + "-" + lighting::sceneFingerprint(scenePath) +

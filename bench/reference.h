@@ -29,6 +29,16 @@ namespace bench {
 constexpr unsigned kReferenceSeedA = 7919;
 constexpr unsigned kReferenceSeedB = 104729;
 
+// Light sub-paths per judged pixel of a bidirectional reference rendered on crops (its camera
+// side renders only the crops, its light side is shared by them: BidirIntegrator::renderWindows),
+// at most one per pixel of the film. The full film's one per pixel would make the light side
+// cost what a full-film reference's does; fewer only change the noise of the merged and
+// light-traced light, which the reference's floor measures. One per judged pixel: on the
+// caustics scene at 512x512 (a 128x128 window, 128 iterations, two seeds) 4 per judged pixel
+// gave the same difference between seeds (relMSE 0.145 against 0.137) for 2 times the time.
+constexpr std::int64_t kCropLightPathsPerPixel = 1;
+std::int64_t cropLightPaths(const std::vector<JudgeCrop>& crops, int width, int height);
+
 // The integrators a reference may be rendered by: path, bdpt, vcm.
 const std::vector<std::string>& referenceIntegrators();
 

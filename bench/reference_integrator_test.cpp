@@ -125,14 +125,17 @@ TEST_F(ReferenceIntegrator, BadValuesAreRefusedNamingTheFlag) {
   EXPECT_THROW(bench::loadReference(scene, 8, 8, 2, 1, {}, "pm"), std::invalid_argument);
 }
 
-// A vcm reference of crops is cut from whole-film renders of its halves (its light sub-paths
-// splat over the whole film): the crops of the two full renders, byte for byte.
-TEST_F(ReferenceIntegrator, AVcmReferenceOfCropsIsCutFromTheWholeFilm) {
+// A vcm reference of crops renders only the crops' pixels, all in one render whose light
+// sub-paths (one per judged pixel) serve every crop: byte for byte the crops of whole-film
+// renders with that many light sub-paths, and the count is in its settings.
+TEST_F(ReferenceIntegrator, AVcmReferenceOfCropsIsTheWholeFilmsPixelsWithItsLightPaths) {
   const std::string path = std::string(ALA_SOURCE_DIR) + "/scenes/caustics.json";
   const std::vector<bench::JudgeCrop> crops = bench::stratifiedCrops(32, 32, 4, 8, 3);
   const bench::Reference r = bench::loadReference(path, 32, 32, 4, 2, crops, "vcm");
   auto scene = lighting::loadScene(path);
-  bench::expectCropsOfTheHalves(r, *scene, "vcm", 32, 32, crops);
+  EXPECT_EQ(bench::cropLightPaths(crops, 32, 32), 4 * 8 * 8);
+  EXPECT_EQ(r.settings["light_paths"], 4 * 8 * 8);
+  bench::expectCropsOfTheHalves(r, *scene, "vcm", 32, 32, crops, {{"light_paths", 4 * 8 * 8}});
   EXPECT_NE(r.pathA.find("-crops4x8-"), std::string::npos) << r.pathA;
   EXPECT_NE(r.pathA.find("-vcm-"), std::string::npos) << r.pathA;
   EXPECT_EQ(r.cropFloors.size(), 4u);

@@ -1,6 +1,7 @@
 #pragma once
 // For the bench's tests: the reference a set of crops must equal, built independently of
-// loadReference: the two seeded halves rendered whole, their crops cut and averaged.
+// loadReference: the two seeded halves rendered whole (with `extra` settings: a bidirectional
+// reference's light sub-paths), their crops cut and averaged.
 
 #include <gtest/gtest.h>
 
@@ -16,8 +17,10 @@ namespace bench {
 
 inline void expectCropsOfTheHalves(const Reference& r, const lighting::Scene& scene,
                                    const std::string& integrator, int width, int height,
-                                   const std::vector<JudgeCrop>& crops) {
+                                   const std::vector<JudgeCrop>& crops,
+                                   const nlohmann::json& extra = nlohmann::json::object()) {
   RunSettings s;
+  s.extra = extra;
   s.width = width;
   s.height = height;
   s.seed = kReferenceSeedA;

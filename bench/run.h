@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lighting/film/image.h"
 #include "lighting/render/integrator.h"
@@ -36,6 +37,9 @@ struct RunSettings {
   // The pixels rendered (the reference's crops, crops.h); none: the whole film. A scene's own
   // render.crop is never used: every benchmark image is of the film or of a crop it chose.
   std::optional<lighting::PixelRect> crop;
+  // Settings the benchmark sets for its own use beside the scene's (makeIntegrator's `extra`):
+  // the light sub-paths of a bidirectional reference rendered on crops.
+  nlohmann::json extra = nlohmann::json::object();
 };
 
 struct RunResult {
@@ -51,6 +55,18 @@ struct RunResult {
 
 RunResult runIntegrator(const lighting::Scene& scene, const std::string& name, const Budget& budget,
                         const RunSettings& settings);
+
+// Several windows of the film rendered at once by a bidirectional integrator (bdpt, vcm: their
+// light side traced once for all, BidirIntegrator::renderWindows); settings.crop is not read.
+// One image per window; seconds and the stats are the whole render's. Throws
+// std::invalid_argument for another integrator.
+struct WindowsResult {
+  std::vector<lighting::Image> images;
+  double seconds = 0;
+  nlohmann::json stats;
+};
+WindowsResult runWindows(const lighting::Scene& scene, const std::string& name, const Budget& budget,
+                         const RunSettings& settings, const std::vector<lighting::PixelRect>& windows);
 
 // The count `count` ("photons", "agents") that `integrator` takes from `scene` when a budget
 // leaves it at 0: the centre of error-time's ladders.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "lighting/film/image.h"
+#include "lighting/integrators/vcm/vcm_integrator.h"
 #include "lighting/render/crop.h"
 #include "lighting/render/tile_driver.h"
 #include "tests/lighting/test_util.h"
@@ -39,11 +40,12 @@ bool sameBits(const lighting::Image& a, const lighting::Image& b) {
 lighting::RenderResult renderCrop(const lighting::Scene& scene, const std::string& integrator,
                                   std::optional<lighting::PixelRect> crop, int threads,
                                   const nlohmann::json& counts = nlohmann::json::object(),
-                                  lighting::AovSelection aovs = {}) {
+                                  lighting::AovSelection aovs = {},
+                                  const nlohmann::json& extra = nlohmann::json::object()) {
   lighting::RenderOptions o = testutil::renderOptions(56, 40, 3, 7, threads, scene.defaults.maxDepth);
   o.crop = crop;
   o.aovs = aovs;
-  return lighting::makeIntegrator(integrator, scene, counts)->render(scene, o);
+  return lighting::makeIntegrator(integrator, scene, counts, extra)->render(scene, o);
 }
 
 // Not on the tile grid at either end, and wider than one tile.
@@ -111,6 +113,30 @@ TEST(Crop, BidirectionalCropsAreTheFullRendersPixels) {
     const auto crop = renderCrop(*scene, name, kCrop, 1);
     EXPECT_TRUE(sameBits(crop.image, cut(full.image, kCrop))) << name;
   }
+}
+
+// Several windows rendered at once by bdpt and vcm (BidirIntegrator::renderWindows: one light
+// side for all of them) are each the full render's pixels, byte for byte, on one and two
+// threads, with the default light sub-paths and with fewer than the film's pixels.
+TEST(Crop, BidirectionalWindowsRenderedAtOnceAreTheFullRendersPixels) {
+  auto scene = cornell();
+  const std::vector<lighting::PixelRect> windows = {kCrop, {40, 30, 56, 40}, {0, 0, 8, 8}};
+  for (const std::string name : {"bdpt", "vcm"})
+    for (int lightPaths : {0, 300}) {
+      const nlohmann::json settings = {{"light_paths", lightPaths}};
+      const auto full = renderCrop(*scene, name, std::nullopt, 2, {}, {}, settings);
+      lighting::RenderOptions o = testutil::renderOptions(56, 40, 3, 7, 1, scene->defaults.maxDepth);
+      auto integrator = lighting::makeIntegrator(name, *scene, {}, settings);
+      auto* bidir = dynamic_cast<lighting::BidirIntegrator*>(integrator.get());
+      ASSERT_NE(bidir, nullptr);
+      const auto parts = bidir->renderWindows(*scene, o, windows);
+      ASSERT_EQ(parts.size(), windows.size());
+      for (std::size_t k = 0; k < windows.size(); ++k)
+        EXPECT_TRUE(sameBits(parts[k].image, cut(full.image, windows[k])))
+            << name << ", light_paths " << lightPaths << ", window " << windows[k].text();
+      EXPECT_EQ(parts.front().stats["light_paths_per_iteration"], lightPaths > 0 ? lightPaths : 56 * 40);
+      EXPECT_EQ(parts.front().stats["windows"].size(), windows.size());
+    }
 }
 
 TEST(Crop, TheTilesCoverTheCropOnlyAndAStopSkipsThem) {

@@ -13,6 +13,7 @@ namespace {
 template <typename Settings, typename Visitor>
 void visitFields(Settings& s, Visitor&& v, bool merging) {
   v.text("strategy", s.strategy);
+  v.integer("light_paths", s.lightPaths, 0, 1 << 28);
   if (!merging) return;
   v.number("radius_factor", s.radiusFactor, 1e-6, 0.5);
   v.number("alpha", s.alpha, 0.0, 1.0);

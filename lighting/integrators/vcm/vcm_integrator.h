@@ -6,11 +6,15 @@
 //         quantities of Georgiev's "Implementing Vertex Connection and Merging";
 //   vcm   the same plus vertex merging with every light vertex within a radius that shrinks
 //         iteration by iteration (Georgiev et al. 2012, alpha 0.75).
-// Each iteration (one per spp) traces one light sub-path per pixel (light_paths.h), indexes
+// Each iteration (one per spp) traces one light sub-path per pixel (or render.<name>.light_paths
+// of them: bidir_settings.h; light_paths.h), indexes
 // their vertices (vcm, vertex_grid.h), then runs the camera side through the TileDriver
 // (camera_paths.h). The film is the TileDriver's sums plus the light tracer's, both summed in a
 // fixed order: the same seed gives the same bytes whatever the thread count and rank count (the
 // ranks share each iteration's light blocks and split its tiles, docs/distributed.md).
+
+#include <cstdint>
+#include <vector>
 
 #include "lighting/integrators/vcm/bidir_settings.h"
 #include "lighting/integrators/vcm/bidir_vertex.h"
@@ -27,10 +31,22 @@ class BidirIntegrator : public Integrator {
   void preflight(const Scene& scene, const RenderOptions& options,
                  const SettingOrigin& origin) const override;
   RenderResult render(const Scene& scene, const RenderOptions& options) override;
+  // Several crop windows of the width x height film rendered at once: each iteration's light
+  // sub-paths are traced once and every window's camera side connects to and merges with them,
+  // so N windows cost one light side, not N. Window k's result is the image of windows[k]
+  // (each a PixelRect of the film, checked as --crop is), byte-identical to a render of that
+  // crop alone with the same settings; options.crop is not read. Every result carries the
+  // render's statistics (with "windows", their bounds, when there are several); AOV layers only
+  // for a single window.
+  std::vector<RenderResult> renderWindows(const Scene& scene, const RenderOptions& options,
+                                          const std::vector<PixelRect>& windows);
 
   bool merging() const { return merging_; }
 
  private:
+  // Light sub-paths per iteration: the setting, or one per pixel of the film.
+  std::uint32_t lightPaths(const RenderOptions& options) const;
+
   BidirSettings settings_;
   Strategy strategy_;
   bool merging_;

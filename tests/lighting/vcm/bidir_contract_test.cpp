@@ -118,8 +118,12 @@ TEST(BidirSettings, BadValuesAreRefusedAtTheirPath) {
       refusal("vcm", {{"strategy", "t=0"}}),
       "settings: vcm.strategy: expected \"mis\", \"s=K\" (K in 0-99), \"t=K\" (K in 1-99) or \"merge\"");
   EXPECT_EQ(refusal("vcm", {{"strategy", "s=2"}, {"alpha", 0.5}, {"radius_factor", 0.01}}), "accepted");
+  EXPECT_EQ(refusal("bdpt", {{"light_paths", -1}}),
+            "settings: bdpt.light_paths: expected an integer in [0, 268435456], got -1");
   auto settings = lighting::makeIntegrator("vcm", {{"alpha", 0.5}})->settings();
-  EXPECT_EQ(settings, nlohmann::json({{"strategy", "mis"}, {"alpha", 0.5}, {"radius_factor", 0.003}}));
+  EXPECT_EQ(
+      settings,
+      nlohmann::json({{"strategy", "mis"}, {"light_paths", 0}, {"alpha", 0.5}, {"radius_factor", 0.003}}));
 }
 
 }  // namespace

@@ -45,6 +45,30 @@ TEST_P(BidirFurnace, LightInsideGlassBallAgainstThePathTracer) {
   EXPECT_NEAR(mean, reference, 0.03 * reference);
 }
 
+// Fewer light sub-paths than pixels (render.<name>.light_paths, what a reference of crops
+// traces) change the noise, not the expectation: the sphere-light furnace within 1%, and the
+// light inside a glass ball (light tracing and merging carry it) within 3% of the path tracer.
+TEST_P(BidirFurnace, FewerLightPathsThanPixelsKeepTheExpectation) {
+  const nlohmann::json quarter = {{"light_paths", 256}};
+  const double a = 0.5, Le = 10.0, rho = 0.2;
+  const double expected = a * Le * rho * rho / (1.0 - a + a * rho * rho);
+  auto sphere = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-sphere-light.json"));
+  lighting::RenderOptions o = testutil::renderOptions(32, 32, 16, 5, 0, sphere->defaults.maxDepth);
+  auto r = lighting::makeIntegrator(GetParam(), *sphere, {}, quarter)->render(*sphere, o);
+  EXPECT_EQ(r.stats["light_paths_per_iteration"], 256);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(testutil::meanChannel(r.image, c), expected, 0.01 * expected) << "channel " << c;
+
+  auto glass = lighting::loadScene(testutil::sourcePath("tests/lighting/data/furnace-glass-shell.json"));
+  const double reference = testutil::meanChannel(testutil::render(*glass, "path", 24, 24, 256, 5).image, 0);
+  lighting::RenderOptions g = testutil::renderOptions(24, 24, 128, 1, 0, glass->defaults.maxDepth);
+  const double mean = testutil::meanChannel(
+      lighting::makeIntegrator(GetParam(), *glass, {}, {{"light_paths", 144}})->render(*glass, g).image, 0);
+  std::cout << "[ furnace glass ball, 144 light paths ] " << GetParam() << ": mean " << mean << " (path "
+            << reference << ")\n";
+  EXPECT_NEAR(mean, reference, 0.03 * reference);
+}
+
 INSTANTIATE_TEST_SUITE_P(Bidirectional, BidirFurnace, ::testing::Values("bdpt", "vcm"));
 
 }  // namespace
