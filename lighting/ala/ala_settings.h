@@ -76,10 +76,14 @@ struct AlaSettings {
   // of one ray each, and 84 extra rays that the reflected agents' flux steers, as pm's global
   // photons steer its own (AlaOracleSettings::guideAgents). pm's 6 x 18 strata lost to 8 x 24
   // in the room lit through a doorway, guide or not (docs/ala.md, "The gather's guide").
+  // Below 8 samples per pixel a record gathers 6 x 18 strata (fullGatherSpp): at 512x512 at the
+  // ladders' 1- to 4-spp rungs that cut the cache's time by a quarter for 0-8% more error
+  // (docs/ala.md, "The gather's guide").
   GatherCacheSettings gather = [] {
     GatherCacheSettings g;
     g.gatherTheta = 8;
     g.gatherPhi = 24;
+    g.fullGatherSpp = 8;
     return g;
   }();
 

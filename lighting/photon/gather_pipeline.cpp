@@ -10,11 +10,14 @@ void GatherPipeline::build(const Scene& scene, const GatherSource& source,
                            const GatherCacheSettings& settings, const RenderOptions& options, int maxDepth,
                            bool cached) {
   clear();
-  gather_ = std::make_unique<FinalGather>(scene, source, settings);
-  uncached_ = std::make_unique<FinalGather>(scene, source, settings.uncachedGather(options.spp));
+  // A record's gather follows the samples per pixel (fullGatherSpp), and the per-sample gather
+  // follows the record's.
+  record_ = settings.recordGather(options.spp);
+  gather_ = std::make_unique<FinalGather>(scene, source, record_);
+  uncached_ = std::make_unique<FinalGather>(scene, source, record_.uncachedGather(options.spp));
   if (!cached) return;
   auto t0 = std::chrono::steady_clock::now();
-  cache_ = std::make_unique<IrradianceCache>(settings);
+  cache_ = std::make_unique<IrradianceCache>(record_);
   cache_->build(scene, *gather_, options.width, options.height, options.seed, maxDepth, options.stop);
   cacheSeconds_ = secondsSince(t0);
 }
@@ -56,6 +59,11 @@ void GatherPipeline::setCounters(const std::uint64_t* sums) {
 
 void GatherPipeline::report(nlohmann::json& stats) const {
   stats["irradiance_cache"] = cacheStatistics(cache_.get(), lookups());
+  if (gather_)
+    stats["irradiance_cache"]["record_gather"] = {{"theta", record_.gatherTheta},
+                                                  {"phi", record_.gatherPhi},
+                                                  {"extra", record_.gatherExtra},
+                                                  {"rays", record_.gatherTheta * record_.gatherPhi + record_.gatherExtra}};
   if (cache_) stats["memory"]["irradiance_cache_bytes"] = cache_->bytes();
 }
 

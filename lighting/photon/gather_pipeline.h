@@ -53,6 +53,7 @@ class GatherPipeline {
   void report(nlohmann::json& stats) const;
 
  private:
+  GatherCacheSettings record_;  // the settings of the records' gather (recordGather)
   std::unique_ptr<FinalGather> gather_;
   std::unique_ptr<FinalGather> uncached_;  // the per-sample gather where no record serves (uncachedGather)
   std::unique_ptr<IrradianceCache> cache_;

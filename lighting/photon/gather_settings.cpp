@@ -16,11 +16,20 @@ void GatherCacheSettings::validate(const char* owner) const {
   require(gatherExtra >= 0, "gather_extra", "an integer >= 0");
   require(uncachedRays >= 0, "uncached_rays", "an integer >= 0");
   require(gatherSpecularDepth >= 0, "gather_specular_depth", "an integer >= 0");
+  require(fullGatherSpp >= 0, "full_gather_spp", "an integer >= 0");
   require(cacheError > 0 && cacheError < 2, "cache_error", "a number in (0, 2)");
   require(cacheCoarseSpacing >= cacheFineSpacing && cacheFineSpacing >= 1, "cache_coarse_spacing",
           "integers with coarse >= fine >= 1");
   require(cacheMinPixels > 0 && cacheMaxPixels >= cacheMinPixels, "cache_min_pixels",
           "numbers with 0 < min <= max");
+}
+
+GatherCacheSettings GatherCacheSettings::recordGather(int spp) const {
+  GatherCacheSettings g = *this;
+  if (spp >= fullGatherSpp) return g;
+  g.gatherTheta = std::max(2, static_cast<int>(std::lround(0.75 * gatherTheta)));
+  g.gatherPhi = std::max(3, static_cast<int>(std::lround(0.75 * gatherPhi)));
+  return g;
 }
 
 GatherCacheSettings GatherCacheSettings::uncachedGather(int spp) const {

@@ -16,6 +16,10 @@ struct GatherCacheSettings {
   int gatherPhi = 18;           // strata in phi
   int gatherExtra = 84;         // extra rays given to strata in proportion to the source's importance
   int gatherSpecularDepth = 6;  // specular bounces a gather ray may follow to a diffuse hit
+  // Samples per pixel from which a cache record's gather spends the whole gather_theta x
+  // gather_phi strata; below, each count is cut to 3/4 (8 x 24 becomes 6 x 18), the extra rays
+  // kept: with few samples the pixels' own noise hides the records'. 0: always the whole strata.
+  int fullGatherSpp = 0;
 
   // --- Irradiance cache (Ward et al. 1988, gradients Ward and Heckbert 1992) ---
   float cacheError = 0.3f;       // Ward's a: a record serves x when d/R + sqrt(1 - n.n_i) < a
@@ -33,6 +37,9 @@ struct GatherCacheSettings {
   // record's rays there instead of one record's rays each.
   int uncachedRays = 0;
 
+  // The settings of a cache record's gather for `spp` samples per pixel: the strata cut to 3/4
+  // each way below fullGatherSpp, the rest unchanged.
+  GatherCacheSettings recordGather(int spp) const;
   // The settings of that gather for `spp` samples per pixel: the strata cut to about
   // uncachedRays rays (at least 2 x 3), no extra rays, the rest unchanged.
   GatherCacheSettings uncachedGather(int spp) const;
@@ -53,6 +60,7 @@ void visitGatherCacheFields(Settings& s, Visitor&& v) {
   v.integer("gather_phi", s.gatherPhi, 3, 1024);
   v.integer("gather_extra", s.gatherExtra, 0, 65536);
   v.integer("gather_specular_depth", s.gatherSpecularDepth, 0, 64);
+  v.integer("full_gather_spp", s.fullGatherSpp, 0, 1 << 20);
   v.integer("uncached_rays", s.uncachedRays, 0, 65536);
   v.number("cache_error", s.cacheError, 1e-3, 1.999);
   v.integer("cache_coarse_spacing", s.cacheCoarseSpacing, 1, 4096);

@@ -119,10 +119,45 @@ TEST(AlaIntegrator, ReportsItsStructuresAndSkipsThePhotonMaps) {
   EXPECT_EQ(s["oracle"]["irradiance"]["mode"], "cache");
   EXPECT_GT(s["irradiance_cache"]["records_computed"].get<std::uint64_t>(), 0u);
   EXPECT_TRUE(s["time"].contains("cache_s"));
+  // At 1 spp, below full_gather_spp = 8, the records gather 6 x 18 strata and the 84 guided rays.
+  EXPECT_EQ(s["irradiance_cache"]["record_gather"],
+            nlohmann::json({{"theta", 6}, {"phi", 18}, {"extra", 84}, {"rays", 192}}));
   EXPECT_FALSE(skipped.count("caustic_map"));  // the glass ball
   // The memory figure of the agents is what the columns hold.
   std::uint64_t agents = s["ala"]["agents"];
   EXPECT_GE(s["memory"]["ala_agents_bytes"].get<std::uint64_t>(), agents * 60);
+}
+
+// A cache record's gather follows the samples per pixel: the whole gather_theta x gather_phi
+// strata from full_gather_spp up, 3/4 of each below (the extra rays kept); 0 keeps them always.
+TEST(AlaIntegrator, TheRecordsGatherFollowsTheSamplesPerPixel) {
+  const lighting::GatherCacheSettings g = lighting::AlaSettings{}.gather;
+  EXPECT_EQ(g.fullGatherSpp, 8);
+  for (int spp : {1, 4, 7}) {
+    const lighting::GatherCacheSettings r = g.recordGather(spp);
+    EXPECT_EQ(r.gatherTheta, 6) << spp;
+    EXPECT_EQ(r.gatherPhi, 18) << spp;
+    EXPECT_EQ(r.gatherExtra, 84) << spp;
+  }
+  for (int spp : {8, 64}) {
+    EXPECT_EQ(g.recordGather(spp).gatherTheta, 8) << spp;
+    EXPECT_EQ(g.recordGather(spp).gatherPhi, 24) << spp;
+  }
+  lighting::GatherCacheSettings always = g;
+  always.fullGatherSpp = 0;
+  EXPECT_EQ(always.recordGather(1).gatherTheta, 8);
+  EXPECT_EQ(lighting::GatherCacheSettings{}.recordGather(1).gatherTheta, 6);  // pm's: never cut
+  lighting::GatherCacheSettings tiny;
+  tiny.gatherTheta = 2;
+  tiny.gatherPhi = 3;
+  tiny.fullGatherSpp = 4;
+  EXPECT_EQ(tiny.recordGather(1).gatherTheta, 2);
+  EXPECT_EQ(tiny.recordGather(1).gatherPhi, 3);
+
+  // The render reports what its records gathered.
+  lighting::AlaIntegrator ala(agents(3000));
+  const auto eight = ala.render(cornell(), options(24, 8, 2));
+  EXPECT_EQ(eight.stats["irradiance_cache"]["record_gather"]["rays"], 8 * 24 + 84);
 }
 
 // The geometry and proximity sensors steer only their own deployment, so the render skips
