@@ -60,10 +60,11 @@ void GatherPipeline::setCounters(const std::uint64_t* sums) {
 void GatherPipeline::report(nlohmann::json& stats) const {
   stats["irradiance_cache"] = cacheStatistics(cache_.get(), lookups());
   if (gather_)
-    stats["irradiance_cache"]["record_gather"] = {{"theta", record_.gatherTheta},
-                                                  {"phi", record_.gatherPhi},
-                                                  {"extra", record_.gatherExtra},
-                                                  {"rays", record_.gatherTheta * record_.gatherPhi + record_.gatherExtra}};
+    stats["irradiance_cache"]["record_gather"] = {
+        {"theta", record_.gatherTheta},
+        {"phi", record_.gatherPhi},
+        {"extra", record_.gatherExtra},
+        {"rays", record_.gatherTheta * record_.gatherPhi + record_.gatherExtra}};
   if (cache_) stats["memory"]["irradiance_cache_bytes"] = cache_->bytes();
 }
 

@@ -197,7 +197,8 @@ TEST(SceneErrors, IntegratorSettingsAreReadStrictly) {
   s["render"] = {{"pm", {{"gather_theta", 1}}}};
   expectError(s, "pm-range", "render.pm.gather_theta: expected an integer in [2, 1024], got 1");
   s["render"] = {{"ala", {{"full_gather_spp", -1}}}};
-  expectError(s, "ala-full-gather", "render.ala.full_gather_spp: expected an integer in [0, 1048576], got -1");
+  expectError(s, "ala-full-gather",
+              "render.ala.full_gather_spp: expected an integer in [0, 1048576], got -1");
   s = validScene();
   s["render"] = {{"pm", {{"shadow_lookup", 4}, {"shadow_min_photons", 8}}}};
   expectError(s, "pm-cross",
