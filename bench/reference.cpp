@@ -36,12 +36,14 @@ void halfSize(int width, int height, const std::vector<JudgeCrop>& crops, int& w
 }
 
 // What renders the two halves of one reference: the film, its crops (none: the whole film), the
-// integrator and the threads.
+// integrator, the settings set beside the scene's (a bidirectional reference's light sub-paths on
+// crops, as in the reference's settings and cache key) and the threads.
 struct HalfJob {
   const lighting::Scene& scene;
   int width, height, spp, threads;
   const std::vector<JudgeCrop>& crops;
   const std::string& integrator;
+  const nlohmann::json& extra;
 };
 
 // Piece `piece` of crop `k` (its pixels rendered as `image`) placed in the stacked image at the
@@ -73,7 +75,7 @@ double renderCrop(const HalfJob& job, std::size_t k, const Budget& budget, RunSe
 }
 
 // Every piece of every crop rendered at once by bdpt or vcm (one light side for all the windows,
-// cropLightPaths of them per iteration), placed in the stacked image.
+// job.extra's light sub-paths per iteration), placed in the stacked image.
 double renderBidirCrops(const HalfJob& job, const Budget& budget, RunSettings settings,
                         lighting::Image& stacked) {
   std::vector<lighting::PixelRect> windows;
@@ -83,7 +85,6 @@ double renderBidirCrops(const HalfJob& job, const Budget& budget, RunSettings se
       windows.push_back(piece);
       owner.push_back(k);
     }
-  settings.extra["light_paths"] = cropLightPaths(job.crops, job.width, job.height);
   WindowsResult r = runWindows(job.scene, job.integrator, budget, settings, windows);
   for (std::size_t w = 0; w < windows.size(); ++w)
     placePiece(job.crops[owner[w]], owner[w], windows[w], r.images[w], stacked);
@@ -99,6 +100,7 @@ lighting::Image renderHalf(const HalfJob& job, unsigned seed, double& renderSeco
   s.height = job.height;
   s.threads = job.threads;
   s.seed = seed;
+  s.extra = job.extra;
   s.progress = ::isatty(2);
   Budget b;
   b.spp = job.spp;
@@ -210,7 +212,7 @@ Reference loadReference(const std::string& scenePath, int width, int height, int
   ref.pathA = (dir / (stem + std::to_string(kReferenceSeedA) + ".exr")).string();
   ref.pathB = (dir / (stem + std::to_string(kReferenceSeedB) + ".exr")).string();
   lighting::Image a, b;
-  const HalfJob job{*scene, width, height, half, threads, crops, integrator};
+  const HalfJob job{*scene, width, height, half, threads, crops, integrator, extra};
   bool cachedA = referenceHalf(job, ref.pathA, kReferenceSeedA, a, ref.renderSeconds);
   bool cachedB = referenceHalf(job, ref.pathB, kReferenceSeedB, b, ref.renderSeconds);
   ref.cached = cachedA && cachedB;

@@ -142,7 +142,6 @@ void AlaPathIntegrator::buildGuide(const Scene& scene, const RenderOptions& opti
 void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
   maxDepth_ = options.maxDepth;
   for (Counts& c : counts_) c = Counts{};
-
   totals_.clear();
   castSeconds_ = networkSeconds_ = deploySeconds_ = refineSeconds_ = 0;
   transportRays_ = 0;

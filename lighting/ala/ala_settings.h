@@ -77,8 +77,8 @@ struct AlaSettings {
   // photons steer its own (AlaOracleSettings::guideAgents). pm's 6 x 18 strata lost to 8 x 24
   // in the room lit through a doorway, guide or not (docs/ala.md, "The gather's guide").
   // Below 8 samples per pixel a record gathers 6 x 18 strata (fullGatherSpp): at 512x512 at the
-  // ladders' 1- to 4-spp rungs that cut the cache's time by a quarter for 0-8% more error
-  // (docs/ala.md, "The gather's guide").
+  // ladders' 1- to 4-spp rungs that cut the cache's time by about a quarter for 0-11% more error
+  // where it was judged (docs/ala.md, "The gather's guide").
   GatherCacheSettings gather = [] {
     GatherCacheSettings g;
     g.gatherTheta = 8;

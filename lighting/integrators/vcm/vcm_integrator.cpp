@@ -183,7 +183,7 @@ std::vector<RenderResult> BidirIntegrator::renderWindows(const Scene& scene, con
   for (const PixelRect& window : windows) {
     RenderOptions driverOptions = options;
     driverOptions.progress = false;
-    if (!(window == options.pixels())) driverOptions.crop = window;
+    if (window != options.pixels()) driverOptions.crop = window;
     if (windows.size() > 1) driverOptions.aovs = {};  // AOV layers only for a render of one window
     drivers.push_back(std::make_unique<TileDriver>(driverOptions));
     pointers.push_back(drivers.back().get());
