@@ -22,26 +22,39 @@ namespace lighting {
 
 namespace {
 constexpr int kThroughputRouletteDepth = 3;  // the path tracer's
-constexpr float kMinSurvival = 0.05f;        // the adjoint roulette's lowest survival probability
 constexpr int kMaxPaths = 16;                // paths one camera sample may hold (splits included)
 constexpr int kCameraSpecularBounces = 8;    // mirrors and glass a camera point's path goes through
 }  // namespace
 
-// The density of the mixture a guided diffuse vertex draws its direction from.
+// The density of the mixture a guided diffuse vertex draws its direction from: its caustic lobes
+// (share `caustic`, where the site has them), its guide (share `guide`, where it has one) and the
+// BSDF (the rest).
 class AlaPathIntegrator::MixtureDensity : public ScatterDensity {
  public:
-  MixtureDensity(const GuideField& guide, const GuideField::Site& site, const Frame& frame, float share,
-                 const Material& m, const SurfaceHit& hit, const Vec3& wo)
-      : guide_(guide), site_(site), frame_(frame), share_(share), m_(m), hit_(hit), wo_(wo) {}
+  MixtureDensity(const GuideField& field, const GuideField::Site& site, const Frame& frame, float caustic,
+                 float guide, const Material& m, const SurfaceHit& hit, const Vec3& wo)
+      : field_(field),
+        site_(site),
+        frame_(frame),
+        caustic_(caustic),
+        guide_(guide),
+        m_(m),
+        hit_(hit),
+        wo_(wo) {}
   float pdf(const Vec3& wi) const override {
-    return share_ * guide_.pdf(site_, frame_, wi) + (1.0f - share_) * bsdfPdf(m_, hit_, wo_, wi);
+    float p = (1.0f - caustic_ - guide_) * bsdfPdf(m_, hit_, wo_, wi);
+    if (guide_ > 0) p += guide_ * field_.pdf(site_, frame_, wi);
+    if (caustic_ > 0) p += caustic_ * field_.causticPdf(site_, hit_.p, wi);
+    return p;
   }
+  float causticShare() const { return caustic_; }
+  float guideShare() const { return guide_; }
 
  private:
-  const GuideField& guide_;
+  const GuideField& field_;
   const GuideField::Site& site_;
   const Frame& frame_;
-  float share_;
+  float caustic_, guide_;
   const Material& m_;
   const SurfaceHit& hit_;
   const Vec3& wo_;
@@ -275,7 +288,7 @@ int AlaPathIntegrator::adjointRoulette(PathState& s, const Material& m, const Gu
   ++x.c.c[kRouletteAsked];
   const float window = settings_.rouletteWindow, r = expected / x.pixel;
   if (r < 1.0f / window) {
-    const float q = std::max(kMinSurvival, r);
+    const float q = std::max(settings_.rouletteMinSurvival, r);
     if (x.sampler.next1D() >= q) {
       ++x.c.c[kRouletteKilled];
       return 0;
@@ -294,12 +307,14 @@ bool AlaPathIntegrator::diffuseVertex(const Scene& scene, const SurfaceHit& hit,
   const GuideField::Site* site = guide_.find(hit.p, n);
   const int split = adjointRoulette(s, m, site, x, decided);
   if (split == 0) return false;
-  const float share = settings_.guideShare;
   const float* lightPmf =
       settings_.lightSelection == GuidedLightSelection::Agents && scene.lights.size() > 1 && site
           ? guide_.lightPmf(*site)
           : nullptr;
-  const bool guided = site && site->guide != GuideField::kNone && share > 0;
+  const float caustic = site && site->lobes != GuideField::kNone ? settings_.causticShare : 0.0f;
+  const float share =
+      site && site->guide != GuideField::kNone ? settings_.guideShare * (1.0f - caustic) : 0.0f;
+  const bool guided = caustic > 0 || share > 0;
   const Frame frame(n);
   DirectOptions direct;
   direct.lightPmf = lightPmf;
@@ -307,7 +322,7 @@ bool AlaPathIntegrator::diffuseVertex(const Scene& scene, const SurfaceHit& hit,
   direct.sampleProbability = lightSample;
   std::optional<MixtureDensity> mixture;
   if (guided) {
-    mixture.emplace(guide_, *site, frame, share, m, hit, wo);
+    mixture.emplace(guide_, *site, frame, caustic, share, m, hit, wo);
     direct.scatter = &*mixture;
   }
   x.L += s.beta * estimateDirect(scene, hit, m, wo, x.sampler, x.counts, direct);
@@ -362,12 +377,17 @@ bool AlaPathIntegrator::scatter(const Material& m, const SurfaceHit& hit, const 
     weight = bs.weight;
     return !isBlack(weight);
   }
-  // The mixture: one number picks the guide (below the share) or the BSDF, and is reused
-  // (rescaled) as the guide's cell choice.
+  // The mixture: one number picks the caustic lobes (below their share), the guide (the next
+  // share) or the BSDF, and is reused (rescaled) as the lobe's or the guide cell's choice.
   ++x.c.c[kMixtureVertices];
-  const float share = settings_.guideShare, uSelect = x.sampler.next1D();
-  if (uSelect < share) {
-    wi = guide_.sample(*site, frame, uSelect / share, u);
+  const float caustic = mixture->causticShare(), share = mixture->guideShare();
+  const float uSelect = x.sampler.next1D();
+  if (uSelect < caustic) {
+    wi = guide_.sampleCaustic(*site, hit.p, uSelect / caustic, u);
+    ++x.c.c[kCausticDirections];
+    x.counts.recordDecision(static_cast<std::size_t>(GuideDecision::Caustic));
+  } else if (uSelect < caustic + share) {
+    wi = guide_.sample(*site, frame, (uSelect - caustic) / share, u);
     ++x.c.c[kGuidedDirections];
     x.counts.recordDecision(static_cast<std::size_t>(GuideDecision::Guided));
   } else {
@@ -418,6 +438,10 @@ void AlaPathIntegrator::report(nlohmann::json& stats) const {
                     {"caustic_photons_emitted", causticEmitted_},
                     {"guided_sites", guide_.guidedSites()},
                     {"shadowed_sites", guide_.shadowedSites()},
+                    {"caustic_sites", guide_.causticSites()},
+                    {"caustic_lobes", guide_.causticLobes()},
+                    {"caustic_share", settings_.causticShare},
+                    {"caustic_directions", t[kCausticDirections]},
                     {"selection_probability", settings_.guideShare},
                     {"diffuse_vertices", t[kDiffuseVertices]},
                     {"mixture_vertices", t[kMixtureVertices]},

@@ -9,7 +9,8 @@
 //            follow the camera's coarse paths, then build the guide field (guide_field.h;
 //            guide_s); the agents, the sensors and the photons are freed
 //   Li       at every diffuse vertex with a guide, the direction comes from a one-sample mixture
-//            of the guide (probability guide_share) and the BSDF, weighted by the mixture's
+//            of the site's caustic lobes (probability caustic_share, where caustic photons
+//            landed), its guide (guide_share of the rest) and the BSDF, weighted by the mixture's
 //            density, which also enters the MIS weights of the light samples and of the emission
 //            the path finds; the light of the next-event estimate is chosen by the site's light
 //            probabilities (several lights); the adjoint roulette compares each diffuse vertex's
@@ -34,9 +35,10 @@ namespace lighting {
 
 // What the guided path tracer did at a diffuse vertex, recorded per pixel for the oracle AOV
 // layer (render/aov.h) under kGuideDecisions, index for index: drew its direction from the guide,
-// from the BSDF (at a site with a guide), or had no guide (the BSDF alone).
-enum class GuideDecision { Guided, Bsdf, Unguided };
-inline const DecisionGroup kGuideDecisions{"guide", {"from_guide", "from_bsdf", "no_guide"}};
+// from the BSDF (at a site with a guide), had no guide (the BSDF alone), or drew it from the
+// site's caustic lobes.
+enum class GuideDecision { Guided, Bsdf, Unguided, Caustic };
+inline const DecisionGroup kGuideDecisions{"guide", {"from_guide", "from_bsdf", "no_guide", "from_caustic"}};
 
 class AlaPathIntegrator : public TileIntegrator {
  public:
@@ -57,9 +59,10 @@ class AlaPathIntegrator : public TileIntegrator {
     kRouletteAsked,     // adjoint roulette decisions (vertices whose expected contribution was known)
     kRouletteKilled,
     kRouletteSurvived,
-    kSplits,            // vertices that split the path
-    kSplitPaths,        // paths those splits added
-    kThroughputKilled,  // paths ended by the throughput roulette (no estimate)
+    kSplits,             // vertices that split the path
+    kSplitPaths,         // paths those splits added
+    kThroughputKilled,   // paths ended by the throughput roulette (no estimate)
+    kCausticDirections,  // directions drawn from a site's caustic lobes
     kCounters
   };
 

@@ -29,6 +29,7 @@ void visitFields(Settings& s, ChoiceTexts& t, Visitor&& v) {
   v.number("guide_share", s.guideShare, 0.0, 0.95);
   v.text("guide_source", t.source);
   v.integer("guide_rays", s.guide.raysPerCell, 1, 1024);
+  v.number("guide_filter", s.guide.filter, 0.0, 1.0);
   v.number("guide_cell", s.guide.cell, 1e-4, 1.0);
   v.integer("guide_camera_stride", s.cameraStride, 1, 4096);
   v.integer("guide_camera_vertices", s.cameraVertices, 0, 64);
@@ -39,9 +40,13 @@ void visitFields(Settings& s, ChoiceTexts& t, Visitor&& v) {
   v.number("guide_min_peak", s.guide.minPeak, 0.0, 1e6);
   v.number("shadow_probability", s.guide.shadowProbability, 0.001, 1.0);
   v.integer("shadow_probes", s.guide.shadowProbes, 1, 1024);
+  v.number("caustic_share", s.causticShare, 0.0, 0.95);
+  v.integer("caustic_lobes", s.guide.causticLobes, 0, 4096);
+  v.number("caustic_kappa", s.guide.causticKappa, 1.0, 1e6);
   v.integer("guide_irradiance_lookup", s.guide.irradianceLookup, 1, 1024);
   v.text("roulette", t.roulette);
   v.number("roulette_window", s.rouletteWindow, 1.0, 1000.0);
+  v.number("roulette_min_survival", s.rouletteMinSurvival, 0.001, 1.0);
   v.integer("max_split", s.maxSplit, 1, 16);
   v.text("light_selection", t.lightSelection);
   v.text("irradiance", t.irradiance);

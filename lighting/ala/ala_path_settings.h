@@ -55,6 +55,9 @@ struct AlaPathSettings {
   // The share of directions drawn from the guide at a diffuse vertex that has one (the rest from
   // the BSDF): the one-sample mixture's selection probability.
   float guideShare = 0.5f;
+  // The share of directions drawn from a site's caustic lobes where it has them (guide_field.h);
+  // guide_share applies to the rest.
+  float causticShare = 0.3f;
   GuideFieldSettings guide;
   // The camera's points that make sites where no agent landed: one path per stride x stride
   // pixels of the film, its first `cameraVertices` diffuse vertices (ala_path_integrator.cpp).
@@ -64,6 +67,10 @@ struct AlaPathSettings {
   // The weight window of the adjoint roulette: a path whose expected contribution is below
   // 1 / window of the pixel's estimate plays roulette, above `window` times it is split.
   float rouletteWindow = 6.0f;
+  // The lowest survival probability of the adjoint roulette: a path far below the pixel's estimate
+  // survives with its ratio to it, but never less than this, so that a survivor's weight grows at
+  // most 1 / this (where a site's irradiance is underestimated, a larger weight is a firefly).
+  float rouletteMinSurvival = 0.4f;
   int maxSplit = 2;  // at most this many paths from one vertex
   GuidedLightSelection lightSelection = GuidedLightSelection::Agents;
   GuideIrradiance irradiance = GuideIrradiance::Agents;

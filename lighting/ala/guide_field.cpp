@@ -62,6 +62,8 @@ int cellOf(const Vec3& local, int thetaCells, int phiCells) {
 
 constexpr std::uint64_t kEmptySlot = ~std::uint64_t{0};  // no key packs to it (63 bits at most)
 
+constexpr float kFilterNormalCos = 0.95f;  // neighbours whose guides are filtered together
+
 std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
   x ^= x >> 30;
   x *= 0xbf58476d1ce4e5b9ull;
@@ -145,6 +147,8 @@ class GuideField::Builder {
     n_.resize(n);
     flux_.resize(n);
     causticCells_.resize(n);
+    radiance_.resize(n);
+    lobes_.resize(n);
     cdf_.resize(n);
     lights_.resize(n);
     rays_.assign(n, 0);
@@ -211,16 +215,35 @@ class GuideField::Builder {
 
   // Site s's guide: its cells' shares of the light arriving (the traced radiance with the caustic
   // photons' light, or the reflected agents' flux), mixed with the uniform share.
+  // Site s's traced radiance by cell (source "trace"): its guide rays' sums.
+  void trace(std::size_t s) {
+    if (g_.settings_.source == GuideSource::Trace)
+      radiance_[s] = g_.tracedRadiance(scene_, p_[s], n_[s], seed_, s, caustic_ == nullptr, rays_[s]);
+  }
+
   void guide(std::size_t s) {
     const GuideFieldSettings& set = g_.settings_;
     const int cellCount = g_.cells();
     std::vector<double> weight;
     if (set.source == GuideSource::Trace) {
-      weight = g_.tracedRadiance(scene_, p_[s], n_[s], seed_, s, caustic_ == nullptr, rays_[s]);
+      weight = radiance_[s];
+      double rays = set.raysPerCell;  // per cell, those summed in `weight` (the neighbours' weighted)
+      if (set.filter > 0) {
+        // The neighbours' rays on the same plane and facing the same way (their cells are the
+        // same directions, seen from a cell away), each counted at `filter` of the site's own.
+        for (double& w : weight) w *= 1.0 / set.filter;
+        rays /= set.filter;
+        forNeighbours(keyed_[begin_[s]].key, [&](std::uint32_t other) {
+          if (other == s || dot(n_[other], n_[s]) < kFilterNormalCos || !onPlane(p_[other], n_[other], s))
+            return;
+          for (std::size_t c = 0; c < weight.size(); ++c) weight[c] += radiance_[other][c];
+          rays += set.raysPerCell;
+        });
+      }
       // Each cell's mean radiance x its share of the cosine-weighted hemisphere (pi / cells): the
       // irradiance arriving through it; their sum, the irradiance the rays saw (all but the
       // light's own, which next-event estimation adds).
-      const double toIrradiance = kPi / (static_cast<double>(cellCount) * set.raysPerCell);
+      const double toIrradiance = kPi / (static_cast<double>(cellCount) * rays);
       for (double& w : weight) w *= toIrradiance;
     } else {
       weight = std::move(flux_[s]);
@@ -271,7 +294,14 @@ class GuideField::Builder {
         site.lights = static_cast<std::uint32_t>(g_.lightPmfs_.size());
         g_.lightPmfs_.insert(g_.lightPmfs_.end(), lights_[s].begin(), lights_[s].end());
       }
+      if (!lobes_[s].empty()) {
+        site.lobes = static_cast<std::uint32_t>(g_.lobes_.size());
+        site.lobeCount = static_cast<std::uint32_t>(lobes_[s].size());
+        g_.lobes_.insert(g_.lobes_.end(), lobes_[s].begin(), lobes_[s].end());
+        ++g_.causticSites_;
+      }
     }
+    g_.lobes_.shrink_to_fit();
     g_.cdfs_.shrink_to_fit();
     g_.lightPmfs_.shrink_to_fit();
   }
@@ -319,6 +349,7 @@ class GuideField::Builder {
   // irradiance by the cell they arrived through.
   void causticsOf(std::size_t s) {
     std::vector<double> cells(static_cast<std::size_t>(g_.cells()), 0.0);
+    std::vector<std::uint32_t> near;  // the photons counted, in key and index order
     double sum = 0;
     forNeighbourKeys(keyed_[begin_[s]].key, [&](std::uint64_t k) {
       auto range = std::equal_range(photons_.begin(), photons_.end(), Keyed{k, 0},
@@ -331,9 +362,37 @@ class GuideField::Builder {
         const double e = luminance(ph.power) / densityArea();
         cells[static_cast<std::size_t>(g_.cellIndex(local))] += e;
         sum += e;
+        near.push_back(it->item);
       }
     });
     if (sum > 0) causticCells_[s] = std::move(cells);
+    lobesOf(s, near);
+  }
+
+  // Site s's caustic lobes: up to causticLobes of the photons counted (evenly spaced among them),
+  // each traced back along its arrival direction through the mirrors and glass it came through
+  // (causticLobe, caustic_lobes.cpp).
+  void lobesOf(std::size_t s, const std::vector<std::uint32_t>& near) {
+    const std::size_t want = static_cast<std::size_t>(std::max(0, g_.settings_.causticLobes));
+    if (near.empty() || want == 0) return;
+    const std::size_t take = std::min(want, near.size());
+    std::vector<Lobe>& lobes = lobes_[s];
+    double total = 0;
+    for (std::size_t i = 0; i < take; ++i) {
+      const Photon& ph = (*caustic_)[near[(2 * i + 1) * near.size() / (2 * take)]];
+      Lobe lobe;
+      const float w = luminance(ph.power);
+      if (!(w > 0) || !g_.causticLobe(scene_, ph, rays_[s], lobe)) continue;
+      total += w;
+      lobe.cdf = static_cast<float>(total);
+      lobes.push_back(lobe);
+    }
+    if (!(total > 0)) {
+      lobes.clear();
+      return;
+    }
+    for (Lobe& l : lobes) l.cdf = static_cast<float>(l.cdf / total);
+    lobes.back().cdf = 1.0f;
   }
 
   GuideField& g_;
@@ -352,8 +411,9 @@ class GuideField::Builder {
   // irradiance its guide rays saw (read from the others' sites, so set only in join()) and the
   // caustic photons'.
   std::vector<Vec3> p_, n_;
-  std::vector<std::vector<double>> flux_, causticCells_;
+  std::vector<std::vector<double>> flux_, causticCells_, radiance_;
   std::vector<std::vector<float>> cdf_, lights_;
+  std::vector<std::vector<Lobe>> lobes_;
   std::vector<std::uint64_t> rays_;
   std::vector<float> traced_, causticE_;
 };
@@ -368,7 +428,8 @@ void GuideField::build(const Scene& scene, const std::vector<CastAgent>& agents,
   sites_.clear();
   cdfs_.clear();
   lightPmfs_.clear();
-  guided_ = shadowed_ = 0;
+  lobes_.clear();
+  guided_ = shadowed_ = causticSites_ = 0;
   rays_ = 0;
   const float cellWorld = std::max(1e-6f, settings.cell * scene.radius());
   invCell_ = 1.0f / cellWorld;
@@ -376,6 +437,7 @@ void GuideField::build(const Scene& scene, const std::vector<CastAgent>& agents,
   Builder b(*this, scene, agents, points, field, caustic, seed);
   b.index();
   tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.neighbourhood(s); });
+  tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.trace(s); });
   tbb::parallel_for(std::size_t{0}, b.count(), [&](std::size_t s) { b.guide(s); });
   b.join();
   siteCount_ = sites_.size();
@@ -424,7 +486,7 @@ float GuideField::pdf(const Site& site, const Frame& frame, const Vec3& wi) cons
 
 std::size_t GuideField::bytes() const {
   return slots_.capacity() * sizeof(Slot) + cdfs_.capacity() * sizeof(float) +
-         lightPmfs_.capacity() * sizeof(float);
+         lightPmfs_.capacity() * sizeof(float) + lobes_.capacity() * sizeof(Lobe);
 }
 
 }  // namespace lighting

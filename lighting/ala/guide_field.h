@@ -15,7 +15,11 @@
 //   caustics   where caustic photons (light that reached the surface through mirrors and glass
 //              only, which next-event estimation never finds) landed near the site, their flux
 //              density by the cell they arrived through joins the guide (and their irradiance the
-//              site's), so that the paths are sent towards the glass that focuses the light
+//              site's), so that the paths are sent towards the glass that focuses the light;
+//              and up to `causticLobes` of them become the site's caustic lobes: each the point
+//              of the mirror or glass its photon left last, towards which a vertex near the site
+//              draws directions from a narrow lobe (a cell of the guide is far wider than the
+//              bundle of directions through the glass that reaches a lamp)
 //   irradiance the luminance of the irradiance sensors' total (direct, and indirect as their
 //              transport solved it) at the site's centroid, negative where no sensor serves; or,
 //              built without sensors, the agents' own flux density there (the flux of every
@@ -51,7 +55,10 @@ enum class GuideSource {
 
 struct GuideFieldSettings {
   GuideSource source = GuideSource::Trace;
-  int raysPerCell = 2;       // "trace": rays per cell of a site's guide
+  int raysPerCell = 2;  // "trace": rays per cell of a site's guide
+  // "trace": a site's guide also counts the rays of its neighbours on the same plane (the 3 x 3 x 3
+  // voxels around it), each weighted `filter` against its own 1 (0: its own rays alone).
+  float filter = 0.5f;
   float cell = 0.05f;        // the voxel's edge / the scene's radius
   int thetaCells = 4;        // cells in sin^2 theta
   int phiCells = 8;          // cells in phi
@@ -66,6 +73,14 @@ struct GuideFieldSettings {
   // site draws from the BSDF alone); 0 keeps every guide.
   float minPeak = 2.0f;
   int shadowProbes = 8;
+  // Caustic lobes: at a site where caustic photons landed, up to this many of them (0: none),
+  // each traced back to the light: through mirrors alone, remembered by the light's mirror image
+  // (a lobe as narrow as the light looks from there); through glass, by the point where the photon
+  // left the glass, with this concentration (the lobe's angular radius is about 1 / sqrt(kappa)).
+  // A vertex near the site draws a direction around the one towards that point, from a von
+  // Mises-Fisher lobe.
+  int causticLobes = 16;
+  float causticKappa = 200.0f;
 };
 
 class GuideField {
@@ -77,6 +92,8 @@ class GuideField {
     // The probability of taking a light sample here: 1, or the settings' shadowProbability where
     // no direct agent landed near the site and none of its shadow probes reached a light.
     float lightSampleProbability = 1.0f;
+    std::uint32_t lobes = kNone;  // offset of its caustic lobes, or kNone
+    std::uint32_t lobeCount = 0;
   };
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
@@ -104,6 +121,12 @@ class GuideField {
   Vec3 sample(const Site& site, const Frame& frame, float uCell, Vec2 u) const;
   // The guide's solid-angle density of the unit direction wi in `frame` (0 below the surface).
   float pdf(const Site& site, const Frame& frame, const Vec3& wi) const;
+  // The caustic lobes' mixture at the vertex x near the site (the site must have lobes): a lobe
+  // picked by `uLobe` (by the flux of its photon), a direction around the one from x towards the
+  // lobe's source by `u`; and that mixture's solid-angle density of the unit direction wi
+  // (over the whole sphere: a direction below the surface is drawn, and carries nothing).
+  Vec3 sampleCaustic(const Site& site, const Vec3& x, float uLobe, Vec2 u) const;
+  float causticPdf(const Site& site, const Vec3& x, const Vec3& wi) const;
   // The site's light probabilities (one per scene light), or null for the scene's own.
   const float* lightPmf(const Site& site) const {
     return site.lights == kNone ? nullptr : lightPmfs_.data() + site.lights;
@@ -112,6 +135,8 @@ class GuideField {
   std::size_t sites() const { return siteCount_; }
   std::size_t guidedSites() const { return guided_; }
   std::size_t shadowedSites() const { return shadowed_; }
+  std::size_t causticSites() const { return causticSites_; }
+  std::size_t causticLobes() const { return lobes_.size(); }
   std::uint64_t rays() const { return rays_; }  // the guide rays traced (segments)
   std::size_t bytes() const;
   const GuideFieldSettings& settings() const { return settings_; }
@@ -131,6 +156,10 @@ class GuideField {
   std::vector<double> tracedRadiance(const Scene& scene, const Vec3& p, const Vec3& n, std::uint64_t seed,
                                      std::size_t site, bool throughSpecular, std::uint64_t& rays) const;
   int cells() const { return settings_.thetaCells * settings_.phiCells; }
+  struct Lobe;
+  // The caustic photon's lobe (caustic_lobes.cpp): false when its way back through mirrors and
+  // glass reaches no light. `rays` counts the segments traced.
+  bool causticLobe(const Scene& scene, const Photon& ph, std::uint64_t& rays, Lobe& lobe) const;
 
   GuideFieldSettings settings_;
   Vec3 origin_;
@@ -144,10 +173,12 @@ class GuideField {
   std::vector<std::uint64_t> slotKeys_;
   std::vector<std::uint32_t> slotSites_;
   std::uint64_t slotMask_ = 0;
-  struct Slot {
+  // 32 bytes, aligned to 32: a slot never straddles two cache lines.
+  struct alignas(32) Slot {
     std::uint64_t key;
     Site site;
   };
+  static_assert(sizeof(Slot) == 32, "a slot is half a cache line");
   std::vector<Slot> slots_;
   std::size_t siteCount_ = 0;
   void insert(std::uint64_t key, std::uint32_t site);
@@ -155,7 +186,16 @@ class GuideField {
   std::vector<Site> sites_;
   std::vector<float> cdfs_;       // per guided site, cells() cumulative probabilities ending at 1
   std::vector<float> lightPmfs_;  // per site with light probabilities, one per light
-  std::size_t guided_ = 0, shadowed_ = 0;
+  // A caustic lobe: the point its photon left last (on a mirror or glass), and the cumulative
+  // share of its site's caustic flux up to it.
+  struct Lobe {
+    Vec3 source;
+    float cdf;
+    float kappa;  // the von Mises-Fisher concentration
+    float norm;   // its normalisation, kappa / (2 pi (1 - e^(-2 kappa)))
+  };
+  std::vector<Lobe> lobes_;  // per site with caustic lobes, lobeCount of them
+  std::size_t guided_ = 0, shadowed_ = 0, causticSites_ = 0;
   std::uint64_t rays_ = 0;
 };
 

@@ -29,7 +29,7 @@ namespace lighting {
 struct RayCounts;
 
 // The generic per-pixel decision counters every RayCounts keeps (RayCounts::decisions).
-inline constexpr std::size_t kDecisionCounters = 3;
+inline constexpr std::size_t kDecisionCounters = 4;
 
 // A group of decisions an integrator takes at one kind of point, named for the oracle layer: the
 // integrator declares it (Integrator::decisionGroup) and records each decision where it takes

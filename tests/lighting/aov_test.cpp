@@ -131,12 +131,12 @@ TEST(Aov, ADecisionGroupNamesItsChannelsAndItsCountersGiveTheShares) {
 }
 
 TEST(Aov, AGroupWithMoreDecisionsThanCountersIsRefused) {
-  const lighting::DecisionGroup group{"q", {"a", "b", "c", "d"}};
+  const lighting::DecisionGroup group{"q", {"a", "b", "c", "d", "e"}};
   try {
     group.channels();
     FAIL();
   } catch (const std::logic_error& e) {
-    EXPECT_STREQ(e.what(), "the decision group 'q' has 4 decisions; the render layer counts at most 3");
+    EXPECT_STREQ(e.what(), "the decision group 'q' has 5 decisions; the render layer counts at most 4");
   }
 }
 

@@ -14,6 +14,8 @@
 #include "lighting/ala/swarm.h"
 #include "lighting/app/registry.h"
 #include "lighting/core/sampling.h"
+#include "lighting/photon/photon_tracer.h"
+#include "lighting/render/bsdf.h"
 #include "tests/lighting/test_util.h"
 
 namespace {
@@ -25,22 +27,24 @@ std::unique_ptr<lighting::Scene> benchmarkScene(const std::string& name) {
   return lighting::loadScene(testutil::sourcePath("scenes/" + name + ".json"));
 }
 
-// A guide field of the Cornell box's agents (no sensors: the irradiance is unknown).
-GuideField cornellGuide(const lighting::Scene& scene) {
+// A guide field of 20,000 agents of the scene (no sensors: the irradiance is their density),
+// and of its caustic photons if given.
+GuideField agentsGuide(const lighting::Scene& scene, std::uint64_t seed,
+                       const std::vector<lighting::Photon>* caustic = nullptr) {
   lighting::AlaSwarmOptions so;
   so.agents = 20000;
-  so.seed = 3;
+  so.seed = seed;
   so.deployOnly = {"irradiance"};
   lighting::AlaSwarm swarm;
   swarm.build(scene, so);
   GuideField guide;
-  guide.build(scene, swarm.cast().agents, {}, nullptr, lighting::GuideFieldSettings{}, 3);
+  guide.build(scene, swarm.cast().agents, {}, nullptr, lighting::GuideFieldSettings{}, seed, caustic);
   return guide;
 }
 
 TEST(AlaPathGuide, EachSiteDensityIntegratesToOneAndItsSamplesFollowIt) {
   auto scene = benchmarkScene("cornell-box");
-  const GuideField guide = cornellGuide(*scene);
+  const GuideField guide = agentsGuide(*scene, 3);
   ASSERT_GT(guide.guidedSites(), 20u) << "sites " << guide.sites();
   // A point of the floor, the left wall and the back wall, where the light arrives from
   // everywhere but not evenly.
@@ -74,6 +78,95 @@ TEST(AlaPathGuide, EachSiteDensityIntegratesToOneAndItsSamplesFollowIt) {
     EXPECT_NEAR(importance / samples, 1.0, 0.01) << "site near " << p.x << " " << p.y << " " << p.z;
   }
   EXPECT_GE(checked, 2);
+}
+
+// Does the ray from p along w reach a light through mirrors and glass alone?
+bool reachesTheLightThroughMirrorsOrGlass(const lighting::Scene& scene, const Vec3& p, const Vec3& n,
+                                          const Vec3& w) {
+  lighting::SurfaceHit from;
+  from.p = p;
+  from.ng = from.ns = n;
+  lighting::Ray ray = scene.spawnRay(from, w);
+  for (int bounce = 0; bounce < 8; ++bounce) {
+    lighting::SurfaceHit hit;
+    if (!scene.intersect(ray, hit)) return false;
+    if (hit.light >= 0) return bounce > 0;
+    const lighting::Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
+    if (m.isDiffuse()) return false;
+    lighting::BsdfSample bs;
+    // Glass: the refracted way (the caustic under the ball), or the reflected one at total
+    // internal reflection.
+    if (!lighting::bsdfSample(m, hit, -ray.direction, lighting::Vec2(0.5f), 0.9999f,
+                              lighting::TransportMode::Radiance, bs))
+      return false;
+    ray = scene.spawnRay(hit, bs.wi);
+  }
+  return false;
+}
+
+TEST(AlaPathGuide, CausticLobesAreADensityAndFindTheBulbThroughTheMirrorAndTheGlass) {
+  auto scene = benchmarkScene("caustics");
+  const lighting::TracedPhotons photons =
+      lighting::traceCausticPhotons(*scene, 300000, 4, scene->defaults.maxDepth, nullptr, nullptr);
+  ASSERT_GT(photons.caustic.size(), 1000u);
+  const GuideField guide = agentsGuide(*scene, 4, &photons.caustic);
+  ASSERT_GT(guide.causticSites(), 50u) << "sites " << guide.sites();
+  // The floor on a grid: where the mirror on the right wall and the glass ball throw the bulb's
+  // light.
+  lighting::Sampler rng(6, lighting::RandomDomain::Bench, 1);
+  const Vec3 up(0, 1, 0);
+  int sites = 0, checked = 0;
+  double lobeHits = 0, cosineHits = 0, lobeDraws = 0;
+  for (float x = 0.1f; x < 4.0f; x += 0.2f)
+    for (float z = 0.1f; z < 4.0f; z += 0.2f) {
+      const Vec3 p(x, 0.0f, z);
+      const GuideField::Site* site = nullptr;
+      for (float d = 0; d < 0.3f && !(site && site->lobes != GuideField::kNone); d += 0.02f)
+        site = guide.find(p + up * d, up);
+      if (!site || site->lobes == GuideField::kNone) continue;
+      ++sites;
+      const lighting::Frame frame(up);
+      const int draws = 400;
+      for (int i = 0; i < draws; ++i) {
+        const Vec3 w = guide.sampleCaustic(*site, p, rng.next1D(), rng.next2D());
+        lobeHits += reachesTheLightThroughMirrorsOrGlass(*scene, p, up, w) ? 1 : 0;
+        const Vec3 c = frame.toWorld(lighting::sampleCosineHemisphere(rng.next2D()));
+        cosineHits += reachesTheLightThroughMirrorsOrGlass(*scene, p, up, c) ? 1 : 0;
+      }
+      lobeDraws += draws;
+      // A density over the sphere whose samples follow it: drawn half uniformly over the sphere,
+      // half from the lobes, with q the density of that draw, E[pdf / q] and E[(1 / 4 pi) / q]
+      // are both 1 (each ratio is at most 2) only if the lobes' samples follow their density.
+      if (checked < 6) {
+        ++checked;
+        const int samples = 100000;
+        double integral = 0, sphere = 0;
+        for (int i = 0; i < samples; ++i) {
+          Vec3 w;
+          if (rng.next1D() < 0.5f) {
+            const lighting::Vec2 u = rng.next2D();
+            const float zz = 1 - 2 * u.x, r = std::sqrt(std::max(0.0f, 1 - zz * zz)),
+                        phi = 2 * lighting::kPi * u.y;
+            w = Vec3(r * std::cos(phi), zz, r * std::sin(phi));
+          } else {
+            w = guide.sampleCaustic(*site, p, rng.next1D(), rng.next2D());
+          }
+          const double pdf = guide.causticPdf(*site, p, w);
+          const double q = 0.5 / (4 * lighting::kPi) + 0.5 * pdf;
+          integral += pdf / q;
+          sphere += 1 / (4 * lighting::kPi) / q;
+        }
+        EXPECT_NEAR(integral / samples, 1.0, 0.02) << "site near " << x << " " << z;
+        EXPECT_NEAR(sphere / samples, 1.0, 0.02) << "site near " << x << " " << z;
+      }
+    }
+  ASSERT_GT(sites, 10);
+  const double lobeShare = lobeHits / lobeDraws, cosineShare = cosineHits / lobeDraws;
+  std::cout << "[ ala-path ] " << sites << " floor sites with caustic lobes: " << lobeShare
+            << " of the lobes' directions reach the bulb through the mirror or the glass, " << cosineShare
+            << " of the cosine's\n";
+  EXPECT_GT(lobeShare, 0.1);
+  EXPECT_GT(lobeShare, 20 * cosineShare);
 }
 
 struct Means {
@@ -161,10 +254,12 @@ TEST(AlaPath, LightSelectionFollowsTheAgentsAndTheImageStaysThePathTracers) {
 }
 
 TEST(AlaPath, UnguidedWithThePathTracersRouletteIsThePathTracer) {
-  // No guided direction, no shadow ray skipped, the throughput roulette: every random number is
-  // drawn as the path tracer draws it, so the image is the path tracer's, bit for bit.
+  // No guided direction (nor caustic lobe), no shadow ray skipped, the throughput roulette: every
+  // random number is drawn as the path tracer draws it, so the image is the path tracer's, bit
+  // for bit.
   auto scene = benchmarkScene("cornell-box");
-  const nlohmann::json off = {{"guide_share", 0}, {"roulette", "throughput"}, {"shadow_probability", 1}};
+  const nlohmann::json off = {
+      {"guide_share", 0}, {"caustic_share", 0}, {"roulette", "throughput"}, {"shadow_probability", 1}};
   auto guided = renderGuided(*scene, 32, 4, 17, 0, off);
   auto path = testutil::render(*scene, "path", 32, 32, 4, 17);
   ASSERT_EQ(guided.image.pixels.size(), path.image.pixels.size());
@@ -216,19 +311,29 @@ TEST(AlaPath, StatsAndTheGuideLayer) {
   EXPECT_GT(r.stats["memory"]["guide_bytes"].get<std::uint64_t>(), 0u);
   for (const char* key : {"cast_s", "network_s", "deploy_s", "irradiance_refine_s", "guide_s"})
     EXPECT_TRUE(r.stats["time"].contains(key)) << key;
-  bool found = false;
-  for (const auto& layer : r.aovs)
-    if (layer.name == "oracle") {
-      found =
-          std::find(layer.channels.begin(), layer.channels.end(), "guide_from_guide") != layer.channels.end();
-    }
-  EXPECT_TRUE(found) << "the oracle layer has no guide_from_guide channel";
+  // The glass ball: caustic photons landed, and their lobes drew some of the directions.
+  EXPECT_GT(g["caustic_sites"].get<std::uint64_t>(), 0u);
+  EXPECT_GE(g["caustic_lobes"].get<std::uint64_t>(), g["caustic_sites"].get<std::uint64_t>());
+  EXPECT_GT(g["caustic_directions"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(g["caustic_share"].get<double>(), 0.30000001192092896);
+  for (const char* channel : {"guide_from_guide", "guide_from_caustic"}) {
+    bool found = false;
+    for (const auto& layer : r.aovs)
+      if (layer.name == "oracle")
+        found = std::find(layer.channels.begin(), layer.channels.end(), channel) != layer.channels.end();
+    EXPECT_TRUE(found) << "the oracle layer has no " << channel << " channel";
+  }
 }
 
 TEST(AlaPath, BadSettingsNameTheirKey) {
   auto scene = benchmarkScene("cornell-box");
   for (const auto& [key, value] : {std::pair<std::string, nlohmann::json>{"guide_share", 1.5},
-                                   std::pair<std::string, nlohmann::json>{"roulette", "sometimes"}}) {
+                                   std::pair<std::string, nlohmann::json>{"roulette", "sometimes"},
+                                   std::pair<std::string, nlohmann::json>{"caustic_share", 0.99},
+                                   std::pair<std::string, nlohmann::json>{"caustic_lobes", -1},
+                                   std::pair<std::string, nlohmann::json>{"caustic_kappa", 0.5},
+                                   std::pair<std::string, nlohmann::json>{"guide_filter", 2},
+                                   std::pair<std::string, nlohmann::json>{"roulette_min_survival", 0}}) {
     try {
       lighting::makeIntegrator("ala-path", *scene, nlohmann::json::object(), nlohmann::json{{key, value}});
       ADD_FAILURE() << key << " = " << value.dump() << " was accepted";
