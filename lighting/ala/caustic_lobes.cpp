@@ -59,7 +59,7 @@ bool GuideField::causticLobe(const Scene& scene, const Photon& ph, std::uint64_t
       if (m.isDiffuse()) break;
       glass = glass || m.type == MaterialType::Glass;
       BsdfSample bs;
-      if (!bsdfSample(m, hit, -ray.direction, Vec2(0.5f), uLobe, TransportMode::Importance, bs)) break;
+      if (!bsdfSample(m, hit, -ray.direction, Vec2{0.5f, 0.5f}, uLobe, TransportMode::Importance, bs)) break;
       ray = scene.spawnRay(hit, bs.wi);
     }
   }

@@ -96,7 +96,7 @@ bool reachesTheLightThroughMirrorsOrGlass(const lighting::Scene& scene, const Ve
     lighting::BsdfSample bs;
     // Glass: the refracted way (the caustic under the ball), or the reflected one at total
     // internal reflection.
-    if (!lighting::bsdfSample(m, hit, -ray.direction, lighting::Vec2(0.5f), 0.9999f,
+    if (!lighting::bsdfSample(m, hit, -ray.direction, lighting::Vec2{0.5f, 0.5f}, 0.9999f,
                               lighting::TransportMode::Radiance, bs))
       return false;
     ray = scene.spawnRay(hit, bs.wi);
