@@ -16,10 +16,11 @@
 //              only, which next-event estimation never finds) landed near the site, their flux
 //              density by the cell they arrived through joins the guide (and their irradiance the
 //              site's), so that the paths are sent towards the glass that focuses the light;
-//              and up to `causticLobes` of them become the site's caustic lobes: each the point
-//              of the mirror or glass its photon left last, towards which a vertex near the site
-//              draws directions from a narrow lobe (a cell of the guide is far wider than the
-//              bundle of directions through the glass that reaches a lamp)
+//              and up to `causticLobes` of them become the site's caustic lobes: each a point
+//              its photon's way back to the light shows (the light's mirror image, or where the
+//              photon left the glass), towards which a vertex near the site draws directions
+//              from a narrow lobe (a cell of the guide is far wider than the bundle of directions
+//              through a mirror or glass that reaches a small lamp)
 //   irradiance the luminance of the irradiance sensors' total (direct, and indirect as their
 //              transport solved it) at the site's centroid, negative where no sensor serves; or,
 //              built without sensors, the agents' own flux density there (the flux of every
