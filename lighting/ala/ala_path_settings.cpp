@@ -48,6 +48,7 @@ void visitFields(Settings& s, ChoiceTexts& t, Visitor&& v) {
   v.number("roulette_window", s.rouletteWindow, 1.0, 1000.0);
   v.number("roulette_min_survival", s.rouletteMinSurvival, 0.001, 1.0);
   v.integer("max_split", s.maxSplit, 1, 16);
+  v.number("guided_cast", s.guidedCast, 0.0, 0.9);
   v.text("light_selection", t.lightSelection);
   v.text("irradiance", t.irradiance);
   auto& o = s.oracle;

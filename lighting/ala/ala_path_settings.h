@@ -72,6 +72,9 @@ struct AlaPathSettings {
   // most 1 / this (where a site's irradiance is underestimated, a larger weight is a firefly).
   float rouletteMinSurvival = 0.4f;
   int maxSplit = 2;  // at most this many paths from one vertex
+  // The share of the agents cast a second time, with an emission guided towards where the
+  // camera sees (0: one cast; "irradiance": "agents" only).
+  float guidedCast = 0.0f;
   GuidedLightSelection lightSelection = GuidedLightSelection::Agents;
   GuideIrradiance irradiance = GuideIrradiance::Agents;
   // With "irradiance": "sensors", the sensors' transport (solve) and lookup settings, as under

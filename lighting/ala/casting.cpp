@@ -52,13 +52,16 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
   Sampler sampler(o.seed, RandomDomain::Agent, static_cast<std::uint64_t>(index));
   float pmf = 0;
   int light = scene.sampleLight(sampler.next1D(), pmf);
-  Vec2 uPos = sampler.next2D(), uDir = sampler.next2D();
+  Vec2 uPos = sampler.next2D(), uDir = sampler.next2D();  // as castDirectionNumbers draws them
   if (light < 0 || !(pmf > 0)) return;
+  float density = 1.0f;
+  if (o.guide) uDir = o.guide->map(light, uDir, density);
+  if (!(density > 0)) return;
   ++out.perLight[static_cast<std::size_t>(light)];
   LightEmission e = leaveLight(scene, light, uPos, uDir);
   Ray ray = e.ray;
   const Vec3 direction = ray.direction;
-  const Rgb power = e.flux / (pmf * static_cast<float>(o.agents));
+  const Rgb power = e.flux / (pmf * density * static_cast<float>(o.agents));
   float travelled = 0;
   int crossings = 0;
   // The first surface's agent, reflected once the straight clones are stored, so that the
@@ -94,6 +97,33 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
     reflect(scene, o, index, light, first, firstNormal, firstDistance, power, sampler, out);
 }
 }  // namespace
+
+Vec2 castDirectionNumbers(std::uint64_t seed, std::int64_t index) {
+  Sampler sampler(seed, RandomDomain::Agent, static_cast<std::uint64_t>(index));
+  sampler.next1D();
+  sampler.next2D();
+  return sampler.next2D();
+}
+
+Vec2 EmissionGuide::map(int light, Vec2 u, float& density) const {
+  density = 1.0f;
+  if (light < 0 || static_cast<std::size_t>(light) >= cdf.size()) return u;
+  const std::vector<float>& c = cdf[static_cast<std::size_t>(light)];
+  if (c.empty()) return u;
+  // u.x picks the cell (and, rescaled within it, the point's first coordinate), u.y the second.
+  const auto it = std::upper_bound(c.begin(), c.end(), u.x);
+  const std::size_t k = std::min(c.size() - 1, static_cast<std::size_t>(it - c.begin()));
+  const float lo = k > 0 ? c[k - 1] : 0.0f, p = c[k] - lo;
+  if (!(p > 0)) {
+    density = 0.0f;
+    return u;
+  }
+  density = p * static_cast<float>(c.size());
+  const float rx = std::clamp((u.x - lo) / p, 0.0f, 0.99999994f);
+  const int i = static_cast<int>(k) / cells, j = static_cast<int>(k) % cells;
+  return {(static_cast<float>(i) + rx) / static_cast<float>(cells),
+          (static_cast<float>(j) + u.y) / static_cast<float>(cells)};
+}
 
 CastResult castAgents(const Scene& scene, const CastOptions& o) {
   CastResult all;

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lighting/core/sampling.h"
 #include "lighting/scene/scene.h"
 
 namespace lighting {
@@ -51,9 +52,27 @@ constexpr int kMaxCrossings = 8;
 // Reflections an agent is followed through (Russian roulette usually ends it sooner).
 constexpr int kMaxAgentBounces = 3;
 
+// An emission guided in primary sample space: per light, the cumulative probabilities of the
+// cells x cells cells of the two random numbers that draw an emission's direction (an empty list:
+// that light's emission is not guided). A cast drawn in cell c carries its flux divided by the
+// cell's density, cells^2 x P_c, so that the agents' flux density stays an unbiased estimate
+// whatever the probabilities (all of them above 0).
+struct EmissionGuide {
+  int cells = 8;
+  std::vector<std::vector<float>> cdf;  // per light: cells x cells, the cell (i, j) at i x cells + j
+  // Maps the random numbers u of an emission's direction to the guided ones; `density` is their
+  // density over the unit square (1 for a light not guided).
+  Vec2 map(int light, Vec2 u, float& density) const;
+};
+
+// The random numbers cast `index` of a cast with this seed draws its direction from (castAgents
+// draws them so, before any guide maps them).
+Vec2 castDirectionNumbers(std::uint64_t seed, std::int64_t index);
+
 struct CastOptions {
   std::int64_t agents = 50000;  // rays cast in all (the paper's 50,000)
   std::uint64_t seed = 0;
+  const EmissionGuide* guide = nullptr;     // or null: every light's emission as the light's own
   int maxCrossings = kMaxCrossings;         // surfaces one ray is followed through
   int maxBounces = kMaxAgentBounces;        // reflections of the first-hit agent (0: none)
   const std::atomic<bool>* stop = nullptr;  // polled per block of casts (core/interrupt.h)

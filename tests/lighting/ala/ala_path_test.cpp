@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "lighting/ala/ala_path_integrator.h"
+#include "lighting/ala/casting.h"
 #include "lighting/ala/guide_field.h"
 #include "lighting/ala/swarm.h"
 #include "lighting/app/registry.h"
@@ -169,6 +170,66 @@ TEST(AlaPathGuide, CausticLobesAreADensityAndFindTheBulbThroughTheMirrorAndTheGl
   EXPECT_GT(lobeShare, 20 * cosineShare);
 }
 
+// The flux the direct agents of a cast bring to the right room's floor (the doorway scene).
+double rightFloorFlux(const lighting::Scene& scene, std::uint64_t seed,
+                      const lighting::EmissionGuide* guide) {
+  lighting::CastOptions co;
+  co.agents = 20000;
+  co.seed = seed;
+  co.guide = guide;
+  co.maxBounces = 0;
+  double flux = 0;
+  for (const lighting::CastAgent& a : lighting::castAgents(scene, co).agents)
+    if (a.bounces == 0 && a.position.x > 4.0f && a.position.y < 0.01f) flux += lighting::luminance(a.power);
+  return flux;
+}
+
+TEST(AlaPathGuide, AGuidedEmissionKeepsTheAgentsFluxDensity) {
+  auto scene = benchmarkScene("two-rooms");
+  ASSERT_EQ(scene->lights.size(), 1u);
+  // Nine tenths of the casts in the first row of cells of the emission's numbers: far from the
+  // lamp's own distribution, so that a wrong density would show.
+  lighting::EmissionGuide guide;
+  guide.cdf.assign(1, std::vector<float>(64));
+  double sum = 0;
+  for (int k = 0; k < 64; ++k) {
+    sum += k < 8 ? 0.9 / 8 : 0.1 / 56;
+    guide.cdf[0][static_cast<std::size_t>(k)] = static_cast<float>(sum);
+  }
+  guide.cdf[0].back() = 1.0f;
+  const int runs = 6;
+  double plain[runs], guided[runs];
+  for (int r = 0; r < runs; ++r) {
+    plain[r] = rightFloorFlux(*scene, 100 + r, nullptr);
+    guided[r] = rightFloorFlux(*scene, 200 + r, &guide);
+  }
+  auto meanAndError = [](const double* v, int n, double& mean) {
+    mean = 0;
+    for (int i = 0; i < n; ++i) mean += v[i] / n;
+    double var = 0;
+    for (int i = 0; i < n; ++i) var += (v[i] - mean) * (v[i] - mean) / (n - 1);
+    return std::sqrt(var / n);
+  };
+  double mp = 0, mg = 0;
+  const double ep = meanAndError(plain, runs, mp), eg = meanAndError(guided, runs, mg);
+  std::cout << "[ ala-path ] right floor's direct flux: plain " << mp << " +- " << ep << ", guided " << mg
+            << " +- " << eg << "\n";
+  ASSERT_GT(mp, 0.0);
+  EXPECT_LE(std::fabs(mp - mg), 4.0 * std::sqrt(ep * ep + eg * eg));
+  // The map's density integrates to 1 over the unit square and the guided numbers follow it.
+  lighting::Sampler rng(8, lighting::RandomDomain::Bench, 1);
+  double firstRow = 0, inverse = 0;
+  const int samples = 100000;
+  for (int i = 0; i < samples; ++i) {
+    float density = 0;
+    const lighting::Vec2 u = guide.map(0, rng.next2D(), density);
+    firstRow += u.x < 0.125f ? 1 : 0;
+    inverse += 1.0 / density;  // E[1 / density] over the guided numbers is the square's area, 1
+  }
+  EXPECT_NEAR(firstRow / samples, 0.9, 0.01);
+  EXPECT_NEAR(inverse / samples, 1.0, 0.02);
+}
+
 struct Means {
   double value[3] = {0, 0, 0};
   double stderr2[3] = {0, 0, 0};  // the squared standard error of each
@@ -283,6 +344,23 @@ TEST(AlaPath, RouletteAndSplittingKeepTheMean) {
   EXPECT_GT(g1.stats["guide"]["shadowed_sites"].get<std::uint64_t>(), 0u);
   EXPECT_GT(g1.stats["rays"]["shadow_skipped"].get<std::uint64_t>(), 0u);
   expectSameMeans(meansOf(p1.image, p2.image), meansOf(g1.image, g2.image), "two-rooms, window 1.5");
+}
+
+TEST(AlaPath, AGuidedSecondCastKeepsTheImageAndCastsAsMany) {
+  auto scene = benchmarkScene("two-rooms");
+  const nlohmann::json guidedCast = {{"guided_cast", 0.5}};
+  auto g1 = renderGuided(*scene, 24, 48, 501, 0, guidedCast),
+       g2 = renderGuided(*scene, 24, 48, 502, 0, guidedCast);
+  auto p1 = testutil::render(*scene, "path", 24, 24, 48, 503),
+       p2 = testutil::render(*scene, "path", 24, 24, 48, 504);
+  EXPECT_EQ(g1.stats["ala"]["agents_cast"].get<std::uint64_t>(), 6000u);
+  expectSameMeans(meansOf(p1.image, p2.image), meansOf(g1.image, g2.image), "two-rooms, guided cast");
+  auto one = renderGuided(*scene, 24, 8, 505, 1, guidedCast),
+       two = renderGuided(*scene, 24, 8, 505, 2, guidedCast);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < one.image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) differ += one.image.pixels[i][c] != two.image.pixels[i][c];
+  EXPECT_EQ(differ, 0u);
 }
 
 TEST(AlaPath, SameSeedSameImageOnOneAndTwoThreads) {
