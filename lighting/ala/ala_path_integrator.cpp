@@ -103,14 +103,13 @@ std::vector<Photon> AlaPathIntegrator::traceCaustics(const Scene& scene, const R
 }
 
 void AlaPathIntegrator::buildGuide(const Scene& scene, const RenderOptions& options,
-                                   const std::vector<CastAgent>& agents, const SensorField* field) {
+                                   const std::vector<CastAgent>& agents, const SensorField* field,
+                                   const std::vector<GuideField::SurfacePoint>& points) {
   const std::vector<Photon> caustic = traceCaustics(scene, options);
   auto t0 = std::chrono::steady_clock::now();
-  const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
-  cameraPoints_ = points.size();
   guide_.build(scene, agents, points, field, settings_.guide, options.seed,
                caustic.empty() ? nullptr : &caustic);
-  guideSeconds_ = secondsSince(t0);
+  guideSeconds_ += secondsSince(t0);
 }
 
 void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options) {
@@ -119,6 +118,12 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
   totals_.clear();
   castSeconds_ = networkSeconds_ = deploySeconds_ = refineSeconds_ = 0;
   transportRays_ = 0;
+  // The camera's points (timed with the guide field, which they make sites of), before the cast,
+  // which reads them when it is guided.
+  auto tp = std::chrono::steady_clock::now();
+  const auto points = cameraPoints(scene, options, settings_.cameraStride, settings_.cameraVertices);
+  cameraPoints_ = points.size();
+  guideSeconds_ = secondsSince(tp);
   if (settings_.irradiance == GuideIrradiance::Agents) {
     // The cast alone: the agents are the guide's data and their flux density its irradiance.
     auto t0 = std::chrono::steady_clock::now();
@@ -128,13 +133,14 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
     co.maxCrossings = settings_.maxCrossings;
     co.maxBounces = settings_.maxBounces;
     co.stop = options.stop;
-    const std::int64_t guided = std::llround(static_cast<double>(co.agents) * settings_.guidedCast);
-    const CastResult cast = castForGuide(scene, options, co, guided, settings_.cameraStride,
-                                         settings_.cameraVertices, settings_.guide.cell * scene.radius());
+    std::int64_t guided = std::llround(static_cast<double>(co.agents) * settings_.guidedCast);
+    if (guided >= co.agents) guided = 0;  // too few agents for two casts
+    const CastResult cast =
+        castForGuide(scene, options, co, guided, points, settings_.guide.cell * scene.radius());
     castSeconds_ = secondsSince(t0);
-    buildGuide(scene, options, cast.agents, nullptr);
+    buildGuide(scene, options, cast.agents, nullptr, points);
     swarmFigures_ = {{"agents_cast", cast.cast},
-                     {"guided_casts", guided > 0 && guided < settings_.agents ? guided : 0},
+                     {"guided_casts", guided},
                      {"cast_rays", cast.rays},
                      {"agents", cast.agents.size()}};
     return;
@@ -164,7 +170,7 @@ void AlaPathIntegrator::prepare(const Scene& scene, const RenderOptions& options
   refineSeconds_ = secondsSince(tr);
   transportRays_ = sensors.transport().rays;
 
-  buildGuide(scene, options, swarm.cast().agents, &sensors.field());
+  buildGuide(scene, options, swarm.cast().agents, &sensors.field(), points);
   swarmFigures_ = {{"agents_cast", swarm.cast().cast},
                    {"cast_rays", swarm.cast().rays},
                    {"agents", swarm.cast().agents.size()},

@@ -109,9 +109,10 @@ class AlaPathIntegrator : public TileIntegrator {
   // The caustic photons of the guide (none in a scene without mirrors or glass).
   std::vector<Photon> traceCaustics(const Scene& scene, const RenderOptions& options);
   // After the agents are cast (and, with "irradiance": "sensors", their sensors solved: `field`),
-  // the caustic photons, the camera's points and the guide field, timed as caustic_s and guide_s.
+  // the caustic photons and the guide field over the camera's `points`, timed as caustic_s and
+  // (with the points' own time, which prepare takes) guide_s.
   void buildGuide(const Scene& scene, const RenderOptions& options, const std::vector<CastAgent>& agents,
-                  const SensorField* field);
+                  const SensorField* field, const std::vector<GuideField::SurfacePoint>& points);
   mutable tbb::enumerable_thread_specific<Counts> counts_;
   std::vector<std::uint64_t> totals_;  // set by setPixelCounters (the sums over ranks), else empty
   std::vector<std::uint64_t> sums() const;

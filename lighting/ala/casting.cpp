@@ -48,11 +48,27 @@ void reflect(const Scene& scene, const CastOptions& o, std::int64_t index, int l
   }
 }
 
+// The first numbers a cast draws, in this order: its light, then its emission's position and
+// direction (the sampler goes on from there).
+struct EmissionNumbers {
+  float uLight;
+  Vec2 uPos, uDir;
+};
+EmissionNumbers drawEmission(Sampler& sampler) {
+  EmissionNumbers e;
+  e.uLight = sampler.next1D();
+  e.uPos = sampler.next2D();
+  e.uDir = sampler.next2D();
+  return e;
+}
+
 void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part& out) {
   Sampler sampler(o.seed, RandomDomain::Agent, static_cast<std::uint64_t>(index));
+  const EmissionNumbers numbers = drawEmission(sampler);
   float pmf = 0;
-  int light = scene.sampleLight(sampler.next1D(), pmf);
-  Vec2 uPos = sampler.next2D(), uDir = sampler.next2D();  // as castDirectionNumbers draws them
+  int light = scene.sampleLight(numbers.uLight, pmf);
+  const Vec2 uPos = numbers.uPos;
+  Vec2 uDir = numbers.uDir;
   if (light < 0 || !(pmf > 0)) return;
   float density = 1.0f;
   if (o.guide) uDir = o.guide->map(light, uDir, density);
@@ -100,9 +116,7 @@ void castOne(const Scene& scene, const CastOptions& o, std::int64_t index, Part&
 
 Vec2 castDirectionNumbers(std::uint64_t seed, std::int64_t index) {
   Sampler sampler(seed, RandomDomain::Agent, static_cast<std::uint64_t>(index));
-  sampler.next1D();
-  sampler.next2D();
-  return sampler.next2D();
+  return drawEmission(sampler).uDir;
 }
 
 Vec2 EmissionGuide::map(int light, Vec2 u, float& density) const {

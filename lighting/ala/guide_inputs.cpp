@@ -96,7 +96,7 @@ std::vector<GuideField::SurfacePoint> cameraPoints(const Scene& scene, const Ren
 }
 
 CastResult castForGuide(const Scene& scene, const RenderOptions& options, CastOptions co, std::int64_t guided,
-                        int cameraStride, int cameraVertices, float cellWorld) {
+                        const std::vector<GuideField::SurfacePoint>& points, float cellWorld) {
   auto castWith = [&](const CastOptions& c) {
     return options.comm ? castAgentsOver(*options.comm, scene, c) : castAgents(scene, c);
   };
@@ -104,7 +104,6 @@ CastResult castForGuide(const Scene& scene, const RenderOptions& options, CastOp
   const std::int64_t total = co.agents;
   co.agents = total - guided;
   CastResult cast = castWith(co);
-  const auto points = cameraPoints(scene, options, cameraStride, cameraVertices);
   const EmissionGuide g =
       emissionGuide(scene, cast.agents, co.agents, co.seed, points, cellWorld, kEmissionCells);
   CastOptions second = co;

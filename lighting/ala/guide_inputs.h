@@ -22,10 +22,10 @@ std::vector<GuideField::SurfacePoint> cameraPoints(const Scene& scene, const Ren
 // The agents of `co` (over options.comm's ranks if it has one). With 0 < guided < co.agents, the
 // paper's "force photon casting in importance direction": co.agents - guided of them cast first,
 // then `guided` whose emission favours the directions of the first cast's agents that landed in
-// a voxel (edge `cellWorld`) holding one of the camera's points (emissionGuide); each cast's
+// a voxel (edge `cellWorld`) holding one of the camera's `points` (emissionGuide); each cast's
 // agents weighted by its share of the casts (two unbiased estimates of the flux density,
 // averaged).
 CastResult castForGuide(const Scene& scene, const RenderOptions& options, CastOptions co, std::int64_t guided,
-                        int cameraStride, int cameraVertices, float cellWorld);
+                        const std::vector<GuideField::SurfacePoint>& points, float cellWorld);
 
 }  // namespace lighting

@@ -393,7 +393,7 @@ TEST(AlaPath, StatsAndTheGuideLayer) {
   EXPECT_GT(g["caustic_sites"].get<std::uint64_t>(), 0u);
   EXPECT_GE(g["caustic_lobes"].get<std::uint64_t>(), g["caustic_sites"].get<std::uint64_t>());
   EXPECT_GT(g["caustic_directions"].get<std::uint64_t>(), 0u);
-  EXPECT_EQ(g["caustic_share"].get<double>(), 0.30000001192092896);
+  EXPECT_FLOAT_EQ(g["caustic_share"].get<float>(), 0.3f);
   for (const char* channel : {"guide_from_guide", "guide_from_caustic"}) {
     bool found = false;
     for (const auto& layer : r.aovs)
