@@ -200,6 +200,7 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
     // depth = index of the surface vertex; a path ending at vertex k has k + 1 segments.
     for (;; ++s.depth) {
       SurfaceHit hit;
+      if (s.depth > 0) ++counts.indirect;       // a ray after the camera's, counted as it is traced
       if (!scene.intersect(s.ray, hit)) break;  // no environment light
       const Vec3 wo = -s.ray.direction;
       const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
@@ -229,7 +230,6 @@ Rgb AlaPathIntegrator::Li(const Scene& scene, const Ray& cameraRay, Sampler& sam
         s.prevLightPmf = nullptr;
         s.prevLightSample = 1.0f;
         s.ray = scene.spawnRay(hit, bs.wi);
-        ++counts.indirect;
       }
       if (!decided && s.depth >= kThroughputRouletteDepth) {
         const float q = std::max(0.05f, 1.0f - maxComponent(s.beta));
@@ -318,7 +318,6 @@ bool AlaPathIntegrator::diffuseVertex(const Scene& scene, const SurfaceHit& hit,
     next.prevLightPmf = lightPmf;
     next.prevLightSample = lightSample;
     next.ray = scene.spawnRay(hit, wi);
-    ++x.counts.indirect;
     if (k + 1 < split) {
       next.depth = s.depth + 1;  // it starts at the next vertex when it is taken up
       x.stack[x.pending++] = next;

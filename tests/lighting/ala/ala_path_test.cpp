@@ -317,7 +317,7 @@ TEST(AlaPath, LightSelectionFollowsTheAgentsAndTheImageStaysThePathTracers) {
 TEST(AlaPath, UnguidedWithThePathTracersRouletteIsThePathTracer) {
   // No guided direction (nor caustic lobe), no shadow ray skipped, the throughput roulette: every
   // random number is drawn as the path tracer draws it, so the image is the path tracer's, bit
-  // for bit.
+  // for bit, and so are its rays (a ray the roulette ends before it is traced is not counted).
   auto scene = benchmarkScene("cornell-box");
   const nlohmann::json off = {
       {"guide_share", 0}, {"caustic_share", 0}, {"roulette", "throughput"}, {"shadow_probability", 1}};
@@ -329,6 +329,8 @@ TEST(AlaPath, UnguidedWithThePathTracersRouletteIsThePathTracer) {
     for (int c = 0; c < 3; ++c) differ += guided.image.pixels[i][c] != path.image.pixels[i][c];
   EXPECT_EQ(differ, 0u);
   EXPECT_EQ(guided.stats["guide"]["guided_directions"], 0);
+  for (const char* kind : {"camera", "indirect", "shadow"})
+    EXPECT_EQ(guided.stats["rays"][kind], path.stats["rays"][kind]) << kind;
 }
 
 TEST(AlaPath, RouletteAndSplittingKeepTheMean) {
