@@ -11,6 +11,9 @@ namespace lighting {
 namespace {
 constexpr int kLobeSpecularBounces = 8;  // mirrors and glass a caustic lobe's way back crosses
 constexpr float kMaxLobeKappa = 1e5f;    // a lobe no narrower than about 0.2 degrees
+// Farther than 1 - this / kappa in cosine from its mean, a lobe adds less than e^-this of its
+// peak: its density there is not summed.
+constexpr float kLobeCutOff = 30.0f;
 
 // A von Mises-Fisher lobe's normalisation, kappa / (2 pi (1 - e^(-2 kappa))).
 float vmfNorm(float kappa) {
@@ -53,6 +56,7 @@ bool GuideField::causticLobe(const Scene& scene, const Photon& ph, std::uint64_t
           lobe.kappa = std::clamp(2.0f / std::max(angle * angle, 1e-12f), kappa, kMaxLobeKappa);
         }
         lobe.norm = vmfNorm(lobe.kappa);
+        lobe.cut = 1.0f - kLobeCutOff / lobe.kappa;
         return true;
       }
       const Material& m = scene.materials[static_cast<std::size_t>(hit.material)];
@@ -89,9 +93,9 @@ float GuideField::causticPdf(const Site& site, const Vec3& x, const Vec3& wi) co
     before = l.cdf;
     const Vec3 d = l.source - x;
     const float len2 = dot(d, d), along = dot(d, wi);
-    // Farther than `cut` (in cosine) from the lobe's mean, it adds less than e^-30 of its peak:
-    // skipped, tested without a square root (along / |d| < cut).
-    const float cut = 1.0f - 30.0f / l.kappa;
+    // Beyond the lobe's cut-off (in cosine from its mean): skipped, tested without a square root
+    // (along / |d| < cut).
+    const float cut = l.cut;
     if (!(len2 > 0) || (cut > 0 && (along <= 0 || along * along < cut * cut * len2))) continue;
     const float c = along / std::sqrt(len2);
     sum += share * l.norm * std::exp(l.kappa * (c - 1.0f));

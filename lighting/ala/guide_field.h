@@ -194,6 +194,7 @@ class GuideField {
     float cdf;
     float kappa;  // the von Mises-Fisher concentration
     float norm;   // its normalisation, kappa / (2 pi (1 - e^(-2 kappa)))
+    float cut;    // the cosine from its mean beyond which its density is not summed (caustic_lobes.cpp)
   };
   std::vector<Lobe> lobes_;  // per site with caustic lobes, lobeCount of them
   std::size_t guided_ = 0, shadowed_ = 0, causticSites_ = 0;
