@@ -43,6 +43,15 @@ GuideField agentsGuide(const lighting::Scene& scene, std::uint64_t seed,
   return guide;
 }
 
+// The site of the surface point p (normal n) that has what `has` asks for: a site's voxel may hold
+// the surface's point or one just off it, so points up to 0.3 along n are tried. Null if none.
+template <typename Has>
+const GuideField::Site* siteWith(const GuideField& guide, const Vec3& p, const Vec3& n, Has has) {
+  for (float d = 0; d < 0.3f; d += 0.02f)
+    if (const GuideField::Site* site = guide.find(p + n * d, n); site && has(*site)) return site;
+  return nullptr;
+}
+
 TEST(AlaPathGuide, EachSiteDensityIntegratesToOneAndItsSamplesFollowIt) {
   auto scene = benchmarkScene("cornell-box");
   const GuideField guide = agentsGuide(*scene, 3);
@@ -53,11 +62,9 @@ TEST(AlaPathGuide, EachSiteDensityIntegratesToOneAndItsSamplesFollowIt) {
   for (const auto& [p, n] :
        {std::pair{Vec3(2.0f, 0.0f, 4.8f), Vec3(0, 1, 0)}, std::pair{Vec3(5.56f, 2.7f, 2.8f), Vec3(-1, 0, 0)},
         std::pair{Vec3(2.78f, 2.7f, 5.592f), Vec3(0, 0, -1)}}) {
-    const GuideField::Site* site = nullptr;
-    // A site's voxel may hold the wall's point or one just off it.
-    for (float d = 0; d < 0.3f && !(site && site->guide != GuideField::kNone); d += 0.02f)
-      site = guide.find(p + n * d, n);
-    if (!site || site->guide == GuideField::kNone) continue;
+    const GuideField::Site* site =
+        siteWith(guide, p, n, [](const GuideField::Site& s) { return s.guide != GuideField::kNone; });
+    if (!site) continue;
     ++checked;
     const lighting::Frame frame(n);
     // Uniform hemisphere sampling: the mean of pdf / (1 / 2 pi) is the integral of the density.
@@ -121,10 +128,9 @@ TEST(AlaPathGuide, CausticLobesAreADensityAndFindTheBulbThroughTheMirrorAndTheGl
   for (float x = 0.1f; x < 4.0f; x += 0.2f)
     for (float z = 0.1f; z < 4.0f; z += 0.2f) {
       const Vec3 p(x, 0.0f, z);
-      const GuideField::Site* site = nullptr;
-      for (float d = 0; d < 0.3f && !(site && site->lobes != GuideField::kNone); d += 0.02f)
-        site = guide.find(p + up * d, up);
-      if (!site || site->lobes == GuideField::kNone) continue;
+      const GuideField::Site* site =
+          siteWith(guide, p, up, [](const GuideField::Site& s) { return s.lobes != GuideField::kNone; });
+      if (!site) continue;
       ++sites;
       const lighting::Frame frame(up);
       const int draws = 400;
